@@ -86,6 +86,7 @@ class Loop {
     RoomAwarenessd fresh = make_feature(stream_seed(frame_seed_, 5));
     fresh.set_model(feature_.model());
     feature_ = std::move(fresh);
+    feature_fresh_ = true;
     if (s_.start_on_twin) {
       Mcl::Belief twin = mcl_.particles();
       for (auto& p : twin) p.pose = group_.apply(1, p.pose);
@@ -130,6 +131,9 @@ class Loop {
         have_prev_ ? CameraMotion<double>{camera_view(prev_estimate_, prev_yaw_, pitch, mount_), now}
                    : CameraMotion<double>::stationary(now);
     const bool train_now = controller_time ? trusted_next_ : trusted;
+    std::shared_ptr<const RoomAwarenessd> feature_start;
+    if (observer_ && feature_fresh_) feature_start = std::make_shared<const RoomAwarenessd>(feature_);
+    feature_fresh_ = false;
     const SymmetryEvidence<double> fused = combine(feature_.update(seen_.tiles, motion, est.pose, train_now));
 
     Step out;
@@ -147,7 +151,12 @@ class Loop {
       in.time = *controller_time;
       out.decision = controller_.step(in);
     }
-    if (observer_) record(truth, yaw, pitch, est.pose, fused, train_now, out.decision, bgr);
+    if (observer_) {
+      FrameRecord r;
+      r.motion = motion;
+      r.feature_start = std::move(feature_start);
+      record(std::move(r), truth, yaw, pitch, est.pose, fused, train_now, out.decision, bgr);
+    }
     if (controller_time) {
       if (out.decision.command == ReorientationCommand::flip) mcl_.flip(out.decision.m);
       if (out.decision.command == ReorientationCommand::purge) mcl_.purge();
@@ -167,10 +176,9 @@ class Loop {
   }
 
   /// Hands the observer a copy of what this frame did; reads state only, draws no random numbers.
-  void record(const Pose2d& truth, double yaw, double pitch, const Pose2d& estimate,
+  void record(FrameRecord r, const Pose2d& truth, double yaw, double pitch, const Pose2d& estimate,
               const SymmetryEvidence<double>& fused, bool train_now, const ReorientationDecision& decision,
               const cv::Mat& bgr) {
-    FrameRecord r;
     r.frame = static_cast<int>(frame_);
     r.phase = frame_ < training_frames_ ? TrialPhase::training : TrialPhase::trial;
     r.time = static_cast<double>(frame_ - training_frames_) / s_.frame_rate;
@@ -189,6 +197,8 @@ class Loop {
     r.true_view = expected_view_point(cyl, camera_view(truth, yaw, pitch, mount_));
     r.confidence_window = std::min(feature_.params().confidence.window, pi_v<double> / group_.order());
     for (const auto& t : seen_.tiles) r.perceived_tiles.push_back(t.first);
+    r.perceived = seen_.tiles;
+    r.true_camera = camera_view(truth, yaw, pitch, mount_);
     r.mcl_particles.assign(mcl_.particles().begin(), mcl_.particles().end());
     if (std::find(image_frames_.begin(), image_frames_.end(), frame_) != image_frames_.end()) {
       r.image = bgr.clone();
@@ -221,6 +231,7 @@ class Loop {
   double prev_yaw_{0};
   bool have_prev_{false};
   bool trusted_next_{false};
+  bool feature_fresh_{true};  ///< the feature has not seen a frame yet (the observer gets a copy of it)
   long frame_{0};
   const TrialObserver* observer_;
   long training_frames_;

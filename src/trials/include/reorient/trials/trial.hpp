@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "reorient/behaviour/reorientation_controller.hpp"
 #include "reorient/belief/particle_traits.hpp"
 #include "reorient/features/room_awareness/cylinder.hpp"
+#include "reorient/features/room_awareness/room_awareness.hpp"
 #include "reorient/features/room_awareness/tile_projection.hpp"
 #include "reorient/features/room_awareness/view_particle.hpp"
 #include "reorient/sim/renderer.hpp"
@@ -73,6 +75,15 @@ struct FrameRecord {
   double confidence_window{0};
   /// Tiles whose histograms were perceived this frame.
   std::vector<int> perceived_tiles;
+  /// The room-awareness' inputs of this frame, exactly as update() got them (a recorded stream replays
+  /// them): the perceived histograms, the camera motion of the estimate, and the estimate (above) with
+  /// the training flag (decision.train_background). The true camera view is for error statistics.
+  PerceivedTiles<double> perceived;
+  CameraMotion<double> motion{CameraMotion<double>::stationary(CameraView<double>{})};
+  CameraView<double> true_camera{};
+  /// On the first frame a room-awareness instance sees (the start of training, the start of the trial),
+  /// a copy of it before that frame's update: params, seed and background model. Null otherwise.
+  std::shared_ptr<const RoomAwarenessd> feature_start;
   /// MCL particles after this frame's step (before a command moves them).
   std::vector<Particled> mcl_particles;
   /// Only for frames the observer asked for: the rendered BGR image (the camera's own resolution) and
