@@ -68,3 +68,6 @@ add_dependencies(cli_tests reorient)
 if(REORIENT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The configuration wing: the strict YAML field reader and the robot configuration files.
+reorient_test(config_tests LIBS reorient::config SOURCES config/yaml_fields_test.cpp)
