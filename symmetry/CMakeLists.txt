@@ -12,6 +12,7 @@ add_library(reorient_symmetry STATIC
   src/geojson_reader.cpp
   src/ros_grid_reader.cpp
   src/analyze.cpp
+  src/landmarks.cpp
   src/analysis/labelled_geometry.cpp
   src/analysis/nearest_geometry.cpp
   src/analysis/refine.cpp
