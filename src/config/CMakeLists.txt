@@ -2,7 +2,7 @@
 # YAML field reader every loader (configurations, scenarios) shares.
 find_package(yaml-cpp REQUIRED)
 
-add_library(reorient_config STATIC yaml_fields.cpp)
+add_library(reorient_config STATIC yaml_fields.cpp robot_config.cpp)
 add_library(reorient::config ALIAS reorient_config)
 target_include_directories(reorient_config PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

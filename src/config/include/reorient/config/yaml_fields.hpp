@@ -60,8 +60,9 @@ class YamlFields {
   YamlFields& get_allow_infinite(const char* key, double& value);
 
   /// Reads `key` as one of the names in `names` (case-sensitive); anything else throws, listing them.
-  template <class E>
-  YamlFields& get_enum(const char* key, E& value, std::initializer_list<std::pair<const char*, E>> names) {
+  /// `names`: any range of std::pair<const char*, E> (e.g. a std::array), or a braced list.
+  template <class E, class Names>
+  YamlFields& get_enum(const char* key, E& value, const Names& names) {
     const YAML::Node* node = find(key);
     if (!node) return *this;
     const std::string text = read<std::string>(*node, key_path(key));
@@ -71,9 +72,13 @@ class YamlFields {
         value = e;
         return *this;
       }
-      allowed += allowed.empty() ? name : std::string(", ") + name;
+      allowed += allowed.empty() ? std::string(name) : std::string(", ") + name;
     }
     fail(*node, key_path(key), "unknown value (allowed: " + allowed + ")", text);
+  }
+  template <class E>
+  YamlFields& get_enum(const char* key, E& value, std::initializer_list<std::pair<const char*, E>> names) {
+    return get_enum<E, std::initializer_list<std::pair<const char*, E>>>(key, value, names);
   }
 
   /// The nested mapping at `key`; absent or null gives an empty mapping. The root's finish() checks it.

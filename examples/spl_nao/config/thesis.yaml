@@ -1,0 +1,22 @@
+# The visual room-awareness configuration the thesis settled on for its closed-loop experiments
+# (Bader, "Room-Awareness", §4.3: "motion alpha of 0.02 and a resample rate of 0.02 with active
+# injection ... d_ssd ... F^R"), with the virtual wall of §3.4.1 and the particle count of §4.2.
+#
+# Only the parameters the thesis names are listed. Every other key of every section keeps the library
+# default; docs/configuration.md lists them all. Load with reorient::load_robot_config(path).
+
+room_awareness:
+  cylinder:
+    radius: 4          # m, radius of the virtual cylindrical wall about the field centre (§3.4.1, Fig. 3.7)
+    rows: 2            # tile rows on the wall (§3.4.1: 52 tiles in two rows)
+    columns: 26        # tile columns per row (§3.4.1; Fig. 4.16: two rows, twenty-six columns)
+  filter:
+    particles: 100     # view particles N of the background filter (§4.2, Fig. 4.9: 100 particles)
+    distance:
+      kind: ssd        # view distance: per-tile SSD of colour histograms, d_ssd (eq. 3.21; §4.3)
+    motion:
+      model: about_camera  # F^R, rotation about the estimated robot location (eq. 3.26–3.31; §4.3)
+      alpha: 0.02      # rad per cycle, σ of the normal motion noise α (§4.2.3, §4.3)
+    resample_rate: 0.02  # fraction of N resampled per cycle (§4.2.5.1, §4.3: two of one hundred)
+    injection: true    # inject particles at the distance minima (§4.2.5.3, §4.3: active injection)
+    injection_rate: 0.01  # fraction of N injected per cycle (§3.5.4: one percent)

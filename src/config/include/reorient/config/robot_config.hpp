@@ -1,0 +1,63 @@
+#pragma once
+/// @file
+/// RobotConfig: every parameter of a robot's reorient stack, read from and written to one YAML file.
+///
+/// Layout (docs/configuration.md lists every key): top-level sections `room_awareness`, `controller`,
+/// `mcl`, `sensor`, `perception`, `combine`, `team_ball`; inside each, the C++ member names of the
+/// parameter struct, nested structs as nested mappings, enums as their enumerator names, the cylinder
+/// centre as `[x, y]`. Every key is optional: an absent key keeps the struct's default, so a file
+/// states only what differs. Unknown keys, wrong types, NaN and values outside a struct's validate()
+/// domain are InputErrors naming the source (see yaml_fields.hpp).
+
+#include <string>
+
+#include "reorient/behaviour/reorientation_controller.hpp"
+#include "reorient/belief/mcl/monte_carlo_localization.hpp"
+#include "reorient/belief/mcl/spl_sensor_model.hpp"
+#include "reorient/config/yaml_fields.hpp"
+#include "reorient/features/room_awareness/histogram_extraction.hpp"
+#include "reorient/features/room_awareness/room_awareness.hpp"
+#include "reorient/features/symmetry_breaking_feature.hpp"
+#include "reorient/features/team_ball.hpp"
+
+namespace reorient {
+
+/// The parameters of one robot's stack; default-constructed = the library defaults (for the room
+/// awareness, the thesis' final configuration, §4.3). Tools read in double; a robot running float
+/// converts the structs it needs.
+struct RobotConfig {
+  RoomAwarenessParams<double> room_awareness{};
+  ReorientationControllerParams<double> controller{};
+  MclParams<double> mcl{};
+  SplSensorParams<double> sensor{};
+  PerceptionParams<double> perception{};
+  CombineParams<double> combine{};
+  TeamBallParams<double> team_ball{};
+};
+
+/// Parses a whole configuration document. `source` names it in messages (a path, or e.g. "<string>").
+/// Throws InputError on malformed YAML (with line:column), unknown keys, bad values, or when a struct's
+/// validate() rejects the result (its message, prefixed with source and section).
+RobotConfig parse_robot_config(const std::string& yaml_text, const std::string& source);
+
+/// Reads and parses the file at `path`; InputError naming the path when it cannot be read.
+RobotConfig load_robot_config(const std::string& path);
+
+/// Every key of `config`, in member order. Doubles are written in the shortest form that reads back to
+/// the same value (±∞ as `.inf` / `-.inf`), so parse_robot_config(to_yaml(c), s) == c exactly.
+std::string to_yaml(const RobotConfig& config);
+
+/// Reads the seven sections from `fields` into `config` (absent keys untouched), for documents that
+/// embed a robot configuration among other keys (e.g. a scenario file). Neither finish() nor validation
+/// is done here; call fields.finish() and validate_robot_config() afterwards.
+void read_robot_config(YamlFields& fields, RobotConfig& config);
+
+/// Runs every struct's validate() (and PoseMetric's domain check) and rethrows the first failure as
+/// InputError "source: section: message".
+void validate_robot_config(const RobotConfig& config, const std::string& source);
+
+/// Member-wise equality of every parameter (doubles compared with ==).
+bool operator==(const RobotConfig& a, const RobotConfig& b);
+bool operator!=(const RobotConfig& a, const RobotConfig& b);
+
+}  // namespace reorient

@@ -1,0 +1,257 @@
+// RobotConfig files: round trips through to_yaml, the thesis configuration, and every kind of bad input.
+#include <catch2/catch.hpp>
+#include <rapidcheck.h>
+#include <rapidcheck/catch.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "reorient/config/robot_config.hpp"
+#include "reorient/error.hpp"
+
+using Catch::Matchers::Contains;
+using reorient::InputError;
+using reorient::RobotConfig;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A double in [lo, hi) with all 53 mantissa bits random, so that the round trip is tested on values
+// without a short decimal form.
+double in(double lo, double hi) {
+  const std::uint64_t bits = *rc::gen::arbitrary<std::uint64_t>();
+  return lo + (hi - lo) * (double(bits >> 11) * 0x1p-53);
+}
+
+int in(int lo, int hi) { return *rc::gen::inRange(lo, hi); }  // [lo, hi)
+
+template <class E>
+E one_of(E a, E b) {
+  return *rc::gen::element(a, b);
+}
+
+template <class E>
+E one_of(E a, E b, E c) {
+  return *rc::gen::element(a, b, c);
+}
+
+RobotConfig random_valid_config() {
+  RobotConfig c;
+  auto& ra = c.room_awareness;
+  ra.cylinder.radius = in(0.5, 10.0);
+  ra.cylinder.rows = in(1, 65);
+  ra.cylinder.columns = in(3, 1025);
+  ra.cylinder.z_min = in(-1.0, 1.0);
+  ra.cylinder.z_max = ra.cylinder.z_min + in(0.1, 2.0);
+  ra.cylinder.first_column_angle = in(-kPi, kPi);
+  ra.cylinder.center = Eigen::Vector2d(in(-5.0, 5.0), in(-5.0, 5.0));
+  ra.model_window = in(1, 1000);
+  ra.filter.particles = in(1, 5000);
+  ra.filter.distance.kind =
+      one_of(reorient::ViewDistanceKind::ssd, reorient::ViewDistanceKind::chi2, reorient::ViewDistanceKind::patch);
+  ra.filter.distance.patch_norm = one_of(reorient::HistogramNorm::ssd, reorient::HistogramNorm::chi2);
+  ra.filter.distance.unseen = one_of(reorient::UnseenTiles::skip, reorient::UnseenTiles::penalty);
+  ra.filter.distance.unseen_penalty = in(0.0, 2.0);
+  ra.filter.motion.model = one_of(reorient::ViewMotionModel::about_camera, reorient::ViewMotionModel::about_centre,
+                                  reorient::ViewMotionModel::static_noise);
+  ra.filter.motion.alpha = in(0.0, 0.2);
+  ra.filter.motion.alpha_per_metre = in(0.0, 0.5);
+  ra.filter.resample_rate = in(0.0, 0.5);
+  ra.filter.injection = *rc::gen::arbitrary<bool>();
+  ra.filter.injection_rate = in(0.0, 0.5);
+  ra.filter.temperature = in(1e-4, 1.0);
+  ra.filter.initialisation = one_of(reorient::ViewInitialisation::uniform, reorient::ViewInitialisation::given);
+  ra.filter.initial_theta = in(-kPi, kPi);
+  ra.confidence.window = in(0.01, 1.0);
+  ra.confidence.average_cycles = in(1, 100);
+  ra.landmark_fraction = in(0.0, 1.0);
+  ra.twin_aware_motion = *rc::gen::arbitrary<bool>();
+  ra.seed = *rc::gen::arbitrary<std::uint32_t>();
+
+  c.controller.flip_threshold = in(0.01, 1.0);
+  c.controller.margin = in(0.0, 0.99);
+  c.controller.min_cycles = in(1, 100);
+  c.controller.cooldown_s = in(0.0, 10.0);
+  c.controller.max_cluster_spread = *rc::gen::element(0.0, kInf) + in(0.0, 2.0);
+
+  c.mcl.particle_count = *rc::gen::inRange<std::size_t>(1, std::numeric_limits<std::size_t>::max());
+  c.mcl.injection_fraction = in(0.0, 1.0);
+  c.mcl.cluster_heading_radius = in(0.01, kPi);
+  c.mcl.metric.lambda = in(0.0, 5.0);
+
+  c.sensor.point_sigma = in(0.01, 1.0);
+  c.sensor.outlier_probability = in(0.01, 1.0);
+  c.sensor.off_carpet_log_likelihood = *rc::gen::element(0.0, -kInf) - in(0.0, 100.0);
+  c.sensor.circle_candidate_headings = 2 * in(0, 50);
+  c.sensor.max_candidate_intersections = *rc::gen::arbitrary<std::size_t>();
+
+  c.perception.projection.max_incidence = in(0.01, kPi);
+  c.perception.histogram.thresholds.c1 = in(-128, 0);
+  c.perception.histogram.thresholds.c2 = in(0, 128);
+  c.perception.histogram.thresholds.c3 = in(0, 10000);
+  c.perception.histogram.step = in(1, 8);
+  c.perception.histogram.blur = in(0.0, 1.0);
+
+  c.combine.floor = in(0.001, 1.0);
+  c.team_ball.sigma = in(0.01, 3.0);
+  c.team_ball.outlier_floor = in(0.0, 1.0);
+  return c;
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    reorient::parse_robot_config(text, "robot.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_CASE("The default configuration round-trips through to_yaml", "[config][robot_config]") {
+  const RobotConfig defaults;
+  const std::string text = reorient::to_yaml(defaults);
+  CHECK(reorient::parse_robot_config(text, "defaults") == defaults);
+  // Every section is written, nested structs as nested mappings.
+  for (const char* key : {"room_awareness:\n", "\ncontroller:\n", "\nmcl:\n", "\nsensor:\n", "\nperception:\n",
+                          "\ncombine:\n", "\nteam_ball:\n", "\n  cylinder:\n", "\n    center: [0, 0]\n",
+                          "\n      model: about_camera\n", "\n    thresholds:\n"}) {
+    CHECK_THAT(text, Contains(key));
+  }
+}
+
+TEST_CASE("An empty document gives the defaults", "[config][robot_config]") {
+  CHECK(reorient::parse_robot_config("", "empty") == RobotConfig{});
+  CHECK(reorient::parse_robot_config("# nothing set\n", "empty") == RobotConfig{});
+}
+
+TEST_CASE("Absent keys keep the defaults", "[config][robot_config]") {
+  const RobotConfig c = reorient::parse_robot_config(
+      "controller:\n  margin: 0.3\nroom_awareness:\n  cylinder:\n    center: [1.5, -2]\n", "partial");
+  RobotConfig expected;
+  expected.controller.margin = 0.3;
+  expected.room_awareness.cylinder.center = Eigen::Vector2d(1.5, -2);
+  CHECK(c == expected);
+  CHECK(c != RobotConfig{});
+}
+
+TEST_CASE("Operator equality sees a change in a deeply nested key", "[config][robot_config]") {
+  RobotConfig a, b;
+  b.perception.histogram.thresholds.c3 += 1;
+  CHECK(a != b);
+  b = a;
+  b.room_awareness.filter.distance.patch_norm = reorient::HistogramNorm::chi2;
+  CHECK(a != b);
+  b = a;
+  b.room_awareness.cylinder.center.y() = 1e-300;
+  CHECK(a != b);
+}
+
+TEST_CASE("Infinite values where the domain allows them", "[config][robot_config]") {
+  const RobotConfig c = reorient::parse_robot_config(
+      "controller:\n  max_cluster_spread: .inf\nsensor:\n  off_carpet_log_likelihood: -.inf\n", "inf");
+  CHECK(c.controller.max_cluster_spread == kInf);
+  CHECK(c.sensor.off_carpet_log_likelihood == -kInf);
+  CHECK_THAT(reorient::to_yaml(c), Contains("max_cluster_spread: .inf\n"));
+  CHECK(reorient::parse_robot_config(reorient::to_yaml(c), "inf") == c);
+  CHECK_THAT(error_of("controller:\n  max_cluster_spread: .nan\n"),
+             Contains("robot.yaml:2:23: controller.max_cluster_spread: expected a finite number, got '.nan'"));
+}
+
+TEST_CASE("Random valid configurations round-trip through to_yaml exactly", "[config][robot_config][property]") {
+  rc::prop("parse of to_yaml gives the same configuration", [] {
+    const RobotConfig c = random_valid_config();
+    reorient::validate_robot_config(c, "generated");  // the generator stays inside every domain
+    const RobotConfig back = reorient::parse_robot_config(reorient::to_yaml(c), "generated");
+    RC_ASSERT(back == c);
+    RC_ASSERT(reorient::to_yaml(back) == reorient::to_yaml(c));
+  });
+}
+
+TEST_CASE("The thesis configuration file", "[config][robot_config]") {
+  const RobotConfig c = reorient::load_robot_config(REORIENT_SOURCE_DIR "/examples/spl_nao/config/thesis.yaml");
+  const auto& ra = c.room_awareness;
+  CHECK(ra.cylinder.radius == 4.0);
+  CHECK(ra.cylinder.rows == 2);
+  CHECK(ra.cylinder.columns == 26);
+  CHECK(ra.filter.particles == 100);
+  CHECK(ra.filter.distance.kind == reorient::ViewDistanceKind::ssd);
+  CHECK(ra.filter.motion.model == reorient::ViewMotionModel::about_camera);
+  CHECK(ra.filter.motion.alpha == 0.02);
+  CHECK(ra.filter.resample_rate == 0.02);
+  CHECK(ra.filter.injection);
+  CHECK(ra.filter.injection_rate == 0.01);
+  // The library defaults are the thesis' final configuration (docs/room-awareness.md), so the file
+  // changes nothing; if a default moves away from the thesis, this says so.
+  CHECK(c == RobotConfig{});
+}
+
+TEST_CASE("An unknown key is named with its line and column", "[config][robot_config][errors]") {
+  const std::string e = error_of("room_awareness:\n  filter:\n    particels: 10\n");
+  CHECK_THAT(e, Contains("robot.yaml:3:5: room_awareness.filter.particels: unknown key"));
+  CHECK_THAT(e, Contains("'particles'"));
+  CHECK_THAT(error_of("localisation:\n  x: 1\n"), Contains("robot.yaml:1:1: localisation: unknown key"));
+}
+
+TEST_CASE("A value of the wrong type is named with the offending text", "[config][robot_config][errors]") {
+  CHECK_THAT(error_of("mcl:\n  particle_count: many\n"),
+             Contains("robot.yaml:2:19: mcl.particle_count: expected a non-negative integer, got 'many'"));
+  CHECK_THAT(error_of("mcl:\n  particle_count: -5\n"),
+             Contains("mcl.particle_count: expected a non-negative integer, got '-5'"));
+  CHECK_THAT(error_of("room_awareness:\n  filter:\n    injection: 1\n"),
+             Contains("robot.yaml:3:16: room_awareness.filter.injection: expected true or false, got '1'"));
+  CHECK_THAT(error_of("room_awareness:\n  cylinder:\n    center: [1]\n"),
+             Contains("room_awareness.cylinder.center: expected a sequence of 2 items, got 1 items"));
+  CHECK_THAT(error_of("team_ball: 0.5\n"), Contains("robot.yaml:1:12: team_ball: expected a mapping, got a scalar '0.5'"));
+}
+
+TEST_CASE("An unknown enum value lists the allowed names", "[config][robot_config][errors]") {
+  CHECK_THAT(error_of("room_awareness:\n  filter:\n    motion:\n      model: F_R\n"),
+             Contains("robot.yaml:4:14: room_awareness.filter.motion.model: unknown value (allowed: about_camera, "
+                      "about_centre, static_noise), got 'F_R'"));
+  CHECK_THAT(error_of("room_awareness:\n  filter:\n    distance:\n      kind: SSD\n"),
+             Contains("(allowed: ssd, chi2, patch), got 'SSD'"));
+}
+
+TEST_CASE("NaN is rejected", "[config][robot_config][errors]") {
+  CHECK_THAT(error_of("team_ball:\n  sigma: .nan\n"),
+             Contains("robot.yaml:2:10: team_ball.sigma: expected a finite number, got '.nan'"));
+  CHECK_THAT(error_of("room_awareness:\n  filter:\n    motion:\n      alpha: .inf\n"),
+             Contains("room_awareness.filter.motion.alpha: expected a finite number, got '.inf'"));
+}
+
+TEST_CASE("A value outside its struct's domain gives the validate message", "[config][robot_config][errors]") {
+  CHECK_THAT(error_of("room_awareness:\n  filter:\n    particles: 0\n"),
+             Contains("robot.yaml: room_awareness: ViewFilterParams: particles must be in [1, 1000000], got 0"));
+  CHECK_THAT(error_of("controller:\n  margin: 1\n"),
+             Contains("robot.yaml: controller: ReorientationControllerParams: margin must be in [0, 1), got 1"));
+  CHECK_THAT(error_of("mcl:\n  metric:\n    lambda: -1\n"),
+             Contains("robot.yaml: mcl: PoseMetric: lambda must be finite and >= 0, got -1"));
+  CHECK_THAT(error_of("sensor:\n  off_carpet_log_likelihood: .inf\n"),
+             Contains("robot.yaml: sensor: SplSensorParams: off_carpet_log_likelihood must be <= 0, got inf"));
+  CHECK_THAT(error_of("perception:\n  histogram:\n    thresholds: {c1: 50, c2: 40}\n"),
+             Contains("robot.yaml: perception: HistogramParams: thresholds need c1 <= c2"));
+}
+
+TEST_CASE("Malformed YAML is reported with line and column", "[config][robot_config][errors]") {
+  CHECK_THAT(error_of("mcl:\n  particle_count: 10\n  cluster_radius: [1, 2\n"),
+             Contains("robot.yaml:4:1: malformed YAML: end of sequence flow not found"));
+  CHECK_THAT(error_of("controller:\n  margin: 0.1\n margin: 0.2\n"),
+             Contains("robot.yaml:3:2: malformed YAML: end of map not found"));
+  CHECK_THAT(error_of("mcl: particle_count: 3\n"), Contains("robot.yaml:1:"));
+}
+
+TEST_CASE("A missing file is named in the error", "[config][robot_config][errors]") {
+  const std::string path = "/nonexistent/reorient/robot.yaml";
+  try {
+    reorient::load_robot_config(path);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK_THAT(std::string(e.what()), Contains(path + ": cannot open robot configuration"));
+  }
+}
