@@ -74,3 +74,7 @@ reorient_test(config_tests LIBS reorient::config SOURCES config/yaml_fields_test
 
 # Landmark localization (core) and the map → landmark-map conversion (map wing): the hexagonal arena.
 reorient_test(landmark_tests LIBS reorient::symmetry SOURCES belief/landmark_tests.cpp symmetry/landmark_map_test.cpp)
+
+# Arena worlds in the simulator (the map → arena conversion lives in reorient::sim_map).
+target_sources(sim_tests PRIVATE sim/arena_test.cpp)
+target_link_libraries(sim_tests PRIVATE reorient::sim_map)

@@ -10,3 +10,11 @@ target_include_directories(reorient_sim PUBLIC
 target_link_libraries(reorient_sim PUBLIC reorient::core reorient::vision opencv_core PRIVATE opencv_imgproc)
 target_compile_options(reorient_sim PRIVATE ${REORIENT_WARNINGS})
 set_target_properties(reorient_sim PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME sim)
+
+# Map → ArenaGeometry: the only piece of the simulator that reads maps, so the only one that links the map
+# wing; reorient::sim itself stays free of CGAL/Ceres.
+add_library(reorient_sim_map STATIC arena_map.cpp)
+add_library(reorient::sim_map ALIAS reorient_sim_map)
+target_link_libraries(reorient_sim_map PUBLIC reorient::sim reorient::symmetry)
+target_compile_options(reorient_sim_map PRIVATE ${REORIENT_WARNINGS})
+set_target_properties(reorient_sim_map PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME sim_map)

@@ -51,10 +51,39 @@ const std::array<float, 65536>& noise_table() {
 
 Bgr scaled(const Bgr& c, double k) { return Bgr{c.b * k, c.g * k, c.r * k}; }
 
+/// Crossing-number point-in-polygon test of a ring (either orientation).
+bool inside_ring(const std::vector<Eigen::Vector2d>& ring, double x, double y) {
+  bool inside = false;
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Eigen::Vector2d& a = ring[i];
+    const Eigen::Vector2d& b = ring[j];
+    if ((a.y() > y) != (b.y() > y) && x < (b.x() - a.x()) * (y - a.y()) / (b.y() - a.y()) + a.x()) inside = !inside;
+  }
+  return inside;
+}
+
+void validate_ring(const std::vector<Eigen::Vector2d>& ring, const char* name) {
+  REORIENT_CHECK(ring.size() >= 3, "ArenaGeometry: ", name, " must have at least 3 vertices, got ", ring.size());
+  for (std::size_t i = 0; i < ring.size(); ++i)
+    REORIENT_CHECK(ring[i].allFinite(), "ArenaGeometry: ", name, " vertex ", i, " must be finite");
+}
+
 /// The scene, prepared for one frame: the optical centre and everything in world coordinates.
 class Tracer {
  public:
-  Tracer(const World& world, const Eigen::Vector3d& origin) : w_(world), o_(origin) {
+  Tracer(const World& world, const Eigen::Vector3d& origin)
+      : w_(world), arena_(world.arena_geometry ? &*world.arena_geometry : nullptr), o_(origin) {
+    if (arena_) {
+      // The arena replaces the field: no lines, marks, posts or crossbars, but wall faces along both rings.
+      for (const auto* ring : {&arena_->floor, &arena_->outer})
+        for (std::size_t i = 0; i < ring->size(); ++i) {
+          const Eigen::Vector2d& a = (*ring)[i];
+          const Eigen::Vector2d& b = (*ring)[(i + 1) % ring->size()];
+          faces_.push_back(Face{a, b - a, Eigen::Vector3d(b.y() - a.y(), a.x() - b.x(), 0).normalized()});
+        }
+      return;
+    }
     const auto& f = world.field;
     hw_ = f.dimensions().line_width / 2;
     carpet_ = f.carpet_half_extent();
@@ -95,7 +124,7 @@ class Tracer {
     Bgr c;
     if (d.z() < 0 && -o_.z() / d.z() <= tw) {
       t = -o_.z() / d.z();
-      c = ground(o_.x() + t * d.x(), o_.y() + t * d.y());
+      c = arena_ ? arena_ground(o_.x() + t * d.x(), o_.y() + t * d.y()) : ground(o_.x() + t * d.x(), o_.y() + t * d.y());
     } else if (d.z() > 0 && (room.height() - o_.z()) / d.z() <= tw) {
       t = (room.height() - o_.z()) / d.z();
       c = room.ceiling_colour();
@@ -138,6 +167,7 @@ class Tracer {
       normal = Eigen::Vector3d(qx + th * d.x(), 0, qz + th * d.z()) / r;
       t = th, c = shade(w_.colours.goal, normal, d);
     }
+    if (arena_) arena_objects(d, t, c);
     for (const auto& robot : w_.robots) {
       double th;
       if (vertical_cylinder(d, robot.center, robot.radius, 0, robot.height, th, normal) && th < t) {
@@ -165,6 +195,53 @@ class Tracer {
   struct Bar {
     double x, y0, y1;
   };
+  /// A vertical wall face over the segment a → a + ab, z ∈ [0, wall_height], unit normal n.
+  struct Face {
+    Eigen::Vector2d a, ab;
+    Eigen::Vector3d n;
+  };
+
+  /// The arena's floor inside the floor ring, the hall's floor outside (only visible beyond the walls).
+  Bgr arena_ground(double x, double y) const {
+    return inside_ring(arena_->floor, x, y) ? arena_->colours.floor : w_.room.floor_colour();
+  }
+
+  /// Nearer hits than t among the arena's wall faces, wall tops and pillars (with their top caps).
+  void arena_objects(const Eigen::Vector3d& d, double& t, Bgr& c) const {
+    const ArenaGeometry& a = *arena_;
+    const double h = a.wall_height;
+    for (const auto& f : faces_) {
+      // o + t·d over a + s·ab: solve in the ground plane, then check the height.
+      const double den = d.x() * f.ab.y() - d.y() * f.ab.x();
+      if (den == 0) continue;
+      const double qx = f.a.x() - o_.x(), qy = f.a.y() - o_.y();
+      const double th = (qx * f.ab.y() - qy * f.ab.x()) / den;
+      if (!(th > 0) || th >= t) continue;
+      const double s = (qx * d.y() - qy * d.x()) / den;
+      if (s < 0 || s > 1) continue;
+      const double z = o_.z() + th * d.z();
+      if (z < 0 || z > h) continue;
+      t = th, c = shade(a.colours.wall, f.n, d);
+    }
+    if (!a.outer.empty() && d.z() != 0) {
+      const double th = (h - o_.z()) / d.z();
+      if (th > 0 && th < t) {
+        const double x = o_.x() + th * d.x(), y = o_.y() + th * d.y();
+        if (inside_ring(a.outer, x, y) && !inside_ring(a.floor, x, y)) t = th, c = a.colours.wall_top;
+      }
+    }
+    Eigen::Vector3d normal;
+    for (const auto& p : a.pillars) {
+      double th;
+      if (vertical_cylinder(d, p.center, p.radius, 0, p.height, th, normal) && th < t)
+        t = th, c = shade(a.colours.pillar, normal, d);
+      if (d.z() < 0 && o_.z() > p.height) {  // the top seen from above
+        const double tc = (p.height - o_.z()) / d.z();
+        const Eigen::Vector2d q = o_.head<2>() + tc * d.head<2>() - p.center;
+        if (tc > 0 && tc < t && q.squaredNorm() <= p.radius * p.radius) t = tc, c = scaled(a.colours.pillar, 0.9);
+      }
+    }
+  }
 
   /// First entry t > 0 of the ray into a vertical cylinder about `c` of radius r spanning z ∈ [z0, z1].
   bool vertical_cylinder(const Eigen::Vector3d& d, const Eigen::Vector2d& c, double r, double z0, double z1,
@@ -210,7 +287,9 @@ class Tracer {
   }
 
   const World& w_;
+  const ArenaGeometry* arena_;
   Eigen::Vector3d o_;
+  std::vector<Face> faces_;
   double hw_{0}, circle_r_{0};
   Eigen::Vector2d carpet_, circle_c_;
   std::vector<Seg> segs_;
@@ -220,6 +299,49 @@ class Tracer {
 };
 
 }  // namespace
+
+std::pair<Eigen::Vector2d, Eigen::Vector2d> ArenaGeometry::bounding_box() const {
+  const auto& ring = outer.empty() ? floor : outer;
+  REORIENT_CHECK(!ring.empty(), "ArenaGeometry: floor must not be empty");
+  Eigen::Vector2d lo = ring.front(), hi = ring.front();
+  for (const auto& p : ring) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  return {lo, hi};
+}
+
+Eigen::Vector2d ArenaGeometry::center() const {
+  const auto [lo, hi] = bounding_box();
+  return (lo + hi) / 2;
+}
+
+Eigen::Vector2d ArenaGeometry::half_extent() const {
+  const auto [lo, hi] = bounding_box();
+  return (hi - lo) / 2;
+}
+
+bool ArenaGeometry::on_floor(const Eigen::Vector2d& p) const { return inside_ring(floor, p.x(), p.y()); }
+
+void ArenaGeometry::validate() const {
+  using std::isfinite;
+  validate_ring(floor, "floor");
+  if (!outer.empty()) validate_ring(outer, "outer");
+  REORIENT_CHECK(isfinite(wall_height) && wall_height > 0, "ArenaGeometry: wall_height must be > 0 m, got ",
+                 wall_height);
+  for (std::size_t i = 0; i < pillars.size(); ++i) {
+    const auto& p = pillars[i];
+    REORIENT_CHECK(p.center.allFinite(), "ArenaGeometry: pillar ", i, " centre must be finite");
+    REORIENT_CHECK(isfinite(p.radius) && p.radius > 0, "ArenaGeometry: pillar ", i, " radius must be > 0 m, got ",
+                   p.radius);
+    REORIENT_CHECK(isfinite(p.height) && p.height > 0, "ArenaGeometry: pillar ", i, " height must be > 0 m, got ",
+                   p.height);
+  }
+}
+
+World World::arena(const ArenaGeometry& arena, const Room& room, std::vector<RobotOccluder> robots) {
+  World w(SplFieldModel<double>(), room, std::move(robots));
+  w.arena_geometry = arena;
+  w.validate();
+  return w;
+}
 
 void World::validate() const {
   using std::isfinite;
@@ -231,6 +353,15 @@ void World::validate() const {
     REORIENT_CHECK(r.center.allFinite(), "World: robot ", i, " centre must be finite");
     REORIENT_CHECK(isfinite(r.radius) && r.radius > 0, "World: robot ", i, " radius must be > 0 m, got ", r.radius);
     REORIENT_CHECK(isfinite(r.height) && r.height > 0, "World: robot ", i, " height must be > 0 m, got ", r.height);
+  }
+  if (arena_geometry) {
+    arena_geometry->validate();
+    const auto [lo, hi] = arena_geometry->bounding_box();
+    REORIENT_CHECK(room.x_min() < lo.x() && room.x_max() > hi.x() && room.y_min() < lo.y() && room.y_max() > hi.y(),
+                   "World: the room [", room.x_min(), ", ", room.x_max(), "] x [", room.y_min(), ", ", room.y_max(),
+                   "] m must enclose the arena (bounding box [", lo.x(), ", ", hi.x(), "] x [", lo.y(), ", ", hi.y(),
+                   "] m)");
+    return;
   }
   const Eigen::Vector2d c = field.carpet_half_extent();
   REORIENT_CHECK(room.x_min() < -c.x() && room.x_max() > c.x() && room.y_min() < -c.y() && room.y_max() > c.y(),

@@ -232,6 +232,18 @@ Room Room::generate(const Eigen::Vector2d& carpet, std::uint32_t seed, const Roo
   return room;
 }
 
+Room Room::generate(const Eigen::Vector2d& carpet, const Eigen::Vector2d& center, std::uint32_t seed,
+                    const RoomParams& params) {
+  REORIENT_CHECK(center.allFinite(), "Room::generate: carpet centre must be finite, got (", center.x(), ", ",
+                 center.y(), ")");
+  Room room = generate(carpet, seed, params);
+  room.x_min_ += center.x();
+  room.x_max_ += center.x();
+  room.y_min_ += center.y();
+  room.y_max_ += center.y();
+  return room;
+}
+
 double Room::wall_length(int wall) const {
   REORIENT_CHECK(wall >= 0 && wall < 4, "Room::wall_length: wall must be in [0, 3], got ", wall);
   return (wall % 2 == 0) ? y_max_ - y_min_ : x_max_ - x_min_;

@@ -14,6 +14,9 @@
 ///    line_width (the SplFieldModel segments, the centre circle, the penalty marks as crosses, the centre
 ///    mark when the field has one), and the hall's floor beyond the carpet;
 ///  - the room's walls (Room::wall_colour) and the ceiling above them.
+/// An arena world (World::arena) replaces the field: no lines, goals or green carpet, but the arena's
+/// floor polygon, its low walls (vertical faces along the floor polygon and the outer ring, a flat top
+/// between them) and its pillars (vertical cylinders with a top cap), the hall around them as above.
 /// Then per pixel and channel: value = gain · colour + σ · N(0, 1), rounded and saturated to 0…255.
 ///
 /// Determinism: the scene is a pure function of its inputs and the noise comes from a std::mt19937
@@ -22,6 +25,7 @@
 /// with the same build.
 
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -52,11 +56,57 @@ struct FieldColours {
   Bgr robot_band{110, 110, 110};
 };
 
+/// A round pillar of an arena: a vertical cylinder from the floor, world frame.
+struct ArenaPillar {
+  Eigen::Vector2d center{Eigen::Vector2d::Zero()};  ///< m
+  double radius{0.25};                              ///< m
+  double height{1.0};                               ///< m
+};
+
+/// Colours of an arena (BGR 0…255, before exposure and noise).
+struct ArenaColours {
+  Bgr floor{205, 190, 172};     ///< light grey-blue
+  Bgr wall{95, 80, 70};         ///< dark slate: the wall faces
+  Bgr wall_top{185, 185, 190};  ///< light grey: the top of the walls
+  Bgr pillar{35, 105, 225};     ///< orange
+};
+
+/// An arena instead of an SPL field: a floor polygon enclosed by low walls, and pillars on it.
+///
+/// The walls fill the band between `floor` (their inner ring) and `outer` (their outer ring) up to
+/// wall_height; with `outer` empty they are zero-thickness faces along `floor`. Low walls (0.4 m, below
+/// a NAO's camera at ~0.5 m) keep the hall beyond them in view, which the room-awareness needs. Rings
+/// are simple polygons in either orientation, last vertex not repeated, world frame [m].
+struct ArenaGeometry {
+  std::vector<Eigen::Vector2d> floor;
+  std::vector<Eigen::Vector2d> outer;
+  double wall_height{0.4};  ///< m
+  std::vector<ArenaPillar> pillars;
+  ArenaColours colours{};
+
+  /// Axis-aligned bounding box (min, max) of the outer ring, or of the floor when there is none [m].
+  std::pair<Eigen::Vector2d, Eigen::Vector2d> bounding_box() const;
+  /// Centre and half extents of bounding_box(): what Room::generate(half_extent, centre, seed) needs.
+  Eigen::Vector2d center() const;
+  Eigen::Vector2d half_extent() const;
+  /// Is p on the floor polygon?
+  bool on_floor(const Eigen::Vector2d& p) const;
+
+  /// Throws InvalidArgument naming the first bad member (a ring of fewer than 3 vertices or with a
+  /// non-finite vertex, a non-positive wall height, a pillar with a bad centre, radius or height).
+  void validate() const;
+};
+
 /// Everything the camera can see. The field model gives the lines and the post positions (its
-/// goal_posts()); the room surrounds it.
+/// goal_posts()); the room surrounds it. With `arena_geometry` set (World::arena), the arena replaces the
+/// field and `field`, the post sizes and `colours` are unused.
 struct World {
   World(const SplFieldModel<double>& field_, const Room& room_, std::vector<RobotOccluder> robots_ = {})
       : field(field_), room(room_), robots(std::move(robots_)) {}
+
+  /// An arena world: `arena` inside `room` (which must enclose the arena's bounding box: generate it with
+  /// Room::generate(arena.half_extent(), arena.center(), seed)). Throws InvalidArgument via validate().
+  static World arena(const ArenaGeometry& arena, const Room& room, std::vector<RobotOccluder> robots = {});
 
   SplFieldModel<double> field;
   Room room;
@@ -64,9 +114,11 @@ struct World {
   double post_radius{0.05};  ///< m, posts and crossbar are 0.1 m thick
   double post_height{0.8};   ///< m, top of the posts and of the crossbar
   FieldColours colours{};
+  std::optional<ArenaGeometry> arena_geometry;
 
   /// Throws InvalidArgument naming the first bad member (a non-positive post size, a robot with a bad
-  /// radius or height, a room that does not enclose the carpet).
+  /// radius or height, a room that does not enclose the carpet, or, for an arena world, a bad arena or a
+  /// room that does not enclose the arena).
   void validate() const;
 };
 

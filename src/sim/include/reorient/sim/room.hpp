@@ -88,6 +88,11 @@ class Room {
   static Room generate(const SplFieldModel<double>& field, std::uint32_t seed, const RoomParams& params = {});
   /// A room around a carpet of the given half extents (m, centred on the origin), e.g. another map's.
   static Room generate(const Eigen::Vector2d& carpet_half_extent, std::uint32_t seed, const RoomParams& params = {});
+  /// The same room around a carpet centred on `carpet_center` instead of the origin (an arena centred at
+  /// (1, 2)): the hall of generate(carpet_half_extent, seed, params) translated by carpet_center. Wall
+  /// coordinates start at the corners, so the walls' content is identical; only the bounds move.
+  static Room generate(const Eigen::Vector2d& carpet_half_extent, const Eigen::Vector2d& carpet_center,
+                       std::uint32_t seed, const RoomParams& params = {});
 
   std::uint32_t seed() const { return seed_; }
   double x_min() const { return x_min_; }
