@@ -38,7 +38,7 @@ BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, 
   if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, trials);
   const auto t0 = std::chrono::steady_clock::now();
-  const sim::World world = make_world(room_seed);  // read-only from here on, shared by the workers
+  const TrialWorld world = make_world(scenario, room_seed);  // read-only from here on, shared by the workers
 
   BatchStats out;
   out.scenario = scenario.name;

@@ -7,43 +7,115 @@
 
 namespace reorient::trials {
 
+const char* to_string(TrialEvent e) {
+  switch (e) {
+    case TrialEvent::none: return "none";
+    case TrialEvent::twin_belief: return "twin_belief";
+    case TrialEvent::kidnap_twin: return "kidnap_twin";
+    case TrialEvent::fall: return "fall";
+    case TrialEvent::penalty: return "penalty";
+  }
+  return "?";
+}
+
+const char* to_string(TrialMotion m) { return m == TrialMotion::walk ? "walk" : "stand"; }
+
 void Scenario::validate() const {
   using std::isfinite;
   REORIENT_CHECK(!name.empty(), "Scenario: name must not be empty");
-  REORIENT_CHECK(field == "spl_2012", "Scenario '", name, "': field must be spl_2012, got '", field, "'");
+  REORIENT_CHECK(world == "spl_2012" || world == "hexagon_arena", "Scenario '", name,
+                 "': world must be spl_2012 or hexagon_arena, got '", world, "'");
+  REORIENT_CHECK(world == "spl_2012" || (event != TrialEvent::penalty && motion == TrialMotion::stand), "Scenario '",
+                 name, "': penalties and walking are defined on the SPL field only");
+  const auto positive = [&](const char* key, double v) {
+    REORIENT_CHECK(isfinite(v) && v > 0, "Scenario '", name, "': ", key, " must be > 0, got ", v);
+  };
+  const auto non_negative = [&](const char* key, double v) {
+    REORIENT_CHECK(isfinite(v) && v >= 0, "Scenario '", name, "': ", key, " must be >= 0, got ", v);
+  };
   REORIENT_CHECK(isfinite(head_amplitude) && head_amplitude >= 0 && head_amplitude <= 2.09,
                  "Scenario '", name, "': head_amplitude must be in [0, 2.09] rad, got ", head_amplitude);
-  REORIENT_CHECK(isfinite(head_period_s) && head_period_s > 0, "Scenario '", name,
-                 "': head_period_s must be > 0, got ", head_period_s);
+  positive("head_period_s", head_period_s);
   REORIENT_CHECK(isfinite(head_pitch) && std::abs(head_pitch) < 0.7, "Scenario '", name,
                  "': head_pitch must be in (-0.7, 0.7) rad, got ", head_pitch);
-  REORIENT_CHECK(isfinite(training_s) && training_s >= 0, "Scenario '", name, "': training_s must be >= 0, got ",
-                 training_s);
-  REORIENT_CHECK(isfinite(timeout_s) && timeout_s > 0, "Scenario '", name, "': timeout_s must be > 0, got ",
-                 timeout_s);
-  REORIENT_CHECK(isfinite(observe_after_command_s) && observe_after_command_s >= 0, "Scenario '", name,
-                 "': observe_after_command_s must be >= 0, got ", observe_after_command_s);
-  REORIENT_CHECK(width >= 16 && width <= 1280 && height >= 12 && height <= 960, "Scenario '", name,
-                 "': resolution must be within 16x12 and 1280x960, got ", width, "x", height);
+  REORIENT_CHECK(walk_from.allFinite() && walk_to.allFinite() && (walk_to - walk_from).norm() >= 0.2, "Scenario '",
+                 name, "': walk_from and walk_to must be finite and at least 0.2 m apart");
+  REORIENT_CHECK(isfinite(walk_speed) && walk_speed > 0 && walk_speed <= 0.5, "Scenario '", name,
+                 "': walk_speed must be in (0, 0.5] m/s, got ", walk_speed);
+  REORIENT_CHECK(isfinite(turn_speed) && turn_speed > 0 && turn_speed <= 3, "Scenario '", name,
+                 "': turn_speed must be in (0, 3] rad/s, got ", turn_speed);
+  REORIENT_CHECK(isfinite(odometry_noise_trans) && odometry_noise_trans >= 0 && odometry_noise_trans <= 1, "Scenario '",
+                 name, "': odometry_noise_trans must be in [0, 1], got ", odometry_noise_trans);
+  REORIENT_CHECK(isfinite(odometry_noise_rot) && odometry_noise_rot >= 0 && odometry_noise_rot <= 1, "Scenario '",
+                 name, "': odometry_noise_rot must be in [0, 1], got ", odometry_noise_rot);
+  positive("fall_s", fall_s);
+  REORIENT_CHECK(isfinite(fall_position_sigma) && fall_position_sigma >= 0 && fall_position_sigma <= 1, "Scenario '",
+                 name, "': fall_position_sigma must be in [0, 1] m, got ", fall_position_sigma);
+  positive("penalty_s", penalty_s);
+  non_negative("training_s", training_s);
+  positive("timeout_s", timeout_s);
+  REORIENT_CHECK(timeout_s <= 3600, "Scenario '", name, "': timeout_s must be <= 3600 s, got ", timeout_s);
+  REORIENT_CHECK(training_s <= 3600, "Scenario '", name, "': training_s must be <= 3600 s, got ", training_s);
+  non_negative("observe_after_command_s", observe_after_command_s);
+  REORIENT_CHECK(width >= 16 && width <= 1280 && height >= 12 && height <= 960 && width % 2 == 0, "Scenario '", name,
+                 "': resolution must be within 16x12 and 1280x960 with an even width, got ", width, "x", height);
   REORIENT_CHECK(isfinite(frame_rate) && frame_rate >= 10 && frame_rate <= 30, "Scenario '", name,
                  "': frame_rate must be in [10, 30] Hz, got ", frame_rate);
 }
 
 std::vector<std::string> list_scenarios() {
-  return {"wrong-side-head", "wrong-side-head-goal-known", "correct-start"};
+  return {"wrong-side-head", "wrong-side-head-goal-known", "wrong-side-walk", "wrong-side-walk-goal-known",
+          "correct-start",   "penalised",                  "fall-centre",     "kidnap-twin",
+          "hexagon-wrong-twin"};
 }
 
 Scenario builtin_scenario(const std::string& name) {
   Scenario s;
   s.name = name;
+  const auto walking = [&s] {
+    // Table 4.1's walking rows: back and forth between the penalty marks, starting on the −x one.
+    s.motion = TrialMotion::walk;
+    s.start = Pose2d(s.walk_from.x(), s.walk_from.y(), 0.0);
+  };
   if (name == "wrong-side-head") return s;  // Table 4.1, head only, goal unknown
   if (name == "wrong-side-head-goal-known") {
     s.goal_known = true;  // Table 4.1, head only, goal known: injection gated (§3.6.2)
     return s;
   }
+  if (name == "wrong-side-walk") {
+    walking();
+    return s;
+  }
+  if (name == "wrong-side-walk-goal-known") {
+    walking();
+    s.goal_known = true;
+    return s;
+  }
   if (name == "correct-start") {
     // The false-alarm check: the localization is right all along, so a flip is always wrong.
-    s.start_on_twin = false;
+    s.event = TrialEvent::none;
+    return s;
+  }
+  if (name == "penalised") {
+    s.event = TrialEvent::penalty;
+    s.goal_known = true;
+    return s;
+  }
+  if (name == "fall-centre") {
+    // Near the centre a twin is only a heading away: (x, y, θ) and (−x, −y, θ + π) are 0.7 m apart here.
+    s.event = TrialEvent::fall;
+    s.start = Pose2d(0.3, 0.2, 0.4);
+    s.goal_known = true;
+    return s;
+  }
+  if (name == "kidnap-twin") {
+    s.event = TrialEvent::kidnap_twin;
+    return s;
+  }
+  if (name == "hexagon-wrong-twin") {
+    // The n = 6 arena (centre (1, 2)); the belief starts on a twin m ∈ {1, …, 5} drawn per trial.
+    s.world = "hexagon_arena";
+    s.start = Pose2d(2.6, 1.2, 2.2);
     return s;
   }
   std::ostringstream known;

@@ -1,5 +1,6 @@
-// One closed-loop trial: simulated NAO → rendered image → room-awareness, simulated percepts → MCL,
-// fused evidence → reorientation controller → commands back into the MCL (thesis §4.3).
+// One closed-loop trial: the simulated robot (motion, falls, penalties, kidnapping) → rendered image and
+// simulated percepts → ReorientingLocalization (MCL + room-awareness + controller) → commands back into
+// the MCL (thesis §4.3).
 #include "reorient/trials/trial.hpp"
 
 #include <algorithm>
@@ -9,26 +10,22 @@
 
 #include <opencv2/core.hpp>
 
+#include "reorient/behaviour/reorienting_localization.hpp"
 #include "reorient/belief/mcl/monte_carlo_localization.hpp"
 #include "reorient/belief/mcl/odometry_motion_model.hpp"
 #include "reorient/belief/mcl/spl_field.hpp"
 #include "reorient/belief/mcl/spl_percepts.hpp"
 #include "reorient/belief/mcl/spl_sensor_model.hpp"
-#include "reorient/belief/reorientation.hpp"
-#include "reorient/features/room_awareness/histogram_extraction.hpp"
-#include "reorient/features/room_awareness/room_awareness.hpp"
-#include "reorient/features/symmetry_breaking_feature.hpp"
 #include "reorient/sim/room.hpp"
+#include "site.hpp"
 #include "reorient/vision/opencv_image.hpp"
 
 namespace reorient::trials {
 
 namespace {
 
-using Mcl = MonteCarloLocalization<double, OdometryMotionModel<double>, SplSensorModel<double>>;
-
-/// An independent 32-bit seed per stream (MCL, percepts, room-awareness, frame noise) of one trial, so
-/// that the streams do not share a generator and adding draws to one leaves the others unchanged.
+/// An independent 32-bit seed per stream (MCL, percepts, room-awareness, frame noise, true motion) of one
+/// trial, so that the streams do not share a generator and adding draws to one leaves the others unchanged.
 std::uint32_t stream_seed(std::uint64_t trial_seed, std::uint32_t stream) {
   std::seed_seq seq{static_cast<std::uint32_t>(trial_seed), static_cast<std::uint32_t>(trial_seed >> 32), stream};
   std::uint32_t out[1];
@@ -36,207 +33,297 @@ std::uint32_t stream_seed(std::uint64_t trial_seed, std::uint32_t stream) {
   return out[0];
 }
 
-/// Everything the robot runs, and the loop of one frame.
-class Loop {
+/// Uniform in [0, 1) from the raw 32-bit output (the std distributions are implementation-defined).
+double unit(std::mt19937& rng) { return static_cast<double>(rng()) / 4294967296.0; }
+/// Standard normal by Box–Muller from two raw draws, for the same reason.
+double normal(std::mt19937& rng) {
+  const double u1 = 1.0 - unit(rng), u2 = unit(rng);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * pi_v<double> * u2);
+}
+
+/// The simulated robot's body: where it truly is and what its legs report. Scripted by the scenario, not
+/// by the robot's belief, so that every trial walks the same path whatever the localization thinks.
+class Body {
  public:
-  Loop(const Scenario& s, const sim::World& world, std::uint64_t seed, const TrialObserver* observer)
+  Body(const Scenario& s, std::uint32_t seed)
+      : s_(s), truth_(s.start), rng_(seed), target_(s.walk_to) {
+    OdometryNoise<double> n = OdometryNoise<double>::none();
+    n.trans_from_trans = s.odometry_noise_trans;
+    n.rot_from_rot = s.odometry_noise_rot;
+    n.rot_from_trans = s.odometry_noise_rot;
+    n.trans_from_rot = 0.2 * s.odometry_noise_trans;
+    true_motion_ = OdometryMotionModel<double>(n);
+  }
+
+  /// One frame of dt seconds: the commanded step (returned: the odometry) and the true step (applied).
+  Pose2d step(double dt) {
+    if (s_.motion != TrialMotion::walk) return Pose2d();
+    const Eigen::Vector2d to = target_ - truth_.translation();
+    if (to.norm() < 0.05) {
+      target_ = (target_ - s_.walk_to).norm() < 1e-9 ? s_.walk_from : s_.walk_to;
+      return Pose2d();
+    }
+    const double bearing = angle_diff(std::atan2(to.y(), to.x()), truth_.heading());
+    const double turn = std::clamp(bearing, -s_.turn_speed * dt, s_.turn_speed * dt);
+    // Walk only when roughly facing the target; otherwise turn on the spot.
+    const double forward = std::abs(bearing) < 0.3 ? std::min(s_.walk_speed * dt, to.norm()) : 0.0;
+    const Pose2d commanded(forward, 0.0, turn);
+    truth_ = true_motion_.sample(truth_, commanded, rng_);
+    return commanded;
+  }
+
+  const Pose2d& truth() const { return truth_; }
+  void place(const Pose2d& p) { truth_ = p; }
+  std::mt19937& rng() { return rng_; }
+
+ private:
+  const Scenario& s_;
+  Pose2d truth_;
+  std::mt19937 rng_;
+  Eigen::Vector2d target_;
+  OdometryMotionModel<double> true_motion_;
+};
+
+template <class Site>
+class Run {
+ public:
+  using Robot = ReorientingLocalization<typename Site::Mcl>;
+
+  Run(const Scenario& s, const TrialWorld& world, std::uint64_t seed, const TrialObserver* observer)
       : s_(s),
         world_(world),
-        group_(world.field.symmetry_group()),
+        site_(world),
         camera_(PinholeCamerad::nao_v4(s.width, s.height)),
-        mcl_(OdometryMotionModel<double>(), SplSensorModel<double>(world.field), group_),
+        robot_(site_.make_mcl(), camera_, robot_params(s, world, stream_seed(seed, 4))),
         mcl_rng_(stream_seed(seed, 1)),
         percept_rng_(stream_seed(seed, 2)),
         frame_seed_(stream_seed(seed, 3)),
-        controller_(group_.order()),
-        feature_(make_feature(stream_seed(seed, 4))),
-        hook_evidence_(group_.order()),
+        body_(s, stream_seed(seed, 6)),
         observer_(observer && observer->on_frame ? observer : nullptr),
-        training_frames_(static_cast<long>(std::lround(s.training_s * s.frame_rate))) {
+        training_frames_(std::lround(s.training_s * s.frame_rate)) {
     if (observer_)
       for (double t : observer_->image_times)
-        image_frames_.push_back(training_frames_ + static_cast<long>(std::lround(t * s.frame_rate)));
+        image_frames_.push_back(training_frames_ + std::lround(t * s.frame_rate));
+  }
+
+  static ReorientingLocalizationParams<double> robot_params(const Scenario& s, const TrialWorld& w,
+                                                             std::uint32_t feature_seed) {
+    ReorientingLocalizationParams<double> p;
+    p.room_awareness.seed = feature_seed;
+    p.room_awareness.cylinder = w.cylinder;
+    p.gate_injection = s.goal_known;
     // Sample every pixel at batch resolutions; from 320 px on every 2nd (tiles stay well sampled).
-    perception_.histogram.step = s.width >= 320 ? 2 : 1;
+    p.perception.histogram.step = s.width >= 320 ? 2 : 1;
+    return p;
   }
 
-  RoomAwarenessd make_feature(std::uint32_t seed) const {
-    RoomAwarenessParams<double> p;
-    p.seed = seed;
-    p.cylinder = trial_cylinder_params();
-    return RoomAwarenessd(group_, p);
-  }
-
-  double head_yaw(double t) const {
-    return s_.head_amplitude * std::sin(2 * pi_v<double> * t / s_.head_period_s);
-  }
+  double head_yaw(double t) const { return s_.head_amplitude * std::sin(2 * pi_v<double> * t / s_.head_period_s); }
 
   /// The training phase (§4.3): the localization starts at the truth and the background is trained
   /// with the pose trusted; the controller is not consulted (nothing is wrong yet).
-  void train(const Pose2d& truth) {
-    mcl_.initialize_around(truth, 0.05, 0.03, mcl_rng_);
-    prev_estimate_ = mcl_.estimate().pose;
-    for (long k = 0; k < training_frames_; ++k) frame(truth, /*trusted=*/true, nullptr);
+  void train() {
+    robot_.localization().initialize_around(body_.truth(), 0.05, 0.03, mcl_rng_);
+    for (long k = 0; k < training_frames_; ++k) frame(std::nullopt);
   }
 
-  /// Start of the trial phase: keep the trained background, start everything else afresh — a new
-  /// feature (so no view particle or confidence carries knowledge over from training) and a new
-  /// controller — and, for a wrong-side start, move the whole belief to its twin.
+  /// The event that starts the trial phase.
   void start_trial() {
-    RoomAwarenessd fresh = make_feature(stream_seed(frame_seed_, 5));
-    fresh.set_model(feature_.model());
-    feature_ = std::move(fresh);
-    feature_fresh_ = true;
-    if (s_.start_on_twin) {
-      Mcl::Belief twin = mcl_.particles();
-      for (auto& p : twin) p.pose = group_.apply(1, p.pose);
-      mcl_.set_particles(std::move(twin));
+    const SymmetryGroupd& g = world_.group;
+    switch (s_.event) {
+      case TrialEvent::none:
+      case TrialEvent::twin_belief: {
+        // The game starts: a fresh feature on the trained background (no view particle or confidence
+        // carries knowledge over from training) and, for a wrong-side start, the belief on a twin.
+        robot_.restart_feature(stream_seed(frame_seed_, 5));
+        feature_fresh_ = true;
+        if (s_.event == TrialEvent::twin_belief) {
+          const int n = g.order();
+          start_twin_ = n == 2 ? 1 : 1 + static_cast<int>(body_.rng()() % static_cast<std::uint32_t>(n - 1));
+          auto twin = robot_.localization().particles();
+          for (auto& p : twin) p.pose = g.apply(start_twin_, p.pose);
+          robot_.localization().set_particles(std::move(twin));
+        }
+        break;
+      }
+      case TrialEvent::kidnap_twin: body_.place(g.apply(1, body_.truth())); break;
+      case TrialEvent::fall: {
+        const Pose2d t = body_.truth();
+        const double turn = pi_v<double> * (2 * unit(body_.rng()) - 1);
+        const double dx = s_.fall_position_sigma * normal(body_.rng());
+        const double dy = s_.fall_position_sigma * normal(body_.rng());
+        body_.place(Pose2d(t.x() + dx, t.y() + dy, t.heading() + turn));
+        robot_.reset_orientation(mcl_rng_);
+        unavailable_until_ = s_.fall_s;
+        break;
+      }
+      case TrialEvent::penalty: unavailable_until_ = s_.penalty_s; break;
     }
-    prev_estimate_ = mcl_.estimate().pose;
-    hook_evidence_.set_neutral(group_.order());
-    have_prev_ = false;
-    trusted_next_ = false;
   }
 
   struct Step {
     ReorientationDecision decision;
-    bool estimate_right{false};  ///< the estimate was on the true reflection when the decision was taken
+    bool estimate_right{false};        ///< the estimate was on the true reflection when the decision was taken
+    bool estimate_right_after{false};  ///< … after the command was applied
   };
 
-  /// One frame at trial time `time`. With `controller_time` null the controller is not run.
-  Step frame(const Pose2d& truth, bool trusted, const double* controller_time) {
-    const double t = static_cast<double>(frame_) / s_.frame_rate;
+  /// One frame; `trial_time` is empty during training (pose trusted, controller not consulted).
+  Step frame(std::optional<double> trial_time) {
+    const double dt = 1.0 / s_.frame_rate;
+    const double t = static_cast<double>(frame_) * dt;
     const double yaw = head_yaw(t), pitch = s_.head_pitch;
+    const bool away = trial_time && *trial_time < unavailable_until_;
+    const bool fallen = away && s_.event == TrialEvent::fall;
+    const bool penalised = away && s_.event == TrialEvent::penalty;
+    if (trial_time && unavailable_until_ > 0 && !away) come_back();
 
-    // Self-localization: the robot stands, so odometry reports no motion (the motion model's noise
-    // floor still diffuses the particles a little, as on a real robot).
-    simulate_percepts(world_.field, truth, noise_, percept_rng_, percepts_, yaw);
-    if (s_.goal_known)
-      mcl_.set_injection_hook(injection_gate(group_, hook_evidence_, hook_estimate_, controller_.params()));
-    else
-      mcl_.clear_injection_hook();
-    mcl_.step(Pose2d(), percepts_, mcl_rng_);
-    const ParticleCluster<double> est = mcl_.estimate();
-
-    // Room-awareness: render what the camera really sees, perceive it with the estimate's projection.
-    sim::RenderParams rp;
-    rp.gain = 1.0 + 0.04 * std::sin(0.7 * frame_);  // slow exposure drift
-    const cv::Mat bgr = sim::render(world_, truth, yaw, pitch, camera_, mount_, rp,
-                                    frame_seed_ + static_cast<std::uint32_t>(frame_));
-    const cv::Mat yuyv = sim::to_yuyv(bgr);
-    perceive(view_of(yuyv, PixelFormat::YUYV), feature_.cylinder(), est.pose, sim::head_extrinsics(mount_, yaw, pitch),
-             camera_, perception_, seen_);
-    const CameraView<double> now = camera_view(est.pose, yaw, pitch, mount_);
-    const CameraMotion<double> motion =
-        have_prev_ ? CameraMotion<double>{camera_view(prev_estimate_, prev_yaw_, pitch, mount_), now}
-                   : CameraMotion<double>::stationary(now);
-    const bool train_now = controller_time ? trusted_next_ : trusted;
+    LocalizationFrame<double> in;
+    in.odometry = away ? Pose2d() : body_.step(dt);
+    in.head_yaw = yaw;
+    in.head_pitch = pitch;
+    in.fallen = fallen;
+    in.penalised = penalised;
+    in.time = trial_time.value_or(t - static_cast<double>(training_frames_) * dt);
+    in.pose_trusted = !trial_time;
+    const Pose2d& truth = body_.truth();
+    percepts_.clear();
+    if (!away) site_.simulate(truth, yaw, percept_rng_, percepts_);
+    cv::Mat bgr, yuyv;
+    if (!away) {
+      // Room-awareness input: what the camera really sees.
+      sim::RenderParams rp;
+      rp.gain = 1.0 + 0.04 * std::sin(0.7 * static_cast<double>(frame_));  // slow exposure drift
+      bgr = sim::render(world_.world, truth, yaw, pitch, camera_, robot_.params().mount, rp,
+                        frame_seed_ + static_cast<std::uint32_t>(frame_));
+      yuyv = sim::to_yuyv(bgr);
+      in.image = view_of(yuyv, PixelFormat::YUYV);
+    }
     std::shared_ptr<const RoomAwarenessd> feature_start;
-    if (observer_ && feature_fresh_) feature_start = std::make_shared<const RoomAwarenessd>(feature_);
+    if (observer_ && feature_fresh_) feature_start = std::make_shared<const RoomAwarenessd>(robot_.feature());
     feature_fresh_ = false;
-    const SymmetryEvidence<double> fused = combine(feature_.update(seen_.tiles, motion, est.pose, train_now));
 
+    const LocalizationCycle<double>& c = robot_.cycle(in, percepts_, mcl_rng_);
     Step out;
-    out.estimate_right = group_.closest_element(truth, est.pose) == 0;
-    hook_evidence_ = fused;
-    hook_estimate_ = est.pose;
-    if (controller_time) {
-      ReorientationInput<double> in;
-      in.evidence = fused;
-      in.cluster_weight = std::clamp(est.weight, 0.0, 1.0);
-      in.cluster_spread = std::sqrt(std::max(0.0, est.covariance(0, 0) + est.covariance(1, 1)));
-      const auto w = reflection_weights(mcl_.particles(), split_by_reflection(mcl_.particles(), group_, est.pose),
-                                        group_.order());
-      in.twin_weight = std::clamp(1.0 - w[0], 0.0, 1.0);
-      in.time = *controller_time;
-      out.decision = controller_.step(in);
-    }
-    if (observer_) {
-      FrameRecord r;
-      r.motion = motion;
-      r.feature_start = std::move(feature_start);
-      record(std::move(r), truth, yaw, pitch, est.pose, fused, train_now, out.decision, bgr);
-    }
-    if (controller_time) {
-      if (out.decision.command == ReorientationCommand::flip) mcl_.flip(out.decision.m);
-      if (out.decision.command == ReorientationCommand::purge) mcl_.purge();
-      if (out.decision.reset_confidences) feature_.reset_confidences();
-      if (out.decision.command != ReorientationCommand::none) {
-        // The evidence was about the estimate before the command: the injection gate waits for fresh
-        // evidence (neutral evidence vetoes every hypothesis).
-        hook_evidence_.set_neutral(group_.order());
-      }
-      trusted_next_ = out.decision.train_background;
-    }
-    prev_estimate_ = out.decision.command == ReorientationCommand::none ? est.pose : mcl_.estimate().pose;
-    prev_yaw_ = yaw;
-    have_prev_ = true;
+    out.decision = c.decision;
+    out.estimate_right = world_.group.closest_element(truth, c.estimate.pose) == 0;
+    out.estimate_right_after = world_.group.closest_element(truth, robot_.localization().estimate().pose) == 0;
+    if (observer_) record(c, in, std::move(feature_start), bgr);
     ++frame_;
     return out;
   }
 
+  /// The end of a fall (standing again where it fell) or a penalty (the re-entry).
+  void come_back() {
+    unavailable_until_ = 0;
+    if (s_.event != TrialEvent::penalty) return;
+    // SPL re-entry: on the centre line at a sideline, facing the field; the side is the referee's.
+    const double y = site_.sideline_y();
+    const Pose2d a(0.0, -y, pi_v<double> / 2);
+    const Pose2d b = world_.group.apply(1, a);
+    body_.place(body_.rng()() % 2 ? b : a);
+    robot_.reinitialize({a, b}, 0.1, 0.05, mcl_rng_);
+  }
+
   /// Hands the observer a copy of what this frame did; reads state only, draws no random numbers.
-  void record(FrameRecord r, const Pose2d& truth, double yaw, double pitch, const Pose2d& estimate,
-              const SymmetryEvidence<double>& fused, bool train_now, const ReorientationDecision& decision,
-              const cv::Mat& bgr) {
+  void record(const LocalizationCycle<double>& c, const LocalizationFrame<double>& in,
+              std::shared_ptr<const RoomAwarenessd> feature_start, const cv::Mat& bgr) {
+    FrameRecord r;
     r.frame = static_cast<int>(frame_);
     r.phase = frame_ < training_frames_ ? TrialPhase::training : TrialPhase::trial;
-    r.time = static_cast<double>(frame_ - training_frames_) / s_.frame_rate;
-    r.head_yaw = yaw;
-    r.truth = truth;
-    r.estimate = estimate;
-    r.confidence = fused.confidence;
-    r.evidence_available = fused.available;
-    r.decision = decision;
-    r.decision.train_background = train_now;  // what this frame trained with (always on in training)
-    r.view_particles = feature_.filter().particles();
-    const Cylinder<double>& cyl = feature_.cylinder();
-    if (const auto v = expected_view_point(cyl, camera_view(estimate, yaw, pitch, mount_)))
-      for (int m = 0; m < group_.order(); ++m)
-        r.expected_views.push_back(WallPoint<double>{wrap_angle(v->theta + group_.angle(m)), v->z});
-    r.true_view = expected_view_point(cyl, camera_view(truth, yaw, pitch, mount_));
-    r.confidence_window = std::min(feature_.params().confidence.window, pi_v<double> / group_.order());
-    for (const auto& t : seen_.tiles) r.perceived_tiles.push_back(t.first);
-    r.perceived = seen_.tiles;
-    r.true_camera = camera_view(truth, yaw, pitch, mount_);
-    r.mcl_particles.assign(mcl_.particles().begin(), mcl_.particles().end());
-    if (std::find(image_frames_.begin(), image_frames_.end(), frame_) != image_frames_.end()) {
+    r.time = in.time;
+    r.head_yaw = in.head_yaw;
+    r.truth = body_.truth();
+    r.estimate = c.estimate.pose;
+    r.fallen = in.fallen;
+    r.penalised = in.penalised;
+    r.confidence = c.fused.confidence;
+    r.evidence_available = c.fused.available;
+    r.decision = c.decision;
+    r.decision.train_background = c.trained;  // what this frame trained with
+    const auto& feature = robot_.feature();
+    r.view_particles = feature.filter().particles();
+    const Cylinder<double>& cyl = feature.cylinder();
+    const auto& mount = robot_.params().mount;
+    if (const auto v = expected_view_point(cyl, camera_view(c.estimate.pose, in.head_yaw, in.head_pitch, mount)))
+      for (int m = 0; m < world_.group.order(); ++m)
+        r.expected_views.push_back(WallPoint<double>{wrap_angle(v->theta + world_.group.angle(m)), v->z});
+    r.true_camera = camera_view(body_.truth(), in.head_yaw, in.head_pitch, mount);
+    r.true_view = expected_view_point(cyl, r.true_camera);
+    r.confidence_window = std::min(feature.params().confidence.window, pi_v<double> / world_.group.order());
+    const Perception<double>& seen = robot_.perception();
+    for (const auto& t : seen.tiles) r.perceived_tiles.push_back(t.first);
+    r.perceived = seen.tiles;
+    r.motion = c.motion;
+    r.feature_start = std::move(feature_start);
+    r.mcl_particles.assign(robot_.localization().particles().begin(), robot_.localization().particles().end());
+    if (!bgr.empty() && std::find(image_frames_.begin(), image_frames_.end(), frame_) != image_frames_.end()) {
       r.image = bgr.clone();
-      r.projection = seen_.projection;
+      r.projection = seen.projection;
     }
     observer_->on_frame(r);
   }
 
-  Pose2d estimate() const { return mcl_.estimate().pose; }
-  const SymmetryGroupd& group() const { return group_; }
+  Pose2d estimate() const { return robot_.localization().estimate().pose; }
+  const Pose2d& truth() const { return body_.truth(); }
+  int start_twin() const { return start_twin_; }
 
  private:
   const Scenario& s_;
-  const sim::World& world_;
-  SymmetryGroupd group_;
+  const TrialWorld& world_;
+  Site site_;
   PinholeCamerad camera_;
-  CameraMount<double> mount_{};
-  Mcl mcl_;
+  Robot robot_;
   std::mt19937 mcl_rng_, percept_rng_;
   std::uint32_t frame_seed_;
-  ReorientationControllerd controller_;
-  RoomAwarenessd feature_;
-  PerceptNoise<double> noise_{};
-  SplPercepts<double> percepts_{};
-  PerceptionParams<double> perception_{};
-  Perception<double> seen_{};
-  SymmetryEvidence<double> hook_evidence_;
-  Pose2d hook_estimate_{};
-  Pose2d prev_estimate_{};
-  double prev_yaw_{0};
-  bool have_prev_{false};
-  bool trusted_next_{false};
-  bool feature_fresh_{true};  ///< the feature has not seen a frame yet (the observer gets a copy of it)
-  long frame_{0};
+  Body body_;
+  typename Site::Percepts percepts_{};
   const TrialObserver* observer_;
   long training_frames_;
   std::vector<long> image_frames_;  ///< global frame indices whose record carries the image
+  long frame_{0};
+  bool feature_fresh_{true};  ///< the feature has not seen a frame yet (the observer gets a copy of it)
+  double unavailable_until_{0};  ///< trial time until which the robot lies or is off the field
+  int start_twin_{0};
 };
+
+template <class Site>
+TrialResult run_with(const Scenario& scenario, const TrialWorld& world, std::uint64_t trial_seed,
+                     const TrialObserver& observer) {
+  Run<Site> run(scenario, world, trial_seed, &observer);
+  run.train();
+  run.start_trial();
+
+  TrialResult r;
+  r.seed = trial_seed;
+  r.start_twin = run.start_twin();
+  const double dt = 1.0 / scenario.frame_rate;
+  const long frames = std::lround(scenario.timeout_s * scenario.frame_rate);
+  std::optional<long> stop_at;
+  for (long k = 0; k < frames && (!stop_at || k < *stop_at); ++k) {
+    const double time = static_cast<double>(k) * dt;
+    const auto step = run.frame(time);
+    ++r.frames;
+    const ReorientationCommand c = step.decision.command;
+    if (c == ReorientationCommand::flip && step.estimate_right) r.false_flip = true;
+    if (c != ReorientationCommand::none && r.first_command == ReorientationCommand::none) {
+      r.first_command = c;
+      r.time_to_command_s = time;
+      r.estimate_right_at_command = step.estimate_right;
+      r.estimate_right_after_command = step.estimate_right_after;
+      stop_at = k + 1 + std::lround(scenario.observe_after_command_s * scenario.frame_rate);
+    }
+  }
+  const Pose2d est = run.estimate();
+  r.final_on_true_reflection = world.group.closest_element(run.truth(), est) == 0;
+  r.final_pose_error_m = (est.translation() - run.truth().translation()).norm();
+  const bool right_first =
+      (r.first_command == ReorientationCommand::flip && !r.estimate_right_at_command &&
+       r.estimate_right_after_command) ||
+      (r.first_command == ReorientationCommand::purge && r.estimate_right_at_command);
+  r.correct = r.final_on_true_reflection && (right_first || r.first_command == ReorientationCommand::none);
+  r.failed = r.first_command == ReorientationCommand::none && !r.final_on_true_reflection;
+  r.wrong_command = r.first_command != ReorientationCommand::none && !right_first;
+  return r;
+}
 
 }  // namespace
 
@@ -248,60 +335,24 @@ const char* to_string(ReorientationCommand c) {
   }
 }
 
-sim::World make_world(std::uint32_t room_seed) {
-  const SplFieldModel<double> field(SplFieldDimensions::spl_2012());
-  return sim::World(field, sim::Room::generate(field, room_seed));
-}
-
 TrialResult run_trial(const Scenario& scenario, std::uint64_t trial_seed, std::uint32_t room_seed) {
   scenario.validate();
-  const sim::World world = make_world(room_seed);
+  const TrialWorld world = make_world(scenario, room_seed);
   return run_trial(scenario, world, trial_seed);
 }
 
-CylinderParams<double> trial_cylinder_params() { return RoomAwarenessParams<double>{}.cylinder; }
-
-TrialResult run_trial(const Scenario& scenario, const sim::World& world, std::uint64_t trial_seed) {
+TrialResult run_trial(const Scenario& scenario, const TrialWorld& world, std::uint64_t trial_seed) {
   return run_trial(scenario, world, trial_seed, TrialObserver{});
 }
 
-TrialResult run_trial(const Scenario& scenario, const sim::World& world, std::uint64_t trial_seed,
+TrialResult run_trial(const Scenario& scenario, const TrialWorld& world, std::uint64_t trial_seed,
                       const TrialObserver& observer) {
   scenario.validate();
-  REORIENT_CHECK(world.field.on_carpet(scenario.start.translation()), "run_trial: scenario '", scenario.name,
-                 "' starts off the carpet at (", scenario.start.x(), ", ", scenario.start.y(), ")");
-  const Pose2d truth = scenario.start;
-  Loop loop(scenario, world, trial_seed, &observer);
-  loop.train(truth);
-  loop.start_trial();
-
-  TrialResult r;
-  r.seed = trial_seed;
-  const double dt = 1.0 / scenario.frame_rate;
-  const int frames = static_cast<int>(std::lround(scenario.timeout_s * scenario.frame_rate));
-  std::optional<int> stop_at;
-  for (int k = 0; k < frames && (!stop_at || k < *stop_at); ++k) {
-    const double time = k * dt;
-    const auto step = loop.frame(truth, false, &time);
-    ++r.frames;
-    const ReorientationCommand c = step.decision.command;
-    if (c == ReorientationCommand::flip && step.estimate_right) r.false_flip = true;
-    if (c != ReorientationCommand::none && r.first_command == ReorientationCommand::none) {
-      r.first_command = c;
-      r.time_to_command_s = time;
-      r.estimate_right_at_command = step.estimate_right;
-      stop_at = k + 1 + static_cast<int>(std::lround(scenario.observe_after_command_s * scenario.frame_rate));
-    }
-  }
-  const Pose2d est = loop.estimate();
-  r.final_on_true_reflection = loop.group().closest_element(truth, est) == 0;
-  r.final_pose_error_m = (est.translation() - truth.translation()).norm();
-  const bool right_first = scenario.start_on_twin ? r.first_command == ReorientationCommand::flip
-                                                  : r.first_command != ReorientationCommand::flip;
-  r.correct = right_first && r.final_on_true_reflection;
-  r.failed = scenario.start_on_twin && r.first_command == ReorientationCommand::none;
-  r.wrong_command = r.first_command != ReorientationCommand::none && !right_first;
-  return r;
+  REORIENT_CHECK(scenario.world == world.name, "run_trial: scenario '", scenario.name, "' is set in world '",
+                 scenario.world, "', got a world of '", world.name, "'");
+  check_start(scenario, world);
+  if (world.name == "spl_2012") return run_with<SplSite>(scenario, world, trial_seed, observer);
+  throw InvalidArgument("run_trial: world " + world.name + " is not available");
 }
 
 }  // namespace reorient::trials

@@ -52,7 +52,7 @@ void check_same(const TrialResult& a, const TrialResult& b) {
 
 TEST_CASE("A wrong-side head-only trial ends with a flip onto the true reflection", "[trials]") {
   const Scenario s = quick("wrong-side-head");
-  REQUIRE(s.start_on_twin);
+  REQUIRE(s.starts_wrong());
   REQUIRE(s.width == 160);
   const TrialResult r = run_trial(s, 7, 3);
   INFO("first command " << to_string(r.first_command) << " at " << r.time_to_command_s.value_or(-1) << " s");
@@ -75,7 +75,7 @@ TEST_CASE("A trial is deterministic for its seeds", "[trials]") {
 
 TEST_CASE("A correct-start trial never flips", "[trials]") {
   const Scenario s = quick("correct-start");
-  REQUIRE_FALSE(s.start_on_twin);
+  REQUIRE_FALSE(s.starts_wrong());
   for (std::uint64_t seed : {1u, 2u}) {
     const TrialResult r = run_trial(s, seed, 3);
     INFO("seed " << seed << ": first command " << to_string(r.first_command));
@@ -132,7 +132,7 @@ TEST_CASE("Unknown scenarios and bad batch arguments are rejected with the value
   CHECK_THROWS_WITH(builtin_scenario("nope"), Contains("nope") && Contains("wrong-side-head") &&
                                                   Contains("wrong-side-head-goal-known") && Contains("correct-start"));
   const auto names = list_scenarios();
-  REQUIRE(names.size() == 3);
+  REQUIRE(names.size() == 9);
   for (const auto& n : names) CHECK(builtin_scenario(n).name == n);
   const Scenario s = quick("correct-start");
   CHECK_THROWS_WITH(run_trials(s, 0, 1, 1, 1), Contains("trials") && Contains("0"));
@@ -141,13 +141,13 @@ TEST_CASE("Unknown scenarios and bad batch arguments are rejected with the value
   bad.frame_rate = 5;
   CHECK_THROWS_WITH(run_trial(bad, 1, 1), Contains("frame_rate") && Contains("5"));
   bad = s;
-  bad.field = "spl_2020";
+  bad.world = "spl_2020";
   CHECK_THROWS_WITH(run_trial(bad, 1, 1), Contains("spl_2020"));
 }
 
 TEST_CASE("An observer sees every frame and does not change the trial", "[trials][observer]") {
   const Scenario s = quick("wrong-side-head");
-  const sim::World world = make_world(3);
+  const TrialWorld world = make_world(s, 3);
   const TrialResult plain = run_trial(s, world, 7);
   std::vector<FrameRecord> records;
   TrialObserver obs;
@@ -185,7 +185,7 @@ TEST_CASE("An observer sees every frame and does not change the trial", "[trials
 
 TEST_CASE("The plots of a recorded trial are readable PNG files", "[trials][plots]") {
   const Scenario s = quick("wrong-side-head");
-  const sim::World world = make_world(3);
+  const TrialWorld world = make_world(s, 3);
   std::vector<FrameRecord> records;
   TrialObserver obs;
   obs.image_times = {0.5};
@@ -199,8 +199,8 @@ TEST_CASE("The plots of a recorded trial are readable PNG files", "[trials][plot
   std::filesystem::create_directories(dir);
   const std::vector<std::pair<std::string, cv::Mat>> plots{
       {"confidence.png", plot_confidence_history(records, "test")},
-      {"field.png", plot_field(world.field, *snap)},
-      {"cylinder.png", plot_cylinder(Cylinder<double>(trial_cylinder_params()), *snap)},
+      {"field.png", plot_field(world.world.field, *snap)},
+      {"cylinder.png", plot_cylinder(Cylinder<double>(world.cylinder), *snap)},
       {"camera.png", plot_camera(*snap)}};
   for (const auto& [name, img] : plots) {
     const std::string path = (dir / name).string();

@@ -8,21 +8,69 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "reorient/geometry/pose2.hpp"
 
 namespace reorient::trials {
 
+/// What happens at the start of the trial phase (after training), the perturbation the trial is about.
+enum class TrialEvent {
+  /// Nothing: the localization is right and must stay right (the false-alarm check).
+  none,
+  /// The localization's belief is replaced by its m-th twin (§4.3's wrong-side start); the feature
+  /// starts afresh with the trained background.
+  twin_belief,
+  /// The robot is carried to the twin of its pose without being told (a kidnapping; the belief and the
+  /// feature carry on).
+  kidnap_twin,
+  /// The robot falls: it lies for fall_s (no image, no percepts), its true heading turns by a random
+  /// angle and its position moves a little; the localization resets its orientation.
+  fall,
+  /// The robot is penalised: removed for penalty_s (no image, no percepts), then put back at the sideline
+  /// on the centre line facing the field, on a side drawn at random; the localization restarts with both
+  /// sideline poses, which are each other's twins (thesis Fig. 1.3b).
+  penalty,
+};
+
+/// How the robot moves during the whole run (training and trial).
+enum class TrialMotion {
+  stand,  ///< stands still; only the head moves
+  /// walks back and forth between two waypoints (the penalty marks on the SPL field), turning on the
+  /// spot at each end; the true motion is the commanded one with odometry noise, the localization gets
+  /// the commanded motion as odometry.
+  walk,
+};
+
+const char* to_string(TrialEvent e);
+const char* to_string(TrialMotion m);
+
 /// Everything that defines a trial apart from its seeds. Times in seconds of simulated time.
 struct Scenario {
   std::string name;
-  /// The field; only "spl_2012" exists for now.
-  std::string field{"spl_2012"};
-  /// The robot's true pose, world frame. Default: next to the field on the sideline of the −x half,
-  /// facing into the field (the start position of §4.3, not on the centre line so the view is not
-  /// mirror-ambiguous).
+  /// The world: "spl_2012" (the SPL field of 2012 in a generated hall) or "hexagon_arena" (the bundled
+  /// examples/maps/hexagon_arena.geojson, n = 6, in a generated hall).
+  std::string world{"spl_2012"};
+  /// The robot's true pose at the start of training, world frame. Default: next to the field on the
+  /// sideline of the −x half, facing into the field (the start position of §4.3, not on the centre line
+  /// so the view is not mirror-ambiguous).
   Pose2d start{-1.5, -2.0, 1.5707963267948966};
-  /// The localization starts on the twin g_1·start (the "wrong-side start" of §4.3) instead of the truth.
-  bool start_on_twin{true};
+  TrialEvent event{TrialEvent::twin_belief};
+  TrialMotion motion{TrialMotion::stand};
+  /// Waypoints of the walk (world frame, m) and its speeds.
+  Eigen::Vector2d walk_from{-1.2, 0.0};
+  Eigen::Vector2d walk_to{1.2, 0.0};
+  double walk_speed{0.15};  ///< m/s, a NAO's careful walk
+  double turn_speed{0.6};   ///< rad/s
+  /// Odometry noise of the true motion: the true step is the commanded one composed with noise of these
+  /// ratios (OdometryNoise fields: translation per metre and heading per radian / per metre).
+  double odometry_noise_trans{0.05};
+  double odometry_noise_rot{0.05};
+  /// Fall: time lying and getting up, and the position jitter of the fall (σ per axis) [m].
+  double fall_s{3.0};
+  double fall_position_sigma{0.1};
+  /// Penalty: time off the field before the re-entry.
+  double penalty_s{5.0};
   /// Head-only motion: yaw(t) = amplitude·sin(2π t / period). Amplitude π/2 is the sweep of §4.2; with
   /// the default 8 s period the head turns at most π²/8 ≈ 1.23 rad/s (a slow scan, no motion blur).
   double head_amplitude{1.5707963267948966};
@@ -45,6 +93,9 @@ struct Scenario {
   /// Frames per second of the whole loop, in [10, 30].
   double frame_rate{10.0};
 
+  /// Whether the belief is on a wrong twin right after the event (so only a flip can be right).
+  bool starts_wrong() const { return event == TrialEvent::twin_belief || event == TrialEvent::kidnap_twin; }
+
   /// Throws InvalidArgument naming the first bad field and its value.
   void validate() const;
 };
@@ -54,5 +105,14 @@ Scenario builtin_scenario(const std::string& name);
 
 /// Names of the built-in scenarios, in a fixed order.
 std::vector<std::string> list_scenarios();
+
+/// A scenario from a YAML file: `base:` names a built-in scenario to start from (default
+/// wrong-side-head), every other key overrides the field of that name (docs/trials.md lists them).
+/// InputError naming the file, line and key for unknown keys, bad types and bad values.
+Scenario load_scenario(const std::string& path);
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source);
+
+/// A built-in name or, when `name_or_file` ends in .yaml / .yml, the file.
+Scenario resolve_scenario(const std::string& name_or_file);
 
 }  // namespace reorient::trials

@@ -6,11 +6,13 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "reorient/behaviour/reorientation_controller.hpp"
+#include "reorient/belief/mcl/landmark_percepts.hpp"
 #include "reorient/belief/particle_traits.hpp"
 #include "reorient/features/room_awareness/cylinder.hpp"
 #include "reorient/features/room_awareness/room_awareness.hpp"
@@ -27,19 +29,23 @@ struct TrialResult {
   /// The first reorientation command of the trial phase (none: no command before the timeout).
   ReorientationCommand first_command{ReorientationCommand::none};
   std::optional<double> time_to_command_s;
-  /// Whether the MCL estimate was on the true reflection when the first command was issued.
+  /// Whether the MCL estimate was on the true reflection when the first command was issued, and after it.
   bool estimate_right_at_command{false};
+  bool estimate_right_after_command{false};
   /// The final MCL estimate is on the true reflection (closest_element(truth, estimate) == 0).
   bool final_on_true_reflection{false};
   /// Distance of the final estimate's position to the true position [m].
   double final_pose_error_m{0};
-  /// The first command is the right one (flip when started on the twin; purge or nothing when started
-  /// right) and the final estimate is on the true reflection.
+  /// The twin the belief was put on at the trial start (TrialEvent::twin_belief), 0 otherwise.
+  int start_twin{0};
+  /// The first command was the right one for the estimate it was taken on: a flip that moved a wrong
+  /// estimate onto the true reflection, or a purge of a right one. A trial is correct when its first
+  /// command was right (or there was none) and the final estimate is on the true reflection.
   bool correct{false};
-  /// Started on the twin and no flip arrived within the timeout (Table 4.1's "failed").
+  /// No command within the timeout and the final estimate is on a wrong twin (Table 4.1's "failed").
   bool failed{false};
-  /// The first command was not the right one for the start (a purge after a twin start, a flip after a
-  /// correct start).
+  /// The first command was not the right one (a purge of a wrong estimate, a flip of a right one, a
+  /// flip onto another wrong twin).
   bool wrong_command{false};
   /// Some flip of the trial was issued while the estimate was already on the true reflection.
   bool false_flip{false};
@@ -59,7 +65,9 @@ struct FrameRecord {
   double time{0};
   double head_yaw{0};
   Pose2d truth;
-  Pose2d estimate;  ///< MCL estimate (largest cluster)
+  Pose2d estimate;  ///< MCL estimate (largest cluster) the decision was taken on
+  bool fallen{false};
+  bool penalised{false};
   /// Fused evidence c_0 … c_{n−1} about the estimate's twins (m = 0: the estimate itself).
   std::vector<double> confidence;
   bool evidence_available{false};
@@ -84,7 +92,7 @@ struct FrameRecord {
   /// On the first frame a room-awareness instance sees (the start of training, the start of the trial),
   /// a copy of it before that frame's update: params, seed and background model. Null otherwise.
   std::shared_ptr<const RoomAwarenessd> feature_start;
-  /// MCL particles after this frame's step (before a command moves them).
+  /// MCL particles after this frame's step and command.
   std::vector<Particled> mcl_particles;
   /// Only for frames the observer asked for: the rendered BGR image (the camera's own resolution) and
   /// the tiles as the estimate projects them into it (Fig. 3.8 / 3.22b). Empty otherwise.
@@ -100,22 +108,32 @@ struct TrialObserver {
   std::vector<double> image_times;
 };
 
-/// The cylinder every trial's room-awareness uses (thesis: r = 4 m, 2 × 26 tiles, about the centre).
-CylinderParams<double> trial_cylinder_params();
+/// What a trial runs in: the rendered world, the map's symmetry group, the cylinder the room-awareness
+/// uses about the symmetry centre, and for the arena the landmark map of its localization.
+struct TrialWorld {
+  std::string name;  ///< Scenario::world
+  sim::World world;
+  SymmetryGroupd group;
+  CylinderParams<double> cylinder;
+  std::shared_ptr<const LandmarkMap<double>> landmarks;  ///< arena worlds only
+};
+
+/// The world of `scenario.world` with the room of `room_seed`. The SPL field uses the thesis' cylinder
+/// (r = 4 m, 2 × 26 tiles, about the centre); the hexagonal arena, read from
+/// examples/maps/hexagon_arena.geojson and analysed for its group, uses 2 × 24 tiles (columns must be a
+/// multiple of n = 6) of r = 4 m about its centre.
+TrialWorld make_world(const Scenario& scenario, std::uint32_t room_seed);
 
 /// Runs one trial of `scenario` in the room generated from `room_seed`; every random draw derives from
 /// `trial_seed`, so the same arguments give the same result. Throws InvalidArgument for a bad scenario.
 TrialResult run_trial(const Scenario& scenario, std::uint64_t trial_seed, std::uint32_t room_seed);
 
 /// As above, in an already generated world (shared, read-only, between threads).
-TrialResult run_trial(const Scenario& scenario, const sim::World& world, std::uint64_t trial_seed);
+TrialResult run_trial(const Scenario& scenario, const TrialWorld& world, std::uint64_t trial_seed);
 
 /// As above, calling `observer.on_frame` for every frame of both phases (training and trial).
-TrialResult run_trial(const Scenario& scenario, const sim::World& world, std::uint64_t trial_seed,
+TrialResult run_trial(const Scenario& scenario, const TrialWorld& world, std::uint64_t trial_seed,
                       const TrialObserver& observer);
-
-/// The world of the SPL 2012 field with the room of `room_seed`.
-sim::World make_world(std::uint32_t room_seed);
 
 const char* to_string(ReorientationCommand c);
 

@@ -1,0 +1,258 @@
+#pragma once
+/// @file
+/// ReorientingLocalization: a robot's whole symmetry-aware self-localization in one object — a
+/// MonteCarloLocalization, the visual room-awareness feature and the ReorientationController, wired the
+/// way thesis §3.7 wires them, so that a robot calls one cycle() per camera frame:
+///
+///   odometry + percepts → MCL step (injection through the controller's gate when goal identity is
+///   known, §3.6.2) → estimate → perceive the camera image on the estimate's cylinder tiles (§3.4) →
+///   room-awareness update (view filter §3.5, view confidences §3.6.1; background trained only when the
+///   previous cycle's decision trusted the pose, §3.4.3) → combine() with any further features →
+///   controller (§3.3, §3.7) → the command applied to the MCL (flip, purge) and the confidences reset
+///   after acting (Fig. 3.23).
+///
+/// Events a robot knows about and must report: a fall (the heading is lost: reset_orientation(), and
+/// the fallen flag while lying and getting up) and a re-placement by the referee (reinitialize() with
+/// the poses the rules allow, e.g. both sideline poses after a penalty — a twin pair). Both mark the
+/// cycle as a localization reset for the controller (training settles, confidences restart).
+///
+/// Templated on the localization (any MonteCarloLocalization<S, Motion, Sensor>) so that the same wiring
+/// serves the SPL field and any other map; header-only, Eigen and std only. Deterministic: the MCL
+/// draws from the generator passed to cycle(), the feature from its own seeded generator.
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include "reorient/behaviour/reorientation_controller.hpp"
+#include "reorient/belief/mcl/monte_carlo_localization.hpp"
+#include "reorient/belief/particle_traits.hpp"
+#include "reorient/belief/reorientation.hpp"
+#include "reorient/error.hpp"
+#include "reorient/features/room_awareness/histogram_extraction.hpp"
+#include "reorient/features/room_awareness/room_awareness.hpp"
+#include "reorient/features/symmetry_breaking_feature.hpp"
+#include "reorient/geometry/pinhole_camera.hpp"
+
+namespace reorient {
+
+/// Everything ReorientingLocalization adds to its localization; the field names are the YAML keys.
+template <class Scalar>
+struct ReorientingLocalizationParams {
+  RoomAwarenessParams<Scalar> room_awareness{};
+  ReorientationControllerParams<Scalar> controller{};
+  PerceptionParams<Scalar> perception{};
+  CombineParams<Scalar> combine{};
+  /// Goal identity known (§3.6.2): the MCL's sensor resetting goes through the controller's injection
+  /// gate on the fused evidence. Otherwise injection is ungated (the "unknown" rows of Table 4.1).
+  bool gate_injection{false};
+  CameraMount<Scalar> mount{};
+
+  void validate() const {
+    room_awareness.validate();
+    controller.validate();
+    combine.validate();
+    mount.validate();
+  }
+};
+
+/// One camera frame's inputs.
+template <class Scalar>
+struct LocalizationFrame {
+  /// Motion of the body since the previous cycle in the previous body frame (odometry), as the MCL's
+  /// motion model takes it.
+  Pose2<Scalar> odometry{};
+  /// The camera image of this cycle; without one there is no room-awareness measurement (the view
+  /// filter only predicts).
+  std::optional<ImageView> image;
+  Scalar head_yaw{0};    ///< rad, left positive
+  Scalar head_pitch{0};  ///< rad, down positive
+  bool fallen{false};    ///< lying or getting up: no training, no commands
+  bool penalised{false};  ///< off the field: no training, no commands
+  Scalar time{0};        ///< s, non-decreasing
+  /// The caller knows the pose is right (e.g. placed by hand before the game): the background is
+  /// trained and the controller is not consulted.
+  bool pose_trusted{false};
+};
+
+/// What one cycle did (valid until the next cycle).
+template <class Scalar>
+struct LocalizationCycle {
+  ParticleCluster<Scalar> estimate;  ///< the MCL's estimate the cycle's decision was taken on
+  SymmetryEvidence<Scalar> fused;    ///< combine() of every feature's evidence about `estimate`
+  ReorientationDecision decision;    ///< the controller's (trusted frames: none, training on)
+  bool trained{false};               ///< the background was trained this cycle
+  CameraMotion<Scalar> motion{CameraMotion<Scalar>::stationary(CameraView<Scalar>{})};
+};
+
+template <class Mcl>
+class ReorientingLocalization {
+ public:
+  using Scalar = scalar_of<typename Mcl::Belief>;
+  using Pose = Pose2<Scalar>;
+  using Params = ReorientingLocalizationParams<Scalar>;
+  using Feature = RoomAwareness<Scalar>;
+
+  /// `mcl` carries the map's symmetry group; the feature is built for it. Throws InvalidArgument for bad
+  /// params (and whatever RoomAwareness rejects: a cylinder off the symmetry centre, columns not a
+  /// multiple of n).
+  ReorientingLocalization(Mcl mcl, const PinholeCamera<Scalar>& camera, const Params& params = {})
+      : mcl_(std::move(mcl)),
+        camera_(camera),
+        params_(checked(params)),
+        feature_(mcl_.symmetry_group(), params_.room_awareness),
+        controller_(mcl_.symmetry_group().order(), params_.controller),
+        gate_evidence_(mcl_.symmetry_group().order()) {}
+
+  /// One cycle. `extra(estimate)` returns further features' evidence about `estimate` (e.g. teammates'
+  /// ball), fused with the room-awareness; pass none for the room-awareness alone.
+  template <class Percepts, class Rng>
+  const LocalizationCycle<Scalar>& cycle(const LocalizationFrame<Scalar>& in, const Percepts& percepts, Rng& rng) {
+    return cycle(in, percepts, rng, [](const Pose&) { return std::optional<SymmetryEvidence<Scalar>>(); });
+  }
+
+  template <class Percepts, class Rng, class Extra>
+  const LocalizationCycle<Scalar>& cycle(const LocalizationFrame<Scalar>& in, const Percepts& percepts, Rng& rng,
+                                         Extra&& extra) {
+    REORIENT_CHECK(std::isfinite(in.time), "ReorientingLocalization::cycle: time must be finite, got ", in.time);
+    const SymmetryGroup<Scalar>& group = mcl_.symmetry_group();
+    if (params_.gate_injection)
+      mcl_.set_injection_hook(injection_gate(group, gate_evidence_, gate_estimate_, params_.controller));
+    else
+      mcl_.clear_injection_hook();
+    mcl_.step(in.odometry, percepts, rng);
+    out_.estimate = mcl_.estimate();
+    const Pose& est = out_.estimate.pose;
+
+    // The feature sees the camera of the estimate, not of the truth: its twins are the estimate's.
+    const CameraView<Scalar> now = camera_view(est, in.head_yaw, in.head_pitch, params_.mount);
+    out_.motion = last_view_ ? CameraMotion<Scalar>{*last_view_, now} : CameraMotion<Scalar>::stationary(now);
+    seen_.tiles.clear();
+    if (in.image)
+      perceive(*in.image, feature_.cylinder(), est, head_extrinsics(in.head_yaw, in.head_pitch), camera_,
+               params_.perception, seen_);
+    const bool autonomous = !in.pose_trusted;
+    out_.trained = !in.fallen && !in.penalised && (in.pose_trusted || trusted_next_);
+    const SymmetryEvidence<Scalar>& room = feature_.update(seen_.tiles, out_.motion, est, out_.trained);
+    evidence_.assign(1, room);
+    if (auto more = extra(est)) evidence_.push_back(std::move(*more));
+    out_.fused = combine(evidence_, params_.combine);
+    gate_evidence_ = out_.fused;
+    gate_estimate_ = est;
+
+    out_.decision = ReorientationDecision{};
+    if (autonomous) {
+      ReorientationInput<Scalar> c;
+      c.evidence = out_.fused;
+      c.fallen = in.fallen;
+      c.penalised = in.penalised;
+      c.reset = reset_pending_;
+      c.cluster_weight = std::clamp(out_.estimate.weight, Scalar(0), Scalar(1));
+      c.cluster_spread = std::sqrt(std::max(Scalar(0), out_.estimate.covariance(0, 0) + out_.estimate.covariance(1, 1)));
+      const auto w = reflection_weights(mcl_.particles(), split_by_reflection(mcl_.particles(), group, est),
+                                        group.order());
+      c.twin_weight = std::clamp(Scalar(1) - w[0], Scalar(0), Scalar(1));
+      c.time = in.time;
+      out_.decision = controller_.step(c);
+      trusted_next_ = out_.decision.train_background;
+    } else {
+      out_.decision.train_background = true;
+      trusted_next_ = false;  // trust is granted per frame by the caller, never carried over
+    }
+    reset_pending_ = false;
+    apply(out_.decision);
+    last_view_ = camera_view(out_.decision.command == ReorientationCommand::none ? est : mcl_.estimate().pose,
+                             in.head_yaw, in.head_pitch, params_.mount);
+    return out_;
+  }
+
+  /// After a fall: the heading is lost, the position roughly kept (§3.3, "reset orientation").
+  template <class Rng>
+  void reset_orientation(Rng& rng) {
+    mcl_.reset_orientation(rng);
+    localization_reset();
+  }
+
+  /// Re-placement (e.g. the sideline after a penalty): the belief becomes equal-weight Gaussian clouds
+  /// around `poses`, count particles spread over them in turn.
+  template <class Rng>
+  void reinitialize(const std::vector<Pose>& poses, Scalar sigma_xy, Scalar sigma_theta, Rng& rng) {
+    REORIENT_CHECK(!poses.empty(), "ReorientingLocalization::reinitialize: poses must not be empty");
+    std::normal_distribution<Scalar> nxy(Scalar(0), sigma_xy), nth(Scalar(0), sigma_theta);
+    typename Mcl::Belief b(mcl_.params().particle_count);
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const Pose& p = poses[i % poses.size()];
+      b[i].pose = Pose(p.x() + nxy(rng), p.y() + nxy(rng), p.heading() + nth(rng));
+      b[i].weight = Scalar(1);
+    }
+    mcl_.set_particles(std::move(b));
+    localization_reset();
+  }
+
+  /// Replaces the feature by a fresh one (new seed) that keeps the trained background, e.g. at the start
+  /// of a game after a training phase: no view particle or confidence carries over.
+  void restart_feature(std::uint32_t seed) {
+    RoomAwarenessParams<Scalar> p = params_.room_awareness;
+    p.seed = seed;
+    Feature fresh(mcl_.symmetry_group(), p);
+    fresh.set_model(feature_.model());
+    feature_ = std::move(fresh);
+    last_view_.reset();
+    gate_evidence_.set_neutral(mcl_.symmetry_group().order());
+  }
+
+  /// The localization, e.g. to initialise it or to replace the belief; marks nothing.
+  Mcl& localization() { return mcl_; }
+  const Mcl& localization() const { return mcl_; }
+  const Feature& feature() const { return feature_; }
+  const ReorientationController<Scalar>& controller() const { return controller_; }
+  const Perception<Scalar>& perception() const { return seen_; }
+  const Params& params() const { return params_; }
+  const PinholeCamera<Scalar>& camera() const { return camera_; }
+  CameraExtrinsics<Scalar> head_extrinsics(Scalar yaw, Scalar pitch) const {
+    const CameraMount<Scalar>& m = params_.mount;
+    return CameraExtrinsics<Scalar>::from_head(m.neck_height, m.forward, m.up, yaw, pitch, m.camera_pitch);
+  }
+
+ private:
+  static const Params& checked(const Params& p) {
+    p.validate();
+    return p;
+  }
+
+  void apply(const ReorientationDecision& d) {
+    if (d.command == ReorientationCommand::flip) mcl_.flip(d.m);
+    if (d.command == ReorientationCommand::purge) mcl_.purge();
+    if (d.reset_confidences) feature_.reset_confidences();
+    // The evidence was about the estimate before the command: the gate waits for fresh evidence
+    // (neutral evidence vetoes every injected hypothesis).
+    if (d.command != ReorientationCommand::none) gate_evidence_.set_neutral(mcl_.symmetry_group().order());
+  }
+
+  void localization_reset() {
+    reset_pending_ = true;
+    trusted_next_ = false;
+    feature_.reset_confidences();
+    gate_evidence_.set_neutral(mcl_.symmetry_group().order());
+    last_view_.reset();
+  }
+
+  Mcl mcl_;
+  PinholeCamera<Scalar> camera_;
+  Params params_;
+  Feature feature_;
+  ReorientationController<Scalar> controller_;
+  SymmetryEvidence<Scalar> gate_evidence_;
+  Pose gate_estimate_{};
+  Perception<Scalar> seen_{};
+  std::vector<SymmetryEvidence<Scalar>> evidence_;
+  std::optional<CameraView<Scalar>> last_view_;
+  LocalizationCycle<Scalar> out_{};
+  bool trusted_next_{false};
+  bool reset_pending_{false};
+};
+
+}  // namespace reorient

@@ -1,0 +1,38 @@
+#pragma once
+// The world-specific half of a trial: which localization the robot runs and how its percepts are
+// simulated from the truth. One Site per kind of world; Run<Site> (trial.cpp) is the rest.
+
+#include <random>
+
+#include "reorient/belief/mcl/monte_carlo_localization.hpp"
+#include "reorient/belief/mcl/odometry_motion_model.hpp"
+#include "reorient/belief/mcl/spl_percepts.hpp"
+#include "reorient/belief/mcl/spl_sensor_model.hpp"
+#include "reorient/trials/trial.hpp"
+
+namespace reorient::trials {
+
+/// The SPL field: the reference MCL with the field's line, goal-post and mark percepts.
+class SplSite {
+ public:
+  using Mcl = MonteCarloLocalization<double, OdometryMotionModel<double>, SplSensorModel<double>>;
+  using Percepts = SplPercepts<double>;
+
+  explicit SplSite(const TrialWorld& w) : w_(w) {}
+
+  Mcl make_mcl() const { return Mcl(OdometryMotionModel<double>(), SplSensorModel<double>(w_.world.field), w_.group); }
+  void simulate(const Pose2d& truth, double head_yaw, std::mt19937& rng, Percepts& out) const {
+    simulate_percepts(w_.world.field, truth, noise_, rng, out, head_yaw);
+  }
+  /// |y| of the sidelines (the penalty re-entry points).
+  double sideline_y() const { return w_.world.field.half_width(); }
+
+ private:
+  const TrialWorld& w_;
+  PerceptNoise<double> noise_{};
+};
+
+/// Throws InvalidArgument when the scenario's start is not where the world's robot can stand.
+void check_start(const Scenario& s, const TrialWorld& w);
+
+}  // namespace reorient::trials
