@@ -4,6 +4,8 @@
 
 #include <random>
 
+#include "reorient/belief/mcl/landmark_percepts.hpp"
+#include "reorient/belief/mcl/landmark_sensor_model.hpp"
 #include "reorient/belief/mcl/monte_carlo_localization.hpp"
 #include "reorient/belief/mcl/odometry_motion_model.hpp"
 #include "reorient/belief/mcl/spl_percepts.hpp"
@@ -30,6 +32,28 @@ class SplSite {
  private:
   const TrialWorld& w_;
   PerceptNoise<double> noise_{};
+};
+
+/// An arena map: the same MCL with range-bearing percepts of the map's point landmarks (pillars, wall
+/// corners), whose identities within a class are unknown — the map's n twins explain every frame.
+class ArenaSite {
+ public:
+  using Mcl = MonteCarloLocalization<double, OdometryMotionModel<double>, LandmarkSensorModel<double>>;
+  using Percepts = LandmarkPercepts<double>;
+
+  explicit ArenaSite(const TrialWorld& w) : w_(w) {}
+
+  Mcl make_mcl() const {
+    return Mcl(OdometryMotionModel<double>(), LandmarkSensorModel<double>(*w_.landmarks), w_.group);
+  }
+  void simulate(const Pose2d& truth, double head_yaw, std::mt19937& rng, Percepts& out) const {
+    simulate_landmark_percepts(*w_.landmarks, truth, noise_, rng, out, head_yaw);
+  }
+  double sideline_y() const { return 0; }  // no penalties outside the SPL (Scenario::validate)
+
+ private:
+  const TrialWorld& w_;
+  LandmarkNoise<double> noise_{};
 };
 
 /// Throws InvalidArgument when the scenario's start is not where the world's robot can stand.

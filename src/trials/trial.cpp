@@ -352,7 +352,7 @@ TrialResult run_trial(const Scenario& scenario, const TrialWorld& world, std::ui
                  scenario.world, "', got a world of '", world.name, "'");
   check_start(scenario, world);
   if (world.name == "spl_2012") return run_with<SplSite>(scenario, world, trial_seed, observer);
-  throw InvalidArgument("run_trial: world " + world.name + " is not available");
+  return run_with<ArenaSite>(scenario, world, trial_seed, observer);
 }
 
 }  // namespace reorient::trials
