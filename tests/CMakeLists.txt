@@ -58,7 +58,7 @@ reorient_test(behaviour_tests LIBS reorient::core SOURCES behaviour/reorientatio
 reorient_test(sim_tests LIBS reorient::sim ${OpenCV_LIBS} SOURCES sim/renderer_test.cpp)
 
 # The trials wing: closed-loop reorientation trials and their batches.
-reorient_test(trials_tests LIBS reorient::trials SOURCES trials/trials_test.cpp)
+reorient_test(trials_tests LIBS reorient::trials SOURCES trials/trials_test.cpp trials/stream_tests.cpp trials/scenario_tests.cpp)
 
 # The command-line tool, end to end.
 reorient_test(cli_tests LIBS nlohmann_json::nlohmann_json SOURCES cli/cli_test.cpp)

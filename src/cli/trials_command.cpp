@@ -1,4 +1,4 @@
-// `reorient trials --scenario NAME --trials N --seed S [--room-seed R] [--threads T] [--json]` and
+// `reorient trials --scenario NAME|FILE [--config FILE] --trials N --seed S [--room-seed R] [--threads T] [--json]` and
 // `reorient trials --list`: batches of closed-loop reorientation trials (docs/trials.md).
 #include <iomanip>
 #include <iostream>
@@ -20,6 +20,7 @@ namespace {
 
 struct TrialsOptions {
   std::string scenario;
+  std::string config;
   int trials{20};
   std::uint64_t seed{1};
   std::uint32_t room_seed{1};
@@ -79,7 +80,10 @@ std::function<int()> add_trials_command(CLI::App& app) {
       "trials", "Run N closed-loop reorientation trials of a scenario and report how often and how fast the "
                 "behaviour corrected the localization (docs/trials.md)");
   cmd->add_flag("--list", opt->list, "Print the names of the built-in scenarios, one per line, and exit");
-  cmd->add_option("--scenario", opt->scenario, "Built-in scenario name (see --list)");
+  cmd->add_option("--scenario", opt->scenario,
+                  "Built-in scenario name (see --list) or a scenario YAML file (*.yaml, docs/trials.md)");
+  cmd->add_option("--config", opt->config,
+                  "Robot configuration YAML (docs/configuration.md) replacing the scenario's robot parameters");
   cmd->add_option("--trials", opt->trials, "Number of independent trials N, >= 1")->capture_default_str();
   cmd->add_option("--seed", opt->seed, "Seed S: trial i (0-based) uses seed S + i, so a batch is reproducible")
       ->capture_default_str();
@@ -97,7 +101,8 @@ std::function<int()> add_trials_command(CLI::App& app) {
     if (opt->scenario.empty()) throw InvalidArgument("trials: --scenario NAME is required (or --list)");
     if (opt->trials < 1) throw InvalidArgument("trials: --trials must be >= 1, got " + std::to_string(opt->trials));
     if (opt->threads < 0) throw InvalidArgument("trials: --threads must be >= 0, got " + std::to_string(opt->threads));
-    const trials::Scenario scenario = trials::builtin_scenario(opt->scenario);
+    trials::Scenario scenario = trials::resolve_scenario(opt->scenario);
+    if (!opt->config.empty()) scenario.robot = load_robot_config(opt->config);
     const auto progress = [](int done, int total) {
       constexpr int width = 30;
       const int filled = done * width / total;

@@ -2,6 +2,7 @@
 // The world-specific half of a trial: which localization the robot runs and how its percepts are
 // simulated from the truth. One Site per kind of world; Run<Site> (trial.cpp) is the rest.
 
+#include <optional>
 #include <random>
 
 #include "reorient/belief/mcl/landmark_percepts.hpp"
@@ -22,7 +23,11 @@ class SplSite {
 
   explicit SplSite(const TrialWorld& w) : w_(w) {}
 
-  Mcl make_mcl() const { return Mcl(OdometryMotionModel<double>(), SplSensorModel<double>(w_.world.field), w_.group); }
+  Mcl make_mcl(const std::optional<RobotConfig>& robot) const {
+    if (!robot) return Mcl(OdometryMotionModel<double>(), SplSensorModel<double>(w_.world.field), w_.group);
+    return Mcl(OdometryMotionModel<double>(), SplSensorModel<double>(w_.world.field, robot->sensor), w_.group,
+               robot->mcl);
+  }
   void simulate(const Pose2d& truth, double head_yaw, std::mt19937& rng, Percepts& out) const {
     simulate_percepts(w_.world.field, truth, noise_, rng, out, head_yaw);
   }
@@ -43,8 +48,10 @@ class ArenaSite {
 
   explicit ArenaSite(const TrialWorld& w) : w_(w) {}
 
-  Mcl make_mcl() const {
-    return Mcl(OdometryMotionModel<double>(), LandmarkSensorModel<double>(*w_.landmarks), w_.group);
+  /// The robot config's MCL parameters apply; its sensor section is the SPL model's and does not.
+  Mcl make_mcl(const std::optional<RobotConfig>& robot) const {
+    return Mcl(OdometryMotionModel<double>(), LandmarkSensorModel<double>(*w_.landmarks), w_.group,
+               robot ? robot->mcl : MclParams<double>{});
   }
   void simulate(const Pose2d& truth, double head_yaw, std::mt19937& rng, Percepts& out) const {
     simulate_landmark_percepts(*w_.landmarks, truth, noise_, rng, out, head_yaw);

@@ -94,7 +94,7 @@ class Run {
         world_(world),
         site_(world),
         camera_(PinholeCamerad::nao_v4(s.width, s.height)),
-        robot_(site_.make_mcl(), camera_, robot_params(s, world, stream_seed(seed, 4))),
+        robot_(site_.make_mcl(s.robot), camera_, robot_params(s, world, stream_seed(seed, 4))),
         mcl_rng_(stream_seed(seed, 1)),
         percept_rng_(stream_seed(seed, 2)),
         frame_seed_(stream_seed(seed, 3)),
@@ -109,11 +109,18 @@ class Run {
   static ReorientingLocalizationParams<double> robot_params(const Scenario& s, const TrialWorld& w,
                                                              std::uint32_t feature_seed) {
     ReorientingLocalizationParams<double> p;
+    if (s.robot) {
+      p.room_awareness = s.robot->room_awareness;
+      p.controller = s.robot->controller;
+      p.perception = s.robot->perception;
+      p.combine = s.robot->combine;
+    } else {
+      p.room_awareness.cylinder = w.cylinder;
+      // Sample every pixel at batch resolutions; from 320 px on every 2nd (tiles stay well sampled).
+      p.perception.histogram.step = s.width >= 320 ? 2 : 1;
+    }
     p.room_awareness.seed = feature_seed;
-    p.room_awareness.cylinder = w.cylinder;
     p.gate_injection = s.goal_known;
-    // Sample every pixel at batch resolutions; from 320 px on every 2nd (tiles stay well sampled).
-    p.perception.histogram.step = s.width >= 320 ? 2 : 1;
     return p;
   }
 

@@ -5,11 +5,13 @@
 /// its head between −π/2 and +π/2 (§4.2); its self-localization is first run with the correct pose while
 /// the background is trained, and then — for the wrong-side scenarios — replaced by the twin belief.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "reorient/config/robot_config.hpp"
 #include "reorient/geometry/pose2.hpp"
 
 namespace reorient::trials {
@@ -92,6 +94,11 @@ struct Scenario {
   int height{120};
   /// Frames per second of the whole loop, in [10, 30].
   double frame_rate{10.0};
+  /// The robot's parameters (room-awareness, controller, MCL, sensor model, perception, fusion);
+  /// absent: the library defaults with the world's cylinder (TrialWorld::cylinder). The feature's seed
+  /// is always the trial's (every random draw of a trial derives from its seed); goal_known decides the
+  /// injection gate.
+  std::optional<RobotConfig> robot;
 
   /// Whether the belief is on a wrong twin right after the event (so only a flip can be right).
   bool starts_wrong() const { return event == TrialEvent::twin_belief || event == TrialEvent::kidnap_twin; }
