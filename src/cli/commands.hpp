@@ -20,4 +20,7 @@ std::function<int()> add_trials_command(CLI::App& app);
 /// Adds `reorient simulate` (one trial written as PNG plots and history.csv) to `app`.
 std::function<int()> add_simulate_command(CLI::App& app);
 
+/// Adds `reorient replay` (the room-awareness rerun offline on a stream recorded by simulate) to `app`.
+std::function<int()> add_replay_command(CLI::App& app);
+
 }  // namespace reorient::cli

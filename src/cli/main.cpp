@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   const auto analyze = add_analyze_command(app);
   const auto trials = add_trials_command(app);
   const auto simulate = add_simulate_command(app);
+  const auto replay = add_replay_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("analyze")) return analyze();
     if (app.got_subcommand("trials")) return trials();
     if (app.got_subcommand("simulate")) return simulate();
+    if (app.got_subcommand("replay")) return replay();
   } catch (const reorient::InputError& e) {
     std::cerr << "reorient: " << e.what() << "\n";
     return kBadInput;

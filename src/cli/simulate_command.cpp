@@ -1,5 +1,6 @@
 // `reorient simulate --scenario NAME --out DIR [--seed S] [--room-seed R] [--frames-at T1,T2,...]`: one
-// closed-loop trial written as PNG plots and a per-frame CSV (docs/trials.md).
+// closed-loop trial written as PNG plots, a per-frame CSV and the recorded stream of the room-awareness'
+// inputs that `reorient replay` reruns offline (docs/trials.md).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,7 @@
 #include "reorient/features/room_awareness/cylinder.hpp"
 #include "reorient/trials/plots.hpp"
 #include "reorient/trials/scenario.hpp"
+#include "reorient/trials/stream.hpp"
 #include "reorient/trials/trial.hpp"
 
 namespace reorient::cli {
@@ -82,8 +84,10 @@ std::function<int()> add_simulate_command(CLI::App& app) {
   auto opt = std::make_shared<SimulateOptions>();
   CLI::App* cmd = app.add_subcommand(
       "simulate", "Run ONE closed-loop reorientation trial and write PNG plots (confidence history, field with MCL "
-                  "particles, cylinder with view particles, camera image with tiles) and history.csv "
-                  "(docs/trials.md)");
+                  "particles, cylinder with view particles, camera image with tiles), history.csv and stream.bin, "
+                  "the recorded room-awareness inputs of every frame (perceived histograms, camera motion, "
+                  "estimate, training flag, true camera, recorded confidences) that `reorient replay` reruns "
+                  "offline (docs/trials.md)");
   cmd->add_option("--scenario", opt->scenario, "Built-in scenario name (see `reorient trials --list`)")->required();
   cmd->add_option("--out", opt->out, "Output directory DIR; created if missing")->required();
   cmd->add_option("--seed", opt->seed, "Trial seed S (the same seed gives the same trial as `trials --seed S`'s "
@@ -107,7 +111,7 @@ std::function<int()> add_simulate_command(CLI::App& app) {
                                 "] s of scenario '" + scenario.name + "'");
     }
     prepare_out_dir(opt->out);
-    const sim::World world = trials::make_world(opt->room_seed);
+    const trials::TrialWorld world = trials::make_world(scenario, opt->room_seed);
     if (!times) {
       // The default frames depend on when the first command comes: a first, silent run finds it (a trial
       // depends on its seeds only, so the recorded run repeats it exactly).
@@ -122,11 +126,20 @@ std::function<int()> add_simulate_command(CLI::App& app) {
       }
     }
 
+    namespace fs = std::filesystem;
+    const fs::path dir(opt->out);
+    // The stream is written as the frames arrive: a 200 s trial's histograms need not be held in memory.
+    const std::string stream_path = (dir / "stream.bin").string();
+    std::ofstream stream_file(stream_path, std::ios::binary | std::ios::trunc);
+    if (!stream_file) throw InputError("simulate: cannot write '" + stream_path + "'");
+    trials::StreamWriter stream(stream_file);
+
     std::vector<trials::FrameRecord> history, snapshots;
     trials::TrialObserver obs;
     obs.image_times = *times;
     const long total = std::lround((scenario.training_s + scenario.timeout_s) * scenario.frame_rate);
     obs.on_frame = [&](const trials::FrameRecord& r) {
+      stream.record(r);
       if (!r.image.empty()) snapshots.push_back(r);
       // The history keeps the light fields only: thousands of frames of particles are not needed.
       trials::FrameRecord light;
@@ -146,9 +159,10 @@ std::function<int()> add_simulate_command(CLI::App& app) {
     };
     const trials::TrialResult res = trials::run_trial(scenario, world, opt->seed, obs);
     std::cerr << "\rsimulate: " << history.size() << " frames run" << std::string(30, ' ') << "\n";
+    stream.finish();
+    stream_file.close();
+    if (!stream_file) throw InputError("simulate: writing '" + stream_path + "' failed");
 
-    namespace fs = std::filesystem;
-    const fs::path dir(opt->out);
     std::vector<std::string> written;
     const auto png = [&](const std::string& name, const cv::Mat& img) {
       const std::string path = (dir / name).string();
@@ -158,10 +172,10 @@ std::function<int()> add_simulate_command(CLI::App& app) {
     const std::string title = "Confidence history: " + scenario.name + ", seed " + std::to_string(opt->seed) +
                               ", room seed " + std::to_string(opt->room_seed);
     png("confidence.png", trials::plot_confidence_history(history, title));
-    const Cylinder<double> cylinder(trials::trial_cylinder_params());
+    const Cylinder<double> cylinder(world.cylinder);
     for (const auto& r : snapshots) {
       const std::string tag = time_label(r.time);
-      png("field_" + tag + ".png", trials::plot_field(world.field, r));
+      png("field_" + tag + ".png", trials::plot_field(world.world.field, r));
       png("cylinder_" + tag + ".png", trials::plot_cylinder(cylinder, r));
       png("camera_" + tag + ".png", trials::plot_camera(r));
     }
@@ -179,6 +193,7 @@ std::function<int()> add_simulate_command(CLI::App& app) {
       if (!f) throw InputError("simulate: writing '" + csv + "' failed");
     }
     written.push_back(csv);
+    written.push_back(stream_path);
     std::cout << "scenario " << scenario.name << ": first command " << trials::to_string(res.first_command);
     if (res.time_to_command_s) std::cout << " at " << *res.time_to_command_s << " s";
     std::cout << ", correct " << (res.correct ? "yes" : "no") << ", final pose error " << res.final_pose_error_m

@@ -1,0 +1,110 @@
+// `reorient replay STREAM [--json]`: reruns the room-awareness offline on a stream
+// recorded by `reorient simulate` and reports whether the recorded confidences are reproduced bit for
+// bit and the view-direction errors e_mθ (thesis §4.2, eq. 4.1–4.4). See docs/trials.md.
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "reorient/error.hpp"
+#include "reorient/trials/replay.hpp"
+#include "reorient/trials/stream.hpp"
+
+namespace reorient::cli {
+
+namespace {
+
+struct ReplayOptions {
+  std::string stream;
+  std::string config;
+  bool json{false};
+};
+
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+nlohmann::json stats_json(const trials::ErrorStats& s, double scale) {
+  return {{"count", s.count},        {"mean", s.mean * scale},     {"rms", s.rms * scale},
+          {"max", s.max * scale},    {"median", s.median * scale}, {"p90", s.p90 * scale}};
+}
+
+const char* phase_name(trials::TrialPhase p) { return p == trials::TrialPhase::trial ? "trial" : "training"; }
+
+void print_stats(std::ostream& out, const char* label, const trials::ErrorStats& s) {
+  out << label;
+  if (s.count == 0) {
+    out << "no frame with a defined error\n";
+    return;
+  }
+  out << std::fixed << std::setprecision(2) << "mean " << s.mean * kDeg << "°, RMS " << s.rms * kDeg << "°, median "
+      << s.median * kDeg << "°, p90 " << s.p90 * kDeg << "°, max " << s.max * kDeg << "° over " << s.count
+      << " frames\n";
+}
+
+}  // namespace
+
+std::function<int()> add_replay_command(CLI::App& app) {
+  auto opt = std::make_shared<ReplayOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "replay", "Rerun the room-awareness offline on STREAM (the stream.bin of `reorient simulate`) and report "
+                "whether the recorded confidences are reproduced bit for bit and the view-direction errors "
+                "e_mθ in degrees (thesis §4.2; docs/trials.md)");
+  cmd->add_option("STREAM", opt->stream, "Recorded stream file (stream.bin)")->required();
+  cmd->add_flag("--json", opt->json, "Print one JSON object instead of the human-readable report");
+  return [opt]() {
+    const std::optional<RoomAwarenessParams<double>> override;
+    std::ifstream in(opt->stream, std::ios::binary);
+    if (!in) throw InputError("replay: cannot open '" + opt->stream + "'");
+    const trials::Stream stream = trials::read_stream(in, opt->stream);
+    const trials::ReplayResult r = trials::replay(stream, override);
+    const double fps = r.seconds > 0 ? static_cast<double>(r.frames.size()) / r.seconds : 0.0;
+    std::size_t training = 0;
+    for (const auto& f : r.frames) training += f.phase == trials::TrialPhase::training ? 1 : 0;
+
+    if (opt->json) {
+      nlohmann::json segments = nlohmann::json::array();
+      for (const auto& s : r.segments)
+        segments.push_back({{"phase", phase_name(s.phase)},
+                            {"frames", s.frames},
+                            {"seed", s.params.seed},
+                            {"particles", s.params.filter.particles},
+                            {"differing_frames", s.differing_frames},
+                            {"view_error_deg", stats_json(s.view_error, kDeg)},
+                            {"wall_error_m", stats_json(s.wall_error, 1.0)}});
+      const nlohmann::json j = {{"stream", opt->stream},
+                                {"config", opt->config.empty() ? nlohmann::json(nullptr) : nlohmann::json(opt->config)},
+                                {"frames", r.frames.size()},
+                                {"training_frames", training},
+                                {"trial_frames", r.frames.size() - training},
+                                {"segments", segments},
+                                {"bit_identical", r.bit_identical},
+                                {"differing_frames", r.differing_frames},
+                                {"view_error_deg", stats_json(r.view_error, kDeg)},
+                                {"trial_view_error_deg", stats_json(r.trial_view_error, kDeg)},
+                                {"wall_error_m", stats_json(r.wall_error, 1.0)},
+                                {"notes", r.notes},
+                                {"seconds", r.seconds},
+                                {"frames_per_second", fps}};
+      std::cout << j.dump() << "\n";
+      return static_cast<int>(kOk);
+    }
+    std::cout << "stream " << opt->stream << ": " << r.frames.size() << " frames (" << training << " training, "
+              << r.frames.size() - training << " trial) in " << r.segments.size()
+              << (r.segments.size() == 1 ? " segment" : " segments") << "\n";
+    if (!opt->config.empty()) std::cout << "parameters from " << opt->config << "\n";
+    for (const auto& n : r.notes) std::cout << "note: " << n << "\n";
+    std::cout << "bit-identical: " << (r.bit_identical ? "yes" : "no") << " (" << r.differing_frames << " of "
+              << r.frames.size() << " frames differ from the recorded confidences)\n";
+    print_stats(std::cout, "e_mθ trial phase: ", r.trial_view_error);
+    print_stats(std::cout, "e_mθ all frames:  ", r.view_error);
+    std::cout << std::fixed << std::setprecision(0) << "replayed at " << fps << " frames/s\n";
+    return static_cast<int>(kOk);
+  };
+}
+
+}  // namespace reorient::cli

@@ -1,0 +1,97 @@
+#pragma once
+/// @file
+/// replay(): reruns the room-awareness feature offline on a recorded stream (stream.hpp), as the thesis
+/// evaluates its filter configurations (§4.2): the same perceived histograms, camera motion, estimates
+/// and training flags, with the recorded or other parameters, scored by the view-direction error e_mθ
+/// (eq. 4.1–4.2: the unweighted circular mean of the view particles' polar angles against the polar
+/// angle at which the true camera's optical axis meets the wall), the error along the wall e_m
+/// (eq. 4.3) and the particles' angular variance (eq. 4.4, as a mean).
+///
+/// Per segment: RoomAwarenessd(group, params, recorded regions), set_model(recorded model), then per
+/// frame reset_confidences() if the localization was reset before it (a fall, a re-placement), then
+/// update(perceived, motion, estimate, train_background), the fused evidence combine(raw) is
+/// compared with the recorded one (CombineParams defaults, as run_trial fuses), e_mθ is taken after the update, and reset_confidences() follows when
+/// the recorded decision asked for it — the order run_trial uses.
+///
+/// Parameters. Without an override each segment uses its recorded params, so the replay must reproduce
+/// the recorded confidences bit for bit (the feature is deterministic given its inputs and its seed).
+/// With an override, every segment uses the override's params except:
+///  * the cylinder must equal the recorded one field by field (the perceived tile ids and the model
+///    are tied to it): InvalidArgument naming the first field that differs otherwise;
+///  * the seed stays each segment's recorded one (the two segments of a trial have different seeds, one
+///    override value cannot stand for both), unless SeedPolicy::from_override is passed;
+///  * the background model is the recorded one, so its window N is the recorded model's; an override's
+///    different model_window has no effect and is reported in ReplayResult::notes.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reorient/features/room_awareness/room_awareness.hpp"
+#include "reorient/trials/stream.hpp"
+
+namespace reorient::trials {
+
+enum class SeedPolicy {
+  recorded,       ///< each segment keeps the seed it was recorded with
+  from_override,  ///< every segment uses the override's seed
+};
+
+/// Summary of an error series: count, mean, RMS and max (ErrorSeries, evaluation.hpp), median and p90
+/// (Summary::of, batch.hpp: nearest-rank p90, the median of an even count the mean of the middle two).
+struct ErrorStats {
+  std::size_t count{0};
+  double mean{0}, rms{0}, max{0}, median{0}, p90{0};
+};
+
+/// The replayed answer of one frame.
+struct ReplayFrame {
+  int frame{0};
+  TrialPhase phase{TrialPhase::training};
+  double time{0};
+  std::vector<double> confidence;  ///< fused, as the controller would have seen it
+  bool evidence_available{false};
+  /// Equal to the recorded fused confidences and availability (operator== on each double).
+  bool identical{false};
+  /// e_mθ (eq. 4.2) [rad], absent when the particles' mean view point is undefined or the true camera
+  /// is outside the cylinder.
+  std::optional<double> view_error;
+  std::optional<double> wall_error;  ///< e_m (eq. 4.3) [m], when view_error is defined
+  double angular_variance{0};        ///< eq. 4.4 as a mean over the particles [rad²], 0 when undefined
+};
+
+struct ReplaySegment {
+  RoomAwarenessParams<double> params;  ///< as replayed (override applied)
+  TrialPhase phase{TrialPhase::training};  ///< the phase of the segment's first frame
+  std::size_t frames{0};
+  std::size_t differing_frames{0};
+  ErrorStats view_error;  ///< e_mθ [rad]
+  ErrorStats wall_error;  ///< e_m [m]
+};
+
+struct ReplayResult {
+  std::vector<ReplayFrame> frames;
+  std::vector<ReplaySegment> segments;
+  /// Every frame's fused confidences (and availability) equal the recorded ones exactly.
+  bool bit_identical{false};
+  std::size_t differing_frames{0};
+  ErrorStats view_error;        ///< e_mθ over all frames [rad]
+  ErrorStats trial_view_error;  ///< e_mθ over the trial phase's frames [rad]
+  ErrorStats wall_error;        ///< e_m over all frames [m]
+  /// Override fields that could not apply (see the file comment).
+  std::vector<std::string> notes;
+  double seconds{0};  ///< wall-clock time of the replay loop
+};
+
+/// Replays `stream` (see the file comment). InvalidArgument for an override that is invalid or whose
+/// cylinder differs from the recorded one; InputError naming the frame for a recorded input the feature
+/// rejects.
+ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParams<double>>& override,
+                    SeedPolicy seeds = SeedPolicy::recorded);
+
+/// ErrorStats of `values` (all zero when empty).
+ErrorStats error_stats(std::vector<double> values);
+
+}  // namespace reorient::trials

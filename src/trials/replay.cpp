@@ -1,0 +1,137 @@
+// Offline rerun of the room-awareness on a recorded stream, scored by the view-direction errors of
+// thesis §4.2.1 (eq. 4.1–4.4). See replay.hpp for what is replayed and how an override applies.
+#include "reorient/trials/replay.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+#include "reorient/error.hpp"
+#include "reorient/features/room_awareness/evaluation.hpp"
+#include "reorient/features/symmetry_breaking_feature.hpp"
+#include "reorient/trials/batch.hpp"
+
+namespace reorient::trials {
+
+namespace {
+
+/// The recorded tile ids and histograms, and the model, belong to one tiling of the wall: replaying
+/// them on another cylinder would compare unrelated tiles. Every field must match exactly.
+void check_same_cylinder(const CylinderParams<double>& recorded, const CylinderParams<double>& given,
+                         std::size_t segment) {
+  const auto mismatch = [&](const char* field, double rec, double giv) {
+    throw InvalidArgument(detail::concat("replay: the override's cylinder ", field, " is ", giv,
+                                         ", segment ", segment, " was recorded with ", rec,
+                                         "; the perceived tiles and the model belong to the recorded cylinder"));
+  };
+  if (given.radius != recorded.radius) mismatch("radius", recorded.radius, given.radius);
+  if (given.rows != recorded.rows) mismatch("rows", recorded.rows, given.rows);
+  if (given.columns != recorded.columns) mismatch("columns", recorded.columns, given.columns);
+  if (given.z_min != recorded.z_min) mismatch("z_min", recorded.z_min, given.z_min);
+  if (given.z_max != recorded.z_max) mismatch("z_max", recorded.z_max, given.z_max);
+  if (given.first_column_angle != recorded.first_column_angle)
+    mismatch("first_column_angle", recorded.first_column_angle, given.first_column_angle);
+  if (given.center.x() != recorded.center.x()) mismatch("center x", recorded.center.x(), given.center.x());
+  if (given.center.y() != recorded.center.y()) mismatch("center y", recorded.center.y(), given.center.y());
+}
+
+}  // namespace
+
+ErrorStats error_stats(std::vector<double> values) {
+  ErrorStats s;
+  ErrorSeries<double> series;
+  for (double v : values) series.add(v);
+  s.count = series.count();
+  s.mean = series.mean();
+  s.rms = series.rms();
+  s.max = series.max();
+  const Summary q = Summary::of(std::move(values));
+  s.median = q.median.value_or(0.0);
+  s.p90 = q.p90.value_or(0.0);
+  return s;
+}
+
+ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParams<double>>& override,
+                    SeedPolicy seeds) {
+  if (override) override->validate();
+  ReplayResult out;
+  out.frames.reserve(stream.frames());
+  std::vector<double> all_view, trial_view, all_wall;
+  const auto start = std::chrono::steady_clock::now();
+
+  for (std::size_t si = 0; si < stream.segments.size(); ++si) {
+    const StreamSegment& seg = stream.segments[si];
+    RoomAwarenessParams<double> params = seg.params;
+    if (override) {
+      check_same_cylinder(seg.params.cylinder, override->cylinder, si);
+      params = *override;
+      if (seeds == SeedPolicy::recorded) params.seed = seg.params.seed;
+      if (override->model_window != seg.model.window())
+        out.notes.push_back(detail::concat("segment ", si, ": model_window ", override->model_window,
+                                           " of the override does not apply, the recorded background model has "
+                                           "window ",
+                                           seg.model.window()));
+    }
+    RoomAwarenessd feature(stream.group, params, seg.regions);
+    feature.set_model(seg.model);
+    const Cylinder<double>& cyl = feature.cylinder();
+
+    ReplaySegment rs;
+    rs.params = params;
+    rs.phase = seg.frames.empty() ? TrialPhase::training : seg.frames.front().phase;
+    rs.frames = seg.frames.size();
+    std::vector<double> seg_view, seg_wall;
+
+    for (const StreamFrame& f : seg.frames) {
+      ReplayFrame rf;
+      rf.frame = f.frame;
+      rf.phase = f.phase;
+      rf.time = f.time;
+      try {
+        if (f.localization_reset) feature.reset_confidences();
+        // The controller saw the fused evidence; fusing the one feature's raw evidence the same way
+        // gives the values the stream recorded.
+        const SymmetryEvidence<double> fused =
+            combine(feature.update(f.perceived, f.motion, f.estimate, f.train_background));
+        rf.confidence = fused.confidence;
+        rf.evidence_available = fused.available;
+        // Eq. 4.1: the particles' unweighted mean view point, after this frame's update (where
+        // FrameRecord::view_particles are taken); eq. 4.2–4.4 against the true camera's view point.
+        const auto& particles = feature.filter().particles();
+        const MeanViewPoint<double> mean = mean_view_point(cyl, particles);
+        const auto truth = expected_view_point(cyl, f.true_camera);
+        if (mean.defined) rf.angular_variance = angular_variance(particles, mean.theta);
+        if (mean.defined && truth) {
+          rf.view_error = view_angle_error(truth->theta, mean.theta);
+          rf.wall_error = view_wall_error(cyl, *truth, WallPoint<double>{mean.theta, mean.z});
+        }
+        if (f.reset_confidences) feature.reset_confidences();
+      } catch (const InvalidArgument& e) {
+        throw InputError(detail::concat("replay: segment ", si, ", frame ", f.frame, ": the recorded input is rejected: ",
+                                        e.what()));
+      }
+      rf.identical = rf.confidence == f.confidence && rf.evidence_available == f.evidence_available;
+      if (!rf.identical) ++rs.differing_frames;
+      if (rf.view_error) {
+        seg_view.push_back(*rf.view_error);
+        all_view.push_back(*rf.view_error);
+        if (f.phase == TrialPhase::trial) trial_view.push_back(*rf.view_error);
+        seg_wall.push_back(*rf.wall_error);
+        all_wall.push_back(*rf.wall_error);
+      }
+      out.frames.push_back(std::move(rf));
+    }
+    rs.view_error = error_stats(std::move(seg_view));
+    rs.wall_error = error_stats(std::move(seg_wall));
+    out.differing_frames += rs.differing_frames;
+    out.segments.push_back(std::move(rs));
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.bit_identical = out.differing_frames == 0;
+  out.view_error = error_stats(std::move(all_view));
+  out.trial_view_error = error_stats(std::move(trial_view));
+  out.wall_error = error_stats(std::move(all_wall));
+  return out;
+}
+
+}  // namespace reorient::trials

@@ -1,0 +1,339 @@
+// Recorded streams and their offline replay (docs/trials.md, "Recorded streams and replay"): a short
+// trial recorded through the observer, read back, replayed bit for bit with its own parameters and
+// differently with others; corrupted streams are rejected with the byte offset named.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "reorient/error.hpp"
+#include "reorient/features/room_awareness/evaluation.hpp"
+#include "reorient/trials/replay.hpp"
+#include "reorient/trials/scenario.hpp"
+#include "reorient/trials/stream.hpp"
+#include "reorient/trials/trial.hpp"
+
+using namespace reorient;
+using namespace reorient::trials;
+using Catch::Contains;
+
+namespace {
+
+/// What the recording saw besides the stream: the e_mθ of each frame computed from the observer's view
+/// particles and true view point, to compare with the replay's.
+struct Recording {
+  std::string bytes;
+  std::vector<std::optional<double>> view_error;
+  int segments{0};
+  int available{0};
+};
+
+/// Records `scenario` (trial seed 7, room seed 1) through the observer.
+Recording record_trial(const Scenario& s) {
+  const TrialWorld world = make_world(s, 1);
+  std::ostringstream out(std::ios::binary);
+  Recording r;
+  StreamWriter writer(out);
+  std::optional<Cylinder<double>> cyl;
+  TrialObserver obs;
+  obs.on_frame = [&](const FrameRecord& f) {
+    if (f.feature_start) {
+      ++r.segments;
+      cyl = f.feature_start->cylinder();
+    }
+    if (f.evidence_available) ++r.available;
+    writer.record(f);
+    const MeanViewPoint<double> mean = mean_view_point(*cyl, f.view_particles);
+    r.view_error.push_back(mean.defined && f.true_view
+                               ? std::optional<double>(view_angle_error(f.true_view->theta, mean.theta))
+                               : std::nullopt);
+  };
+  run_trial(s, world, 7, obs);
+  writer.finish();
+  r.bytes = out.str();
+  return r;
+}
+
+/// A wrong-side trial cut short (10 s of training so that enough of the wall is trained for evidence,
+/// 3 s of trial): a few hundred frames, well under a second.
+const Recording& recording() {
+  static const Recording rec = [] {
+    Scenario s = builtin_scenario("wrong-side-head");
+    s.training_s = 10.0;
+    s.timeout_s = 3.0;
+    s.observe_after_command_s = 1.0;
+    return record_trial(s);
+  }();
+  return rec;
+}
+
+Stream read(const std::string& bytes) {
+  std::istringstream in(bytes, std::ios::binary);
+  return read_stream(in, "test.bin");
+}
+
+/// The byte offset an InputError names ("test.bin: byte N: ..."); -1 when there is none.
+long long offset_in(const std::string& message) {
+  const std::string key = "test.bin: byte ";
+  const auto at = message.find(key);
+  if (at == std::string::npos) return -1;
+  return std::stoll(message.substr(at + key.size()));
+}
+
+/// The InputError message of reading `bytes` ("" when it reads).
+std::string read_error(const std::string& bytes) {
+  try {
+    read(bytes);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void put_u32_at(std::string& b, std::size_t at, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) b[at + static_cast<std::size_t>(i)] = static_cast<char>((v >> (8 * i)) & 0xff);
+}
+
+void put_u64_at(std::string& b, std::size_t at, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) b[at + static_cast<std::size_t>(i)] = static_cast<char>((v >> (8 * i)) & 0xff);
+}
+
+/// Offset of the first frame record: right after the first segment's model text, whose byte count is
+/// the u64 just before it.
+std::size_t first_frame_at(const std::string& b) {
+  const std::size_t text = b.find("reorient-background-model");
+  REQUIRE(text != std::string::npos);
+  std::uint64_t n = 0;
+  for (int i = 0; i < 8; ++i)
+    n |= static_cast<std::uint64_t>(static_cast<unsigned char>(b[text - 8 + static_cast<std::size_t>(i)])) << (8 * i);
+  return text + static_cast<std::size_t>(n);
+}
+
+}  // namespace
+
+TEST_CASE("A recorded trial reads back and re-encodes to the same bytes", "[trials][stream]") {
+  const Recording& rec = recording();
+  REQUIRE(rec.segments == 2);
+  const Stream s = read(rec.bytes);
+  REQUIRE(s.segments.size() == 2);
+  CHECK(s.segments[0].frames.front().phase == TrialPhase::training);
+  CHECK(s.segments[1].frames.front().phase == TrialPhase::trial);
+  CHECK(s.frames() == rec.view_error.size());
+  CHECK(s.group.order() == 2);
+  CHECK(s.segments[0].params.seed != s.segments[1].params.seed);
+  // The training segment starts from an empty model, the trial segment from the trained one.
+  CHECK(s.segments[0].model.count(0) == 0);
+  int seen = 0;
+  for (int t = 0; t < s.segments[1].model.tiles(); ++t) seen += s.segments[1].model.seen(t) ? 1 : 0;
+  CHECK(seen > 0);
+  std::ostringstream again(std::ios::binary);
+  write_stream(again, s);
+  CHECK(again.str() == rec.bytes);
+}
+
+TEST_CASE("Replaying with the recorded parameters reproduces every confidence bit for bit", "[trials][stream][replay]") {
+  const Recording& rec = recording();
+  REQUIRE(rec.available > 0);  // the comparison covers frames with evidence, not only neutral ones
+  const Stream s = read(rec.bytes);
+  const ReplayResult r = replay(s, std::nullopt);
+  CHECK(r.bit_identical);
+  CHECK(r.differing_frames == 0);
+  REQUIRE(r.frames.size() == rec.view_error.size());
+  for (std::size_t i = 0; i < r.frames.size(); ++i) {
+    INFO("frame " << i);
+    CHECK(r.frames[i].view_error == rec.view_error[i]);
+  }
+  CHECK(r.view_error.count > 0);
+  CHECK(r.trial_view_error.count > 0);
+  CHECK(r.trial_view_error.count <= r.view_error.count);
+  CHECK(r.view_error.rms >= r.view_error.mean);
+  CHECK(r.view_error.max >= r.view_error.p90);
+  CHECK(r.view_error.p90 >= r.view_error.median);
+  CHECK(r.notes.empty());
+
+  // The recorded params passed as an override are the same replay (the seeds stay the recorded ones).
+  const ReplayResult same = replay(s, s.segments[0].params);
+  CHECK(same.bit_identical);
+  CHECK(same.view_error.mean == r.view_error.mean);
+  CHECK(same.trial_view_error.rms == r.trial_view_error.rms);
+}
+
+TEST_CASE("Falls and penalties replay bit for bit: their confidence resets are recorded", "[trials][stream][replay]") {
+  for (const char* name : {"fall-centre", "penalised"}) {
+    INFO(name);
+    Scenario s = builtin_scenario(name);
+    s.training_s = 10.0;
+    s.timeout_s = 10.0;  // past the end of the fall (3 s) and of the penalty (5 s)
+    s.observe_after_command_s = 1.0;
+    const Recording rec = record_trial(s);
+    const Stream stream = read(rec.bytes);
+    int resets = 0, away = 0;
+    for (const auto& seg : stream.segments)
+      for (const auto& f : seg.frames) {
+        resets += f.localization_reset ? 1 : 0;
+        away += f.fallen || f.penalised ? 1 : 0;
+      }
+    CHECK(resets == 1);
+    CHECK(away > 0);
+    const ReplayResult r = replay(stream, std::nullopt);
+    CHECK(r.bit_identical);
+    CHECK(r.differing_frames == 0);
+  }
+}
+
+TEST_CASE("Replaying with other filter parameters runs and gives other confidences", "[trials][stream][replay]") {
+  const Stream s = read(recording().bytes);
+  const ReplayResult base = replay(s, std::nullopt);
+
+  RoomAwarenessParams<double> fewer = s.segments[0].params;
+  fewer.filter.particles = 40;
+  const ReplayResult a = replay(s, fewer);
+  REQUIRE(a.frames.size() == base.frames.size());
+  CHECK_FALSE(a.bit_identical);
+  CHECK(a.differing_frames > 0);
+  CHECK(a.segments[0].params.filter.particles == 40);
+  CHECK(a.segments[1].params.seed == s.segments[1].params.seed);
+  bool confidences_differ = false;
+  for (std::size_t i = 0; i < a.frames.size(); ++i)
+    confidences_differ = confidences_differ || a.frames[i].confidence != base.frames[i].confidence;
+  CHECK(confidences_differ);
+
+  RoomAwarenessParams<double> chi2 = s.segments[0].params;
+  chi2.filter.distance.kind = ViewDistanceKind::chi2;
+  const ReplayResult b = replay(s, chi2);
+  CHECK_FALSE(b.bit_identical);
+  CHECK(b.view_error.count > 0);
+
+  // Another seed for every segment changes the draws, hence the confidences.
+  RoomAwarenessParams<double> seeded = s.segments[0].params;
+  seeded.seed = 12345;
+  CHECK(replay(s, seeded).bit_identical);  // the recorded seeds are kept by default
+  const ReplayResult c = replay(s, seeded, SeedPolicy::from_override);
+  CHECK_FALSE(c.bit_identical);
+  CHECK(c.segments[0].params.seed == 12345);
+
+  // A model window the recorded model does not have is reported, not silently dropped.
+  RoomAwarenessParams<double> window = s.segments[0].params;
+  window.model_window = 20;
+  const ReplayResult d = replay(s, window);
+  CHECK(d.bit_identical);
+  REQUIRE(d.notes.size() == 2);
+  CHECK_THAT(d.notes[0], Contains("model_window 20"));
+}
+
+TEST_CASE("An override with another cylinder is rejected naming the field", "[trials][stream][replay]") {
+  const Stream s = read(recording().bytes);
+  RoomAwarenessParams<double> p = s.segments[0].params;
+  p.cylinder.radius = 4.5;
+  CHECK_THROWS_AS(replay(s, p), InvalidArgument);
+  CHECK_THROWS_WITH(replay(s, p), Contains("radius") && Contains("4.5"));
+  p = s.segments[0].params;
+  p.cylinder.columns = 24;
+  CHECK_THROWS_WITH(replay(s, p), Contains("columns") && Contains("24") && Contains("26"));
+  p = s.segments[0].params;
+  p.filter.particles = 0;
+  CHECK_THROWS_AS(replay(s, p), InvalidArgument);
+}
+
+TEST_CASE("A truncated stream is rejected with the offset of the missing field", "[trials][stream][errors]") {
+  const std::string& full = recording().bytes;
+  const std::size_t frame = first_frame_at(full);
+  for (std::size_t cut : {std::size_t(0), std::size_t(5), std::size_t(10), std::size_t(17), std::size_t(30),
+                          frame - 100, frame - 1, frame, frame + 50, full.size() / 2, full.size() - 9,
+                          full.size() - 1}) {
+    INFO("cut at " << cut << " of " << full.size());
+    const std::string msg = read_error(full.substr(0, cut));
+    CHECK_THAT(msg, Contains("test.bin") && Contains("truncated"));
+    const long long at = offset_in(msg);
+    CHECK(at >= 0);
+    CHECK(at <= static_cast<long long>(cut));
+  }
+}
+
+TEST_CASE("Bad magic, another version and absurd counts are rejected with their offset", "[trials][stream][errors]") {
+  const std::string& full = recording().bytes;
+
+  std::string magic = full;
+  magic[0] = 'X';
+  CHECK_THAT(read_error(magic), Contains("byte 0:") && Contains("magic"));
+  CHECK_THAT(read_error("hello, this is not a stream at all"), Contains("magic"));
+
+  std::string version = full;
+  put_u32_at(version, 8, 2);
+  CHECK_THAT(read_error(version), Contains("byte 8:") && Contains("version 2"));
+
+  // The model's byte count at its limit and beyond: an absurd size is refused before anything is read,
+  // a large one that the data does not hold ends as a truncation (memory follows the bytes that arrive).
+  const std::size_t text = full.find("reorient-background-model");
+  std::string huge = full;
+  put_u64_at(huge, text - 8, std::numeric_limits<std::uint64_t>::max());
+  const std::string huge_msg = read_error(huge);
+  CHECK_THAT(huge_msg, Contains("model byte count") && Contains("limit"));
+  CHECK(offset_in(huge_msg) == static_cast<long long>(text - 8));
+  std::string large = full;
+  put_u64_at(large, text - 8, std::uint64_t(1) << 29);
+  CHECK_THAT(read_error(large), Contains("truncated") || Contains("background model"));
+
+  // The first frame: tag, i32 frame, u8 phase, f64 time, 2 poses, 3 cameras, flags, then the counts.
+  const std::size_t frame = first_frame_at(full);
+  REQUIRE(full[frame] == 'F');
+  const std::size_t conf_count = frame + 1 + 4 + 1 + 8 + 6 * 8 + 15 * 8 + 1;
+  std::string conf = full;
+  put_u32_at(conf, conf_count, 3);
+  const std::string conf_msg = read_error(conf);
+  CHECK_THAT(conf_msg, Contains("confidence count 3"));
+  CHECK(offset_in(conf_msg) == static_cast<long long>(conf_count));
+  const std::size_t tile_count = conf_count + 4 + 2 * 8;
+  std::string tiles = full;
+  put_u32_at(tiles, tile_count, 0x7fffffff);
+  const std::string tiles_msg = read_error(tiles);
+  CHECK_THAT(tiles_msg, Contains("perceived tile count") && Contains("limit"));
+  CHECK(offset_in(tiles_msg) == static_cast<long long>(tile_count));
+
+  // A NaN time.
+  std::string nan = full;
+  const double q = std::numeric_limits<double>::quiet_NaN();
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &q, sizeof bits);
+  put_u64_at(nan, frame + 6, bits);
+  const std::string nan_msg = read_error(nan);
+  CHECK_THAT(nan_msg, Contains("time is not finite"));
+  CHECK(offset_in(nan_msg) == static_cast<long long>(frame + 6));
+
+  // An unknown record tag and bytes after the end record.
+  std::string tag = full;
+  tag[frame] = 'Z';
+  CHECK_THAT(read_error(tag), Contains("byte " + std::to_string(frame) + ":") && Contains("record tag"));
+  CHECK_THAT(read_error(full + "x"), Contains("after the end record"));
+}
+
+TEST_CASE("A stream writer refuses frames without a segment and features of another group", "[trials][stream][errors]") {
+  std::ostringstream out(std::ios::binary);
+  StreamWriter w(out);
+  FrameRecord r;
+  r.confidence = {0.5, 0.5};
+  CHECK_THROWS_AS(w.frame(r), InvalidArgument);
+  CHECK_THROWS_AS(w.finish(), InvalidArgument);
+  const SymmetryGroupd group(2, Eigen::Vector2d::Zero());
+  w.begin_segment(RoomAwarenessd(group));
+  const SymmetryGroupd other(4, Eigen::Vector2d::Zero());
+  RoomAwarenessParams<double> p;
+  p.cylinder.columns = 24;
+  CHECK_THROWS_AS(w.begin_segment(RoomAwarenessd(other, p)), InvalidArgument);
+  r.confidence = {0.5, 0.5, 0.0};
+  CHECK_THROWS_AS(w.frame(r), InvalidArgument);
+  w.finish();
+  // A segment without frames is a valid stream; its replay compares nothing.
+  const Stream s = read(out.str());
+  REQUIRE(s.segments.size() == 1);
+  CHECK(s.segments[0].frames.empty());
+  const ReplayResult rr = replay(s, std::nullopt);
+  CHECK(rr.bit_identical);
+  CHECK(rr.view_error.count == 0);
+}
