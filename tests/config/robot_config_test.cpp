@@ -186,9 +186,19 @@ TEST_CASE("The thesis configuration file", "[config][robot_config]") {
   CHECK(ra.filter.resample_rate == 0.02);
   CHECK(ra.filter.injection);
   CHECK(ra.filter.injection_rate == 0.01);
-  // The library defaults are the thesis' final configuration (docs/room-awareness.md), so the file
-  // changes nothing; if a default moves away from the thesis, this says so.
-  CHECK(c == RobotConfig{});
+  // The thesis rotates view particles about the estimated camera only; our default is twin-aware.
+  CHECK_FALSE(ra.twin_aware_motion);
+  // Apart from that the library defaults are the thesis' final configuration (docs/room-awareness.md);
+  // if a default moves away from the thesis, this says so.
+  RobotConfig thesis_defaults;
+  thesis_defaults.room_awareness.twin_aware_motion = false;
+  CHECK(c == thesis_defaults);
+}
+
+TEST_CASE("Our configuration file differs from the thesis' in the twin-aware motion only", "[config][robot_config]") {
+  const RobotConfig ours = reorient::load_robot_config(REORIENT_SOURCE_DIR "/examples/spl_nao/config/ours.yaml");
+  CHECK(ours.room_awareness.twin_aware_motion);
+  CHECK(ours == RobotConfig{});
 }
 
 TEST_CASE("An unknown key is named with its line and column", "[config][robot_config][errors]") {

@@ -1,11 +1,14 @@
-# The visual room-awareness configuration the thesis settled on for its closed-loop experiments
-# (Bader, "Room-Awareness", §4.3: "motion alpha of 0.02 and a resample rate of 0.02 with active
-# injection ... d_ssd ... F^R"), with the virtual wall of §3.4.1 and the particle count of §4.2.
+# The visual room-awareness as the thesis configured it for its closed-loop experiments (§4.3): motion
+# noise α = 0.02 and resample rate 0.02 with injection on, the SSD distance d_ssd and the motion model
+# F^R, on the virtual wall of §3.4.1 with the particle count of §4.2. F^R rotates every view particle
+# about the one estimated camera, as the thesis does (twin_aware_motion: false).
 #
-# Only the parameters the thesis names are listed. Every other key of every section keeps the library
-# default; docs/configuration.md lists them all. Load with reorient::load_robot_config(path).
+# Only these parameters are listed; every other key of every section keeps the library default
+# (docs/configuration.md lists them all). Load with reorient::load_robot_config(path), or pass the file
+# to `reorient trials --config`.
 
 room_awareness:
+  twin_aware_motion: false  # F^R about the estimated camera only (§3.5.2); ours rotates about each twin's camera
   cylinder:
     radius: 4          # m, radius of the virtual cylindrical wall about the field centre (§3.4.1, Fig. 3.7)
     rows: 2            # tile rows on the wall (§3.4.1: 52 tiles in two rows)
