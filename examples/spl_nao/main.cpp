@@ -1,0 +1,180 @@
+// The SPL/NAO demo: a simulated NAO beside the 2012 SPL field trains its room-awareness for 30 s with
+// a known pose, then its self-localization is put on the twin pose (the wrong-side start of thesis
+// §4.3). Room-awareness and the teammates' ball vote, the controller flips, and the demo writes what
+// happened as PNG plots and prints the commands.
+//
+//   reorient_spl_nao [--config FILE] [--out DIR] [--seed S] [--room-seed R] [--no-ball]
+//
+// The robot side is spl_nao_localization.hpp; everything below it in this file stands in for the
+// robot's body, camera, perception and teammates.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <opencv2/core.hpp>
+
+#include "reorient/belief/mcl/spl_percepts.hpp"
+#include "reorient/config/robot_config.hpp"
+#include "reorient/error.hpp"
+#include "reorient/sim/renderer.hpp"
+#include "reorient/sim/room.hpp"
+#include "reorient/trials/plots.hpp"
+#include "reorient/vision/opencv_image.hpp"
+#include "spl_nao_localization.hpp"
+
+namespace {
+
+using namespace reorient;
+
+struct Options {
+  std::string config{REORIENT_SOURCE_DIR "/examples/spl_nao/config/ours.yaml"};
+  std::string out{"build/spl_nao_demo"};
+  std::uint32_t seed{1};
+  std::uint32_t room_seed{1};
+  bool no_ball{false};
+};
+
+constexpr double kRate = 10.0;      // Hz
+constexpr double kTraining = 30.0;  // s with the pose known (§4.3's training phase)
+constexpr double kTrial = 20.0;     // s after the wrong-side start
+
+/// The teammates' ball: one ball on the field; a well-localized teammate reports it in the world frame,
+/// the robot sees it when it is in its camera's field of view.
+struct Ball {
+  Eigen::Vector2d world{1.0, -0.6};
+  std::optional<Eigen::Vector2d> seen_by(const Pose2d& truth, double head_yaw, std::mt19937& rng) const {
+    const Eigen::Vector2d local = truth.inverse() * world;
+    const double bearing = std::atan2(local.y(), local.x());
+    if (std::abs(angle_diff(bearing, head_yaw)) > 0.53 || local.norm() > 4.0) return std::nullopt;
+    std::normal_distribution<double> n(0.0, 0.03 + 0.03 * local.norm());
+    return Eigen::Vector2d(local.x() + n(rng), local.y() + n(rng));
+  }
+  Eigen::Vector2d teammate(std::mt19937& rng) const {
+    std::normal_distribution<double> n(0.0, 0.1);
+    return Eigen::Vector2d(world.x() + n(rng), world.y() + n(rng));
+  }
+};
+
+int run(const Options& opt) {
+  const RobotConfig config = load_robot_config(opt.config);
+  const SplFieldModel<double> field(SplFieldDimensions::spl_2012());
+  const sim::World world(field, sim::Room::generate(field, opt.room_seed));
+  const PinholeCamerad camera = PinholeCamerad::nao_v4(320, 240);
+  const SymmetryGroupd group = field.symmetry_group();
+  spl_nao::SplNaoLocalization robot(field, camera, config, /*goal_identity_known=*/false);
+
+  std::mt19937 mcl_rng(opt.seed), percept_rng(opt.seed + 1), ball_rng(opt.seed + 2);
+  const Pose2d truth(-1.5, -2.0, pi_v<double> / 2);  // beside the field on the sideline, facing in
+  robot.core().localization().initialize_around(truth, 0.05, 0.03, mcl_rng);
+  const Ball ball;
+  const PerceptNoise<double> noise{};
+
+  std::filesystem::create_directories(opt.out);
+  std::vector<trials::FrameRecord> history;
+  const long training = std::lround(kTraining * kRate), total = training + std::lround(kTrial * kRate);
+  std::optional<double> first_flip;
+  for (long k = 0; k < total; ++k) {
+    const double t = static_cast<double>(k - training) / kRate;  // 0 = the wrong-side start
+    if (k == training) {
+      // Game start: a fresh feature keeps the trained background; the belief lands on the twin.
+      robot.core().restart_feature(config.room_awareness.seed + 1);
+      auto twin = robot.core().localization().particles();
+      for (auto& p : twin) p.pose = group.apply(1, p.pose);
+      robot.core().localization().set_particles(std::move(twin));
+      std::cout << "t = 0.0 s: localization put on the twin pose\n";
+    }
+    spl_nao::NaoFrame f;
+    f.head_yaw = (pi_v<double> / 2) * std::sin(2 * pi_v<double> * (static_cast<double>(k) / kRate) / 8.0);
+    f.time = t;
+    f.pose_trusted = k < training;
+    simulate_percepts(field, truth, noise, percept_rng, f.percepts, f.head_yaw);
+    sim::RenderParams rp;
+    rp.gain = 1.0 + 0.04 * std::sin(0.7 * static_cast<double>(k));
+    const CameraMount<double> mount = robot.core().params().mount;
+    const cv::Mat bgr = sim::render(world, truth, f.head_yaw, f.head_pitch, camera, mount, rp,
+                                    opt.seed * 7919u + static_cast<std::uint32_t>(k));
+    const cv::Mat yuyv = sim::to_yuyv(bgr);
+    f.image = view_of(yuyv, PixelFormat::YUYV);
+    if (!opt.no_ball) {
+      f.own_ball = ball.seen_by(truth, f.head_yaw, ball_rng);
+      f.teammate_balls = {ball.teammate(ball_rng)};
+    }
+
+    const LocalizationCycle<double>& c = robot.cycle(f, mcl_rng);
+
+    if (c.decision.command != ReorientationCommand::none) {
+      std::cout << "t = " << t << " s: " << trials::to_string(c.decision.command);
+      if (c.decision.command == ReorientationCommand::flip) std::cout << "(" << c.decision.m << ")";
+      std::cout << "  (c_0 = " << c.fused.confidence[0] << ", c_1 = " << c.fused.confidence[1] << ")\n";
+      if (c.decision.command == ReorientationCommand::flip && !first_flip) first_flip = t;
+    }
+    trials::FrameRecord r;
+    r.frame = static_cast<int>(k);
+    r.phase = k < training ? trials::TrialPhase::training : trials::TrialPhase::trial;
+    r.time = t;
+    r.head_yaw = f.head_yaw;
+    r.truth = truth;
+    r.estimate = c.estimate.pose;
+    r.confidence = c.fused.confidence;
+    r.evidence_available = c.fused.available;
+    r.decision = c.decision;
+    r.decision.train_background = c.trained;
+    const bool snapshot = k == training || k == total - 1;
+    if (snapshot) {
+      const auto& feature = robot.core().feature();
+      r.view_particles = feature.filter().particles();
+      if (const auto v = expected_view_point(feature.cylinder(), camera_view(c.estimate.pose, f.head_yaw, 0.0, mount)))
+        for (int m = 0; m < group.order(); ++m)
+          r.expected_views.push_back(WallPoint<double>{wrap_angle(v->theta + group.angle(m)), v->z});
+      r.true_view = expected_view_point(feature.cylinder(), camera_view(truth, f.head_yaw, 0.0, mount));
+      r.confidence_window = std::min(feature.params().confidence.window, pi_v<double> / group.order());
+      for (const auto& tile : robot.core().perception().tiles) r.perceived_tiles.push_back(tile.first);
+      r.mcl_particles.assign(robot.core().localization().particles().begin(),
+                             robot.core().localization().particles().end());
+      r.image = bgr.clone();
+      r.projection = robot.core().perception().projection;
+      const std::string tag = k == training ? "start" : "end";
+      trials::write_png(opt.out + "/field_" + tag + ".png", trials::plot_field(field, r));
+      trials::write_png(opt.out + "/camera_" + tag + ".png", trials::plot_camera(r));
+      trials::write_png(opt.out + "/cylinder_" + tag + ".png", trials::plot_cylinder(feature.cylinder(), r));
+      r.view_particles.clear();
+      r.mcl_particles.clear();
+      r.image.release();
+    }
+    history.push_back(std::move(r));
+    if (k % 50 == 49 || k == total - 1) std::cerr << "\rframe " << k + 1 << "/" << total << std::flush;
+  }
+  std::cerr << "\n";
+  trials::write_png(opt.out + "/confidence.png", trials::plot_confidence_history(history, "SPL/NAO demo"));
+  const Pose2d est = robot.core().localization().estimate().pose;
+  const bool right = group.closest_element(truth, est) == 0;
+  std::cout << "final estimate: (" << est.x() << ", " << est.y() << ", " << est.heading() << "), "
+            << (right ? "on the true side" : "ON THE TWIN") << ", error "
+            << (est.translation() - truth.translation()).norm() << " m\n";
+  std::cout << "plots: " << opt.out << "/confidence.png, field_{start,end}.png, camera_{start,end}.png, "
+            << "cylinder_{start,end}.png\n";
+  return right && first_flip ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  CLI::App app{"SPL/NAO demo: a wrong-side start corrected by room-awareness and the teammates' ball"};
+  app.add_option("--config", opt.config, "Robot configuration YAML (docs/configuration.md)")->capture_default_str();
+  app.add_option("--out", opt.out, "Directory for the PNG plots")->capture_default_str();
+  app.add_option("--seed", opt.seed, "Seed of the localization, percepts and ball")->capture_default_str();
+  app.add_option("--room-seed", opt.room_seed, "Seed of the generated hall")->capture_default_str();
+  app.add_flag("--no-ball", opt.no_ball, "Room-awareness alone (no teammates' ball)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(opt);
+  } catch (const reorient::Error& e) {
+    std::cerr << "reorient_spl_nao: " << e.what() << "\n";
+    return 2;
+  }
+}
