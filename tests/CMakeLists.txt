@@ -78,3 +78,11 @@ reorient_test(landmark_tests LIBS reorient::symmetry SOURCES belief/landmark_tes
 # Arena worlds in the simulator (the map → arena conversion lives in reorient::sim_map).
 target_sources(sim_tests PRIVATE sim/arena_test.cpp)
 target_link_libraries(sim_tests PRIVATE reorient::sim_map)
+
+# ReorientingLocalization on rendered SPL images: the per-frame cycle, its events and the wrong-side start.
+reorient_test(reorienting_localization_tests LIBS reorient::sim reorient::vision ${OpenCV_LIBS} SOURCES behaviour/reorienting_localization_test.cpp)
+
+# The SPL/NAO demo end to end: it exits 0 only when it flipped and ended on the true side.
+add_test(NAME spl_nao_demo COMMAND reorient_spl_nao --out ${CMAKE_BINARY_DIR}/test_spl_nao_demo)
+add_test(NAME spl_nao_demo_thesis_no_ball COMMAND reorient_spl_nao --no-ball
+  --config ${PROJECT_SOURCE_DIR}/examples/spl_nao/config/thesis.yaml --out ${CMAKE_BINARY_DIR}/test_spl_nao_demo_thesis_no_ball)

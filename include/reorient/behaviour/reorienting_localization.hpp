@@ -83,7 +83,7 @@ template <class Scalar>
 struct LocalizationCycle {
   ParticleCluster<Scalar> estimate;  ///< the MCL's estimate the cycle's decision was taken on
   SymmetryEvidence<Scalar> fused;    ///< combine() of every feature's evidence about `estimate`
-  ReorientationDecision decision;    ///< the controller's (trusted frames: none, training on)
+  ReorientationDecision decision;    ///< the controller's (trusted frames: none, training unless fallen/penalised)
   bool trained{false};               ///< the background was trained this cycle
   CameraMotion<Scalar> motion{CameraMotion<Scalar>::stationary(CameraView<Scalar>{})};
 };
@@ -159,7 +159,11 @@ class ReorientingLocalization {
       out_.decision = controller_.step(c);
       trusted_next_ = out_.decision.train_background;
     } else {
-      out_.decision.train_background = true;
+      // A trusted pose says nothing about the camera: lying or penalised, the view is not the room's
+      // (§3.4.3), so the decision reports what was actually done and why.
+      out_.decision.train_background = out_.trained;
+      if (in.fallen) out_.decision.pause = TrainingPause::fallen;
+      else if (in.penalised) out_.decision.pause = TrainingPause::penalised;
       trusted_next_ = false;  // trust is granted per frame by the caller, never carried over
     }
     reset_pending_ = false;

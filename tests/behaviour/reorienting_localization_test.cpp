@@ -1,0 +1,274 @@
+// ReorientingLocalization end to end on rendered SPL images: the per-frame cycle's training and command
+// rules (thesis §3.4.3, §3.7), the wrong-side start of §4.3, the localization-reset events, the extra
+// evidence hook and restart_feature. The rig mirrors examples/spl_nao/main.cpp (10 Hz, sweeping head)
+// so that what is tested is what the demo runs; every generator is seeded, nothing depends on timing.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "reorient/behaviour/reorienting_localization.hpp"
+#include "reorient/belief/mcl/monte_carlo_localization.hpp"
+#include "reorient/belief/mcl/odometry_motion_model.hpp"
+#include "reorient/belief/mcl/spl_field.hpp"
+#include "reorient/belief/mcl/spl_percepts.hpp"
+#include "reorient/belief/mcl/spl_sensor_model.hpp"
+#include "reorient/sim/renderer.hpp"
+#include "reorient/sim/room.hpp"
+#include "reorient/vision/opencv_image.hpp"
+
+namespace {
+
+using namespace reorient;
+
+using Mcl = MonteCarloLocalization<double, OdometryMotionModel<double>, SplSensorModel<double>>;
+using Loc = ReorientingLocalization<Mcl>;
+
+constexpr double kRate = 10.0;  // Hz, as the demo
+
+/// A simulated NAO standing still beside the 2012 field, its camera rendered from the true pose.
+struct Rig {
+  SplFieldModel<double> field{SplFieldDimensions::spl_2012()};
+  sim::World world{field, sim::Room::generate(field, 1)};
+  PinholeCamerad camera{PinholeCamerad::nao_v4(320, 240)};
+  Pose2d truth{-1.5, -2.0, pi_v<double> / 2};  // on the sideline, facing in (the demo's pose)
+  Loc loc;
+  std::mt19937 mcl_rng{1}, percept_rng{2};
+  long k{0};
+  double time{-100};
+  cv::Mat yuyv;  // the image the last frame viewed; kept alive through the cycle
+
+  explicit Rig(ReorientingLocalizationParams<double> p = {})
+      : loc(Mcl(OdometryMotionModel<double>(), SplSensorModel<double>(field), field.symmetry_group(), {}), camera, p) {
+    loc.localization().initialize_around(truth, 0.05, 0.03, mcl_rng);
+  }
+
+  const SymmetryGroupd& group() const { return loc.localization().symmetry_group(); }
+
+  LocalizationFrame<double> frame(bool trusted, SplPercepts<double>& z) {
+    LocalizationFrame<double> f;
+    f.head_yaw = (pi_v<double> / 2) * std::sin(2 * pi_v<double> * (static_cast<double>(k) / kRate) / 8.0);
+    f.time = time;
+    f.pose_trusted = trusted;
+    simulate_percepts(field, truth, PerceptNoise<double>{}, percept_rng, z, f.head_yaw);
+    const cv::Mat bgr = sim::render(world, truth, f.head_yaw, f.head_pitch, camera, loc.params().mount,
+                                    sim::RenderParams{}, 7919u + static_cast<std::uint32_t>(k));
+    yuyv = sim::to_yuyv(bgr);
+    f.image = view_of(yuyv, PixelFormat::YUYV);
+    return f;
+  }
+
+  void advance() {
+    ++k;
+    time += 1.0 / kRate;
+  }
+
+  /// One frame; `edit` may change the frame (flags) before the cycle.
+  template <class Edit, class Extra>
+  const LocalizationCycle<double>& step(bool trusted, Edit&& edit, Extra&& extra) {
+    SplPercepts<double> z;
+    LocalizationFrame<double> f = frame(trusted, z);
+    edit(f);
+    const LocalizationCycle<double>& c = loc.cycle(f, z, mcl_rng, extra);
+    advance();
+    return c;
+  }
+  const LocalizationCycle<double>& step(bool trusted) {
+    SplPercepts<double> z;
+    const LocalizationFrame<double> f = frame(trusted, z);
+    const LocalizationCycle<double>& c = loc.cycle(f, z, mcl_rng);
+    advance();
+    return c;
+  }
+
+  void train(double seconds) {
+    for (long i = 0; i < std::lround(seconds * kRate); ++i) step(true);
+  }
+
+  /// The demo's game start: fresh feature on the trained background, belief optionally on the twin.
+  void start_game(bool on_twin) {
+    loc.restart_feature(loc.params().room_awareness.seed + 1);
+    if (!on_twin) return;
+    auto twin = loc.localization().particles();
+    for (auto& p : twin) p.pose = group().apply(1, p.pose);
+    loc.localization().set_particles(std::move(twin));
+  }
+
+  bool estimate_on_true_side() const { return group().closest_element(truth, loc.localization().estimate().pose) == 0; }
+};
+
+bool same_pose(const Pose2d& a, const Pose2d& b) {
+  return a.x() == b.x() && a.y() == b.y() && a.heading() == b.heading();
+}
+
+}  // namespace
+
+TEST_CASE("reorienting localization - trusted frames never command and always train", "[behaviour][reorienting]") {
+  Rig rig;
+  // Even with the belief on the twin, a trusted frame must not consult the controller.
+  for (int i = 0; i < 150; ++i) {
+    if (i == 100) rig.start_game(true);
+    const auto& c = rig.step(true);
+    INFO("frame " << i);
+    REQUIRE(c.decision.command == ReorientationCommand::none);
+    REQUIRE(c.trained);
+    REQUIRE(c.decision.train_background);
+  }
+  CHECK(rig.loc.feature().trained_fraction() > 0.0);
+  CHECK_FALSE(rig.loc.controller().last_command_time().has_value());
+}
+
+TEST_CASE("reorienting localization - fallen or penalised frames never train and never command", "[behaviour][reorienting]") {
+  Rig rig;
+  rig.train(20);
+  // On the twin, an autonomous robot would flip within a few seconds (see the wrong-side test); lying
+  // or penalised it must neither act on the evidence nor learn from the view.
+  rig.start_game(true);
+  for (const bool trusted : {false, true}) {
+    for (int i = 0; i < 60; ++i) {
+      const bool fallen = i % 2 == 0;
+      const auto& c = rig.step(
+          trusted,
+          [&](LocalizationFrame<double>& f) {
+            f.fallen = fallen;
+            f.penalised = !fallen;
+          },
+          [](const Pose2d&) { return std::optional<SymmetryEvidence<double>>(); });
+      INFO("trusted " << trusted << " frame " << i);
+      REQUIRE(c.decision.command == ReorientationCommand::none);
+      REQUIRE_FALSE(c.trained);
+      REQUIRE_FALSE(c.decision.train_background);
+      REQUIRE(c.decision.pause == (fallen ? TrainingPause::fallen : TrainingPause::penalised));
+    }
+  }
+  CHECK_FALSE(rig.estimate_on_true_side());
+}
+
+TEST_CASE("reorienting localization - a wrong-side start is flipped within 5 s and ends on the true side", "[behaviour][reorienting]") {
+  Rig rig;
+  rig.train(20);
+  REQUIRE(rig.estimate_on_true_side());
+  rig.start_game(true);
+  REQUIRE_FALSE(rig.estimate_on_true_side());
+  int flips = 0;
+  std::optional<double> first_flip;
+  const double start = rig.time;
+  for (int i = 0; i < 50; ++i) {
+    const auto& c = rig.step(false);
+    if (c.decision.command == ReorientationCommand::flip) {
+      ++flips;
+      CHECK(c.decision.m == 1);
+      if (!first_flip) first_flip = rig.time - start;
+    }
+  }
+  REQUIRE(first_flip.has_value());
+  CHECK(*first_flip <= 5.0);
+  CHECK(flips == 1);
+  CHECK(rig.estimate_on_true_side());
+  const Pose2d est = rig.loc.localization().estimate().pose;
+  CHECK((est.translation() - rig.truth.translation()).norm() < 0.3);
+}
+
+TEST_CASE("reorienting localization - a right-side start is not flipped", "[behaviour][reorienting]") {
+  Rig rig;
+  rig.train(20);
+  rig.start_game(false);
+  int trained = 0;
+  for (int i = 0; i < 50; ++i) {
+    const auto& c = rig.step(false);
+    REQUIRE(c.decision.command != ReorientationCommand::flip);
+    trained += c.trained ? 1 : 0;
+  }
+  CHECK(rig.estimate_on_true_side());
+  // With the belief right the controller keeps training going (most frames).
+  CHECK(trained > 25);
+}
+
+TEST_CASE("reorienting localization - reset_orientation marks the next cycle as a localization reset", "[behaviour][reorienting]") {
+  Rig rig;
+  rig.train(10);
+  rig.start_game(false);
+  for (int i = 0; i < 30; ++i) rig.step(false);
+  rig.loc.reset_orientation(rig.mcl_rng);
+  const auto& c = rig.step(false);
+  CHECK(c.decision.reset_confidences);
+  CHECK(c.decision.pause == TrainingPause::settling);
+  CHECK_FALSE(c.decision.train_background);
+  CHECK_FALSE(c.trained);
+  // The next frame is still settling (settle_s = 1 s at 10 Hz) but no longer a reset event.
+  const auto& d = rig.step(false);
+  CHECK_FALSE(d.trained);
+  CHECK(d.decision.pause == TrainingPause::settling);
+}
+
+TEST_CASE("reorienting localization - reinitialize spreads the particles over the given poses and marks a reset", "[behaviour][reorienting]") {
+  Rig rig;
+  rig.train(10);
+  rig.start_game(false);
+  for (int i = 0; i < 30; ++i) rig.step(false);
+  const Pose2d a = rig.truth, b = rig.group().apply(1, rig.truth);
+  rig.loc.reinitialize({a, b}, 0.1, 0.05, rig.mcl_rng);
+  const auto& ps = rig.loc.localization().particles();
+  REQUIRE(ps.size() == rig.loc.localization().params().particle_count);
+  int near_a = 0, near_b = 0;
+  for (const auto& p : ps) {
+    REQUIRE(p.weight == ps.front().weight);
+    if ((p.pose.translation() - a.translation()).norm() < 0.5) ++near_a;
+    if ((p.pose.translation() - b.translation()).norm() < 0.5) ++near_b;
+  }
+  CHECK(near_a + near_b == static_cast<int>(ps.size()));
+  CHECK(std::abs(near_a - near_b) <= 1);
+  const auto& c = rig.step(false);
+  CHECK(c.decision.reset_confidences);
+  CHECK(c.decision.pause == TrainingPause::settling);
+  CHECK_FALSE(c.trained);
+}
+
+TEST_CASE("reorienting localization - the extra evidence sees the cycle's estimate and is fused in its direction", "[behaviour][reorienting]") {
+  Rig rig;
+  rig.train(20);
+  rig.start_game(false);
+  for (int i = 0; i < 10; ++i) rig.step(false);
+  std::optional<Pose2d> asked;
+  SymmetryEvidence<double> extra(2);
+  extra.available = true;
+  extra.confidence = {0.02, 0.98};
+  const auto& c = rig.step(
+      false, [](LocalizationFrame<double>&) {},
+      [&](const Pose2d& estimate) {
+        asked = estimate;
+        return std::optional<SymmetryEvidence<double>>(extra);
+      });
+  REQUIRE(asked.has_value());
+  CHECK(same_pose(*asked, c.estimate.pose));
+  REQUIRE(c.decision.command == ReorientationCommand::none);  // one cycle cannot meet min_cycles
+  const SymmetryEvidence<double>& room = rig.loc.feature().last_evidence();
+  REQUIRE(room.available);
+  const SymmetryEvidence<double> alone = combine(std::vector<SymmetryEvidence<double>>{room});
+  INFO("room alone c_1 = " << alone.confidence[1] << ", fused c_1 = " << c.fused.confidence[1]);
+  CHECK(c.fused.confidence[1] > alone.confidence[1] + 0.05);
+  CHECK(c.fused.confidence[0] < alone.confidence[0]);
+}
+
+TEST_CASE("reorienting localization - restart_feature keeps the background and drops the view history", "[behaviour][reorienting]") {
+  Rig rig;
+  rig.train(10);
+  const BackgroundModel<double> before = rig.loc.feature().model();
+  REQUIRE(rig.loc.feature().trained_fraction() > 0.0);
+  REQUIRE(rig.loc.feature().last_evidence().available);
+  rig.loc.restart_feature(99);
+  const BackgroundModel<double>& after = rig.loc.feature().model();
+  REQUIRE(after.tiles() == before.tiles());
+  for (int t = 0; t < before.tiles(); ++t) {
+    INFO("tile " << t);
+    REQUIRE(after.count(t) == before.count(t));
+    REQUIRE(after.mean(t) == before.mean(t));
+  }
+  CHECK_FALSE(rig.loc.feature().last_evidence().available);
+  CHECK(rig.loc.feature().params().seed == 99u);
+}
