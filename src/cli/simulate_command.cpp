@@ -88,7 +88,7 @@ std::function<int()> add_simulate_command(CLI::App& app) {
                   "the recorded room-awareness inputs of every frame (perceived histograms, camera motion, "
                   "estimate, training flag, true camera, recorded confidences) that `reorient replay` reruns "
                   "offline (docs/trials.md)");
-  cmd->add_option("--scenario", opt->scenario, "Built-in scenario name (see `reorient trials --list`)")->required();
+  cmd->add_option("--scenario", opt->scenario, "Built-in scenario name (see `reorient trials --list`) or a scenario YAML file")->required();
   cmd->add_option("--out", opt->out, "Output directory DIR; created if missing")->required();
   cmd->add_option("--seed", opt->seed, "Trial seed S (the same seed gives the same trial as `trials --seed S`'s "
                                        "first trial)")
@@ -100,7 +100,7 @@ std::function<int()> add_simulate_command(CLI::App& app) {
                   "at which the field, cylinder and camera plots are drawn. Default: 0, and 1 s before and 2 s "
                   "after the first command");
   return [opt]() {
-    const trials::Scenario scenario = trials::builtin_scenario(opt->scenario);
+    const trials::Scenario scenario = trials::resolve_scenario(opt->scenario);
     std::optional<std::vector<double>> times;
     if (!opt->frames_at.empty()) {
       times = parse_times(opt->frames_at);
@@ -175,7 +175,7 @@ std::function<int()> add_simulate_command(CLI::App& app) {
     const Cylinder<double> cylinder(world.cylinder);
     for (const auto& r : snapshots) {
       const std::string tag = time_label(r.time);
-      png("field_" + tag + ".png", trials::plot_field(world.world.field, r));
+      png("field_" + tag + ".png", trials::plot_field(world, r));
       png("cylinder_" + tag + ".png", trials::plot_cylinder(cylinder, r));
       png("camera_" + tag + ".png", trials::plot_camera(r));
     }

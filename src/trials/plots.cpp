@@ -168,43 +168,47 @@ cv::Mat plot_confidence_history(const std::vector<FrameRecord>& records, const s
   return img;
 }
 
-cv::Mat plot_field(const SplFieldModel<double>& field, const FrameRecord& r) {
-  const double scale = 110;  // px per metre
-  const int margin = 40, top = 50, legend_h = 60;
-  const Eigen::Vector2d half = field.carpet_half_extent();
-  const int W = static_cast<int>(2 * half.x() * scale) + 2 * margin;
-  const int H = static_cast<int>(2 * half.y() * scale) + top + margin + legend_h;
-  cv::Mat img(H, W, CV_8UC3, kWhite);
-  const auto P = [&](const Eigen::Vector2d& p) {
-    return cv::Point(margin + static_cast<int>(std::lround((p.x() + half.x()) * scale)),
-                     top + static_cast<int>(std::lround((half.y() - p.y()) * scale)));
-  };
-  cv::rectangle(img, P({-half.x(), half.y()}), P({half.x(), -half.y()}), cv::Scalar(60, 150, 60), cv::FILLED);
-  for (const auto& s : field.lines()) cv::line(img, P(s.a), P(s.b), kWhite, 3, cv::LINE_AA);
-  const auto& circle = field.center_circle();
-  cv::circle(img, P(circle.center), static_cast<int>(std::lround(circle.radius * scale)), kWhite, 3, cv::LINE_AA);
-  for (const auto& m : field.penalty_marks()) cv::drawMarker(img, P(m), kWhite, cv::MARKER_CROSS, 12, 2);
-  for (const auto& g : field.goal_posts()) cv::circle(img, P(g), 6, cv::Scalar(0, 220, 255), cv::FILLED, cv::LINE_AA);
-  // Axes ticks every metre along the carpet edge, so positions can be read off.
-  for (int x = static_cast<int>(std::ceil(-half.x())); x <= static_cast<int>(std::floor(half.x())); ++x) {
-    const cv::Point p = P({double(x), -half.y()});
+namespace {
+
+/// A top view of the world rectangle [lo, hi] at a fixed scale, with room for a title and a legend.
+struct TopView {
+  Eigen::Vector2d lo, hi;
+  double scale;  // px per metre
+  int margin{40}, top{50}, legend_h{60};
+  int width() const { return static_cast<int>((hi.x() - lo.x()) * scale) + 2 * margin; }
+  int height() const { return static_cast<int>((hi.y() - lo.y()) * scale) + top + margin + legend_h; }
+  cv::Point operator()(const Eigen::Vector2d& p) const {
+    return cv::Point(margin + static_cast<int>(std::lround((p.x() - lo.x()) * scale)),
+                     top + static_cast<int>(std::lround((hi.y() - p.y()) * scale)));
+  }
+};
+
+/// Metre ticks along the lower and left edges of the view, so positions can be read off.
+void draw_ticks(cv::Mat& img, const TopView& P) {
+  for (int x = static_cast<int>(std::ceil(P.lo.x())); x <= static_cast<int>(std::floor(P.hi.x())); ++x) {
+    const cv::Point p = P({double(x), P.lo.y()});
     cv::line(img, p, {p.x, p.y + 6}, kBlack, 1);
     text_centred(img, std::to_string(x), {p.x, p.y + 20}, 0.45, kBlack);
   }
-  for (int y = static_cast<int>(std::ceil(-half.y())); y <= static_cast<int>(std::floor(half.y())); ++y) {
-    const cv::Point p = P({-half.x(), double(y)});
+  for (int y = static_cast<int>(std::ceil(P.lo.y())); y <= static_cast<int>(std::floor(P.hi.y())); ++y) {
+    const cv::Point p = P({P.lo.x(), double(y)});
     cv::line(img, p, {p.x - 6, p.y}, kBlack, 1);
     text(img, std::to_string(y), {p.x - 26, p.y + 5}, 0.45, kBlack);
   }
-  text(img, "x [m]", {W - margin - 40, H - legend_h - 2}, 0.45, kBlack);
-  text(img, "y [m]", {4, top + 14}, 0.45, kBlack);
+  text(img, "x [m]", {img.cols - P.margin - 40, img.rows - P.legend_h - 2}, 0.45, kBlack);
+  text(img, "y [m]", {4, P.top + 14}, 0.45, kBlack);
+}
 
+/// The MCL particles, the estimate and the truth, the title and the legend (with `landmarks` naming the
+/// world's own marker colour), on top of a drawn world.
+void draw_belief(cv::Mat& img, const TopView& P, const FrameRecord& r, const cv::Scalar& landmark_colour,
+                 const std::string& landmarks) {
   // Particles: short arrows, shade by weight relative to the heaviest (uniform weights: all dark).
   double wmax = 0;
   for (const auto& p : r.mcl_particles) wmax = std::max(wmax, p.weight);
   for (const auto& p : r.mcl_particles) {
     const double f = wmax > 0 ? p.weight / wmax : 1.0;
-    // Black (heaviest) to mid grey: light shades vanish on the green carpet.
+    // Black (heaviest) to mid grey: light shades vanish on the carpet.
     const int g = static_cast<int>(std::lround(130 * (1 - f)));
     const cv::Scalar c(g, g, g);
     const Eigen::Vector2d a = p.pose.translation();
@@ -222,18 +226,59 @@ cv::Mat plot_field(const SplFieldModel<double>& field, const FrameRecord& r) {
   big_arrow(r.estimate, kEstimate, 7, 10);
   big_arrow(r.truth, kTruth, 2, 5);
 
-  text(img, "MCL particles, " + caption(r), {margin, 30}, 0.6, kBlack, 2);
-  int lx = margin, ly = H - legend_h + 30;
+  text(img, "MCL particles, " + caption(r), {P.margin, 30}, 0.6, kBlack, 2);
+  int lx = P.margin, ly = img.rows - P.legend_h + 30;
   legend_entry(img, {lx, ly}, kTruth, "true pose");
   lx += 150;
   legend_entry(img, {lx, ly}, kEstimate, "MCL estimate");
   lx += 170;
   legend_entry(img, {lx, ly}, cv::Scalar(40, 40, 40), "particles (darker = heavier)", true);
   lx += 290;
-  legend_entry(img, {lx, ly}, cv::Scalar(0, 200, 255), "goal posts", true);
+  legend_entry(img, {lx, ly}, landmark_colour, landmarks, true);
   const std::string err = "estimate error " + fmt((r.estimate.translation() - r.truth.translation()).norm(), 2) +
                           " m, command: " + to_string(r.decision.command);
-  text(img, err, {margin, ly + 22}, 0.5, kBlack);
+  text(img, err, {P.margin, ly + 22}, 0.5, kBlack);
+}
+
+}  // namespace
+
+cv::Mat plot_field(const SplFieldModel<double>& field, const FrameRecord& r) {
+  const Eigen::Vector2d half = field.carpet_half_extent();
+  const TopView P{-half, half, 110};
+  cv::Mat img(P.height(), P.width(), CV_8UC3, kWhite);
+  cv::rectangle(img, P({-half.x(), half.y()}), P({half.x(), -half.y()}), cv::Scalar(60, 150, 60), cv::FILLED);
+  for (const auto& s : field.lines()) cv::line(img, P(s.a), P(s.b), kWhite, 3, cv::LINE_AA);
+  const auto& circle = field.center_circle();
+  cv::circle(img, P(circle.center), static_cast<int>(std::lround(circle.radius * P.scale)), kWhite, 3, cv::LINE_AA);
+  for (const auto& m : field.penalty_marks()) cv::drawMarker(img, P(m), kWhite, cv::MARKER_CROSS, 12, 2);
+  for (const auto& g : field.goal_posts()) cv::circle(img, P(g), 6, cv::Scalar(0, 220, 255), cv::FILLED, cv::LINE_AA);
+  draw_ticks(img, P);
+  draw_belief(img, P, r, cv::Scalar(0, 200, 255), "goal posts");
+  return img;
+}
+
+cv::Mat plot_field(const TrialWorld& world, const FrameRecord& r) {
+  if (!world.world.arena_geometry) return plot_field(world.world.field, r);
+  const sim::ArenaGeometry& arena = *world.world.arena_geometry;
+  const Eigen::Vector2d c = arena.center(), half = arena.half_extent() + Eigen::Vector2d(0.3, 0.3);
+  const TopView P{c - half, c + half, 80};
+  cv::Mat img(P.height(), P.width(), CV_8UC3, kWhite);
+  const auto polygon = [&](const std::vector<Eigen::Vector2d>& ring, const cv::Scalar& colour) {
+    std::vector<cv::Point> pts;
+    for (const auto& v : ring) pts.push_back(P(v));
+    cv::fillPoly(img, std::vector<std::vector<cv::Point>>{pts}, colour, cv::LINE_AA);
+  };
+  polygon(arena.outer, cv::Scalar(90, 90, 90));
+  polygon(arena.floor, cv::Scalar(200, 185, 170));
+  for (const auto& p : arena.pillars)
+    cv::circle(img, P(p.center), static_cast<int>(std::lround(p.radius * P.scale)), cv::Scalar(40, 80, 200), cv::FILLED,
+               cv::LINE_AA);
+  if (world.landmarks)
+    for (const auto& l : world.landmarks->landmarks())
+      cv::drawMarker(img, P(l.position), cv::Scalar(0, 200, 255), cv::MARKER_DIAMOND, 10, 2);
+  cv::drawMarker(img, P(world.group.center()), kBlack, cv::MARKER_CROSS, 14, 1);
+  draw_ticks(img, P);
+  draw_belief(img, P, r, cv::Scalar(0, 200, 255), "landmarks");
   return img;
 }
 

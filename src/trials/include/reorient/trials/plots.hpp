@@ -25,6 +25,10 @@ cv::Mat plot_confidence_history(const std::vector<FrameRecord>& records, const s
 /// heavier), the true pose and the estimate as large arrows, with a legend.
 cv::Mat plot_field(const SplFieldModel<double>& field, const FrameRecord& record);
 
+/// The same for the world of a trial: the SPL field, or an arena (floor, walls, pillars, the landmarks
+/// of its localization, the symmetry centre as a cross).
+cv::Mat plot_field(const TrialWorld& world, const FrameRecord& record);
+
 /// The cylinder wall unrolled (polar angle left to right, height bottom to top, the columns × rows tile
 /// grid), perceived tiles shaded, view particles as dots (area ∝ weight), the expected view points of the
 /// estimate and its twins with their confidence windows, and the true camera's view point.
