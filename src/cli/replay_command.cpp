@@ -1,4 +1,4 @@
-// `reorient replay STREAM [--json]`: reruns the room-awareness offline on a stream
+// `reorient replay STREAM [--config FILE] [--json]`: reruns the room-awareness offline on a stream
 // recorded by `reorient simulate` and reports whether the recorded confidences are reproduced bit for
 // bit and the view-direction errors e_mθ (thesis §4.2, eq. 4.1–4.4). See docs/trials.md.
 #include <cmath>
@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "reorient/config/robot_config.hpp"
 #include "reorient/error.hpp"
 #include "reorient/trials/replay.hpp"
 #include "reorient/trials/stream.hpp"
@@ -46,6 +47,12 @@ void print_stats(std::ostream& out, const char* label, const trials::ErrorStats&
       << " frames\n";
 }
 
+/// The room_awareness section of a robot configuration file, the parameters to replay with.
+std::optional<RoomAwarenessParams<double>> load_override(const std::string& path) {
+  if (path.empty()) return std::nullopt;
+  return load_robot_config(path).room_awareness;
+}
+
 }  // namespace
 
 std::function<int()> add_replay_command(CLI::App& app) {
@@ -55,9 +62,13 @@ std::function<int()> add_replay_command(CLI::App& app) {
                 "whether the recorded confidences are reproduced bit for bit and the view-direction errors "
                 "e_mθ in degrees (thesis §4.2; docs/trials.md)");
   cmd->add_option("STREAM", opt->stream, "Recorded stream file (stream.bin)")->required();
+  cmd->add_option("--config", opt->config,
+                  "Robot configuration YAML (docs/configuration.md) whose room_awareness section replaces the "
+                  "recorded parameters; its cylinder must be the recorded one, each segment keeps its recorded "
+                  "seed and background model");
   cmd->add_flag("--json", opt->json, "Print one JSON object instead of the human-readable report");
   return [opt]() {
-    const std::optional<RoomAwarenessParams<double>> override;
+    const std::optional<RoomAwarenessParams<double>> override = load_override(opt->config);
     std::ifstream in(opt->stream, std::ios::binary);
     if (!in) throw InputError("replay: cannot open '" + opt->stream + "'");
     const trials::Stream stream = trials::read_stream(in, opt->stream);

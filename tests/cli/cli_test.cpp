@@ -188,3 +188,69 @@ TEST_CASE("simulate rejects bad input with exit 2", "[cli][simulate]") {
                            Catch::Contains("--room-seed") && Catch::Contains("--frames-at"));
   CHECK_FALSE(fs::exists(dir));  // nothing is created when the input is bad
 }
+
+TEST_CASE("replay reruns the stream simulate recorded bit for bit and reads other parameters from --config",
+          "[cli][replay]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "reorient_cli_replay_test";
+  fs::remove_all(dir);
+  const Run sim = run("simulate --scenario wrong-side-head --out '" + dir.string() + "' --seed 2 --frames-at 0", false);
+  REQUIRE(sim.status == 0);
+  CHECK_THAT(sim.out, Catch::Contains("stream.bin"));
+  const std::string stream = (dir / "stream.bin").string();
+  int history_lines = -1;  // without the header
+  {
+    std::ifstream csv(dir / "history.csv");
+    std::string line;
+    while (std::getline(csv, line)) ++history_lines;
+  }
+
+  const Run json = run("replay '" + stream + "' --json", false);
+  REQUIRE(json.status == 0);
+  const auto j = nlohmann::json::parse(json.out);
+  CHECK(j.at("bit_identical") == true);
+  CHECK(j.at("differing_frames") == 0);
+  CHECK(j.at("frames") == history_lines);
+  CHECK(j.at("training_frames") == 300);
+  REQUIRE(j.at("segments").size() == 2);
+  CHECK(j.at("segments")[1].at("phase") == "trial");
+  CHECK(j.at("view_error_deg").at("count").get<int>() > 0);
+  CHECK(j.at("trial_view_error_deg").at("rms").get<double>() >= j.at("trial_view_error_deg").at("mean").get<double>());
+  CHECK(j.at("config").is_null());
+
+  const Run human = run("replay '" + stream + "'");
+  CHECK(human.status == 0);
+  CHECK_THAT(human.out, Catch::Contains("bit-identical: yes") && Catch::Contains("e_mθ trial phase") &&
+                            Catch::Contains("300 training"));
+
+  // The thesis' configuration turns F^R about the estimated camera only: other confidences.
+  const Run thesis = run("replay '" + stream + "' --config examples/spl_nao/config/thesis.yaml --json", false);
+  REQUIRE(thesis.status == 0);
+  const auto t = nlohmann::json::parse(thesis.out);
+  CHECK(t.at("bit_identical") == false);
+  CHECK(t.at("differing_frames").get<int>() > 0);
+  CHECK(t.at("config") == "examples/spl_nao/config/thesis.yaml");
+
+  // Another cylinder, a missing or damaged stream: exit 2 with the reason.
+  const fs::path wide = dir / "wide.yaml";
+  std::ofstream(wide) << "room_awareness:\n  cylinder:\n    radius: 4.5\n";
+  const Run cylinder = run("replay '" + stream + "' --config '" + wide.string() + "'");
+  CHECK(cylinder.status == 2);
+  CHECK_THAT(cylinder.out, Catch::Contains("radius") && Catch::Contains("4.5"));
+  const Run missing = run("replay '" + (dir / "nope.bin").string() + "'");
+  CHECK(missing.status == 2);
+  CHECK_THAT(missing.out, Catch::Contains("nope.bin"));
+  const fs::path cut = dir / "cut.bin";
+  {
+    std::ifstream in(stream, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  }
+  const Run truncated = run("replay '" + cut.string() + "'");
+  CHECK(truncated.status == 2);
+  CHECK_THAT(truncated.out, Catch::Contains("cut.bin: byte ") && Catch::Contains("truncated"));
+  const Run help = run("replay --help");
+  CHECK(help.status == 0);
+  CHECK_THAT(help.out, Catch::Contains("STREAM") && Catch::Contains("--config") && Catch::Contains("--json"));
+  fs::remove_all(dir);
+}
