@@ -86,3 +86,6 @@ reorient_test(reorienting_localization_tests LIBS reorient::sim reorient::vision
 add_test(NAME spl_nao_demo COMMAND reorient_spl_nao --out ${CMAKE_BINARY_DIR}/test_spl_nao_demo)
 add_test(NAME spl_nao_demo_thesis_no_ball COMMAND reorient_spl_nao --no-ball
   --config ${PROJECT_SOURCE_DIR}/examples/spl_nao/config/thesis.yaml --out ${CMAKE_BINARY_DIR}/test_spl_nao_demo_thesis_no_ball)
+
+# Twin similarity of generated rooms (a hall that looks alike from the field's twin poses).
+target_sources(sim_tests PRIVATE sim/room_twin_test.cpp)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "reorient/error.hpp"
 
@@ -112,6 +113,8 @@ void RoomParams::validate() const {
   range("spectator_bands", spectator_bands);
   REORIENT_CHECK(isfinite(lighting_bottom) && lighting_bottom > 0 && isfinite(lighting_top) && lighting_top > 0,
                  "RoomParams: lighting factors must be > 0, got bottom ", lighting_bottom, ", top ", lighting_top);
+  REORIENT_CHECK(isfinite(twin_similarity) && twin_similarity >= 0 && twin_similarity <= 1,
+                 "RoomParams: twin_similarity must be in [0, 1], got ", twin_similarity);
 }
 
 Room Room::generate(const SplFieldModel<double>& field, std::uint32_t seed, const RoomParams& params) {
@@ -131,6 +134,18 @@ Room Room::generate(const Eigen::Vector2d& carpet, std::uint32_t seed, const Roo
   room.y_max_ = carpet.y() + uniform(g, params.min_margin, params.max_margin);
   room.x_min_ = -(carpet.x() + uniform(g, params.min_margin, params.max_margin));
   room.y_min_ = -(carpet.y() + uniform(g, params.min_margin, params.max_margin));
+  const double twin_s = params.twin_similarity;
+  if (twin_s > 0) {
+    // Opposite margins towards their mean: the sum, and so every wall length, stays, only the carpet's
+    // place in the hall moves towards the centre (s = 1: centred, so the half turn maps the hall onto itself).
+    const auto blend_pair = [twin_s](double& hi, double& lo, double half) {
+      const double m_hi = hi - half, m_lo = -lo - half, mean = 0.5 * (m_hi + m_lo);
+      hi = half + (m_hi + twin_s * (mean - m_hi));
+      lo = -(half + (m_lo + twin_s * (mean - m_lo)));
+    };
+    blend_pair(room.x_max_, room.x_min_, carpet.x());
+    blend_pair(room.y_max_, room.y_min_, carpet.y());
+  }
 
   // Base colours: opposite walls (0/2, 1/3) always differ, so no wall looks like its 180° twin.
   const int n = static_cast<int>(kWallPalette.size());
@@ -143,6 +158,18 @@ Room Room::generate(const Eigen::Vector2d& carpet, std::uint32_t seed, const Roo
     // A little per-wall brightness spread: walls with windows or lamps differ in light.
     room.base_[static_cast<std::size_t>(w)] =
         scale(kWallPalette[static_cast<std::size_t>(idx[static_cast<std::size_t>(w)])], uniform(g, 0.88, 1.05));
+  }
+  if (twin_s > 0) {
+    // Each wall's paint moves s/2 of the way towards its opposite's, so s = 1 gives both the same mean paint.
+    const double k = 0.5 * twin_s;
+    for (std::size_t w = 0; w < 2; ++w) {
+      const Bgr a = room.base_[w], b = room.base_[w + 2];
+      const auto mixc = [k](const Bgr& x, const Bgr& y) {
+        return Bgr{x.b + k * (y.b - x.b), x.g + k * (y.g - x.g), x.r + k * (y.r - x.r)};
+      };
+      room.base_[w] = mixc(a, b);
+      room.base_[w + 2] = mixc(b, a);
+    }
   }
   room.floor_ = kFloorPalette[static_cast<std::size_t>(uniform_int(g, 0, int(kFloorPalette.size()) - 1))];
   room.ceiling_ = kCeilingPalette[static_cast<std::size_t>(uniform_int(g, 0, int(kCeilingPalette.size()) - 1))];
@@ -227,6 +254,24 @@ Room Room::generate(const Eigen::Vector2d& carpet, std::uint32_t seed, const Roo
   };
   std::stable_sort(room.items_.begin(), room.items_.end(),
                    [&](const WallItem& a, const WallItem& b) { return rank(a.kind) < rank(b.kind); });
+  if (twin_s > 0) {
+    // Twins come from their own generator, so the main sequence above is the same for every similarity.
+    // The half turn maps wall w at s onto wall w + 2 at the same s (see the file comment), so a twin keeps
+    // the span, heights, colours and pattern seed: its pixels equal the original's. Painting it right after
+    // its original keeps the painting order of both walls the mirror of each other.
+    std::mt19937 tg(mix(seed ^ 0x6a09e667u));
+    std::vector<WallItem> with_twins;
+    with_twins.reserve(2 * room.items_.size());
+    for (const WallItem& it : room.items_) {
+      with_twins.push_back(it);
+      if (uniform(tg, 0, 1) < twin_s) {
+        WallItem twin = it;
+        twin.wall = (it.wall + 2) % 4;
+        with_twins.push_back(twin);
+      }
+    }
+    room.items_ = std::move(with_twins);
+  }
   for (std::size_t i = 0; i < room.items_.size(); ++i)
     room.by_wall_[static_cast<std::size_t>(room.items_[i].wall)].push_back(static_cast<int>(i));
   return room;

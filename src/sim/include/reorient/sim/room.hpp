@@ -21,14 +21,31 @@
 /// Content: a base colour per wall with a vertical lighting gradient (ceiling lights: brighter towards
 /// the top), and flat rectangles painted on top in this order (later ones cover earlier ones): posters
 /// on the bare wall, the openings through it (windows, doors), then what stands in front of it
-/// (furniture and benches, bands of spectators). Opposite walls never share a base colour,
+/// (furniture and benches, bands of spectators). By default opposite walls never share a base colour,
 /// which together with the independent margins and the independently placed items makes the room
 /// asymmetric under the field's symmetry — the property the room-awareness feature relies on.
+///
+/// Twin similarity: real halls are often nearly symmetric (two similar ends, doors on both sides), which
+/// makes telling the field's twin poses apart harder. `RoomParams::twin_similarity` = s ∈ [0, 1] controls
+/// how much the hall looks the same from a pose and from its twin, the half turn about the carpet centre
+/// (the hall is rectangular, so the half turn is the only symmetry it can share with the field). The half
+/// turn maps wall w at (s, z) onto wall (w + 2) mod 4 at the same (s, z) once the margins are symmetric,
+/// because the walls run counter-clockwise from the corners the half turn swaps.
+///  - s = 0 (default): today's room exactly, the same items, colours and margins for every seed.
+///  - s > 0: (1) each pair of opposite margins (x_max − carpet and carpet − x_min, likewise in y) is
+///    blended towards its mean by s, which keeps the wall lengths; (2) each wall's base colour is blended
+///    towards its opposite wall's by s/2 (s = 1: equal); (3) every item, with probability s, gets a twin on
+///    the opposite wall at the half-turn image of its span, with the same heights, colours and pattern
+///    seed, painted right after its original. The lighting gradient is per hall, so it is symmetric anyway.
+///    With s = 1 wall_colour(w, s, z) == wall_colour((w + 2) mod 4, s, z) everywhere: the hall is fully
+///    symmetric under the half turn, and nothing in the image tells a pose from its twin.
 ///
 /// Determinism: everything is drawn from one std::mt19937 seeded with `seed`, through our own uniform
 /// mapping of its raw 32-bit outputs (the std::*_distribution classes are implementation-defined and
 /// would give different rooms with different standard libraries). Patterns inside an item (spectators,
 /// window panes) come from an integer hash, not from the generator, so evaluating a pixel has no state.
+/// Which items get twins is drawn from a second std::mt19937 seeded from a hash of `seed`, so the main
+/// generator's sequence is the same for every twin_similarity (and s = 0 draws nothing extra).
 
 #include <array>
 #include <cstdint>
@@ -77,6 +94,9 @@ struct RoomParams {
   CountRange spectator_bands{2, 4};  ///< standing people, 2–6 m wide, 1.5–1.8 m high
   double lighting_bottom{0.72};  ///< brightness factor of the walls at the floor
   double lighting_top{1.08};     ///< brightness factor at the ceiling
+  /// [0, 1], how much the hall looks the same from the field's twin poses (see the file comment); 0 gives
+  /// the asymmetric room of earlier versions unchanged, 1 a hall symmetric under the half turn.
+  double twin_similarity{0};
 
   /// Throws InvalidArgument naming the first bad field.
   void validate() const;
