@@ -114,6 +114,7 @@ void controller_fields(V& v, P&... p) {
   v.field("min_cluster_weight", p.min_cluster_weight...);
   v.unbounded("max_cluster_spread", p.max_cluster_spread...);  // +inf switches the spread test off
   v.field("injection_min_confidence", p.injection_min_confidence...);
+  v.field("pause_training_when_ambiguous", p.pause_training_when_ambiguous...);
 }
 
 template <class V, class... P>

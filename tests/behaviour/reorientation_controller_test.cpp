@@ -302,6 +302,21 @@ TEST_CASE("Any evidence sequence gives at most one command per cooldown window",
   });
 }
 
+TEST_CASE("With the thesis training policy ambiguous evidence does not pause training", "[behaviour]") {
+  ReorientationControllerParams<double> p;
+  p.pause_training_when_ambiguous = false;
+  Controller c(2, p);
+  Input in = input(evidence({0.1, 0.9}), 0.1);  // the evidence says the estimate is on the twin
+  in.cluster_weight = 0.8;
+  in.cluster_spread = 0.1;
+  const auto d = c.step(in);
+  CHECK(d.train_background);
+  CHECK(d.pause == TrainingPause::none);
+  in.time = 0.2;
+  in.fallen = true;  // the other pauses still hold
+  CHECK(c.step(in).pause == TrainingPause::fallen);
+}
+
 TEST_CASE("Training is paused in each pause condition and runs when the pose is trusted", "[behaviour]") {
   const auto trusted = [](double t) {
     Input in = input(evidence({0.9, 0.1}), t);

@@ -192,10 +192,11 @@ TEST_CASE("The thesis configuration file", "[config][robot_config]") {
   // if a default moves away from the thesis, this says so.
   RobotConfig thesis_defaults;
   thesis_defaults.room_awareness.twin_aware_motion = false;
+  thesis_defaults.controller.pause_training_when_ambiguous = false;
   CHECK(c == thesis_defaults);
 }
 
-TEST_CASE("Our configuration file differs from the thesis' in the twin-aware motion only", "[config][robot_config]") {
+TEST_CASE("Our configuration file is the library default", "[config][robot_config]") {
   const RobotConfig ours = reorient::load_robot_config(REORIENT_SOURCE_DIR "/examples/spl_nao/config/ours.yaml");
   CHECK(ours.room_awareness.twin_aware_motion);
   CHECK(ours == RobotConfig{});

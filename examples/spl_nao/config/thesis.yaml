@@ -3,6 +3,10 @@
 # F^R, on the virtual wall of §3.4.1 with the particle count of §4.2. F^R rotates every view particle
 # about the one estimated camera, as the thesis does (twin_aware_motion: false).
 #
+# The behaviour trains the background whenever the robot is up, in play and localized, whatever the
+# room-awareness says (controller.pause_training_when_ambiguous: false): the thesis' policy, and the
+# cause of its failed trials (§4.3). Our controller's default pauses training instead.
+#
 # Only these parameters are listed; every other key of every section keeps the library default
 # (docs/configuration.md lists them all). Load with reorient::load_robot_config(path), or pass the file
 # to `reorient trials --config`.
@@ -23,3 +27,5 @@ room_awareness:
     resample_rate: 0.02  # fraction of N resampled per cycle (§4.2.5.1, §4.3: two of one hundred)
     injection: true    # inject particles at the distance minima (§4.2.5.3, §4.3: active injection)
     injection_rate: 0.01  # fraction of N injected per cycle (§3.5.4: one percent)
+controller:
+  pause_training_when_ambiguous: false  # train whenever localized (§3.4.3); ours pauses while the evidence is against the pose

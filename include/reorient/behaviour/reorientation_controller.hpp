@@ -67,6 +67,10 @@ struct ReorientationControllerParams {
   Scalar max_cluster_spread{Scalar(0.5)};
   /// — (0, 1]: the injection gate on fused evidence needs the winning twin's confidence to reach this.
   Scalar injection_min_confidence{Scalar(0.6)};
+  /// Pause training while the evidence does not favour the estimate (TrainingPause::ambiguous). Off, the
+  /// background is trained whenever the robot is up, in play and well localized — the thesis' policy
+  /// (§3.4.3), which lets a robot standing on the wrong twin learn the wrong background (§4.3's failures).
+  bool pause_training_when_ambiguous{true};
 
   /// Throws InvalidArgument naming the first bad field and its value.
   void validate() const {
@@ -263,7 +267,7 @@ class ReorientationController {
     if (in.cluster_weight < params_.min_cluster_weight || in.cluster_spread > params_.max_cluster_spread)
       return TrainingPause::poor_localization;
     const SymmetryEvidence<Scalar>& e = in.evidence;
-    if (e.available && order_ > 1 &&
+    if (params_.pause_training_when_ambiguous && e.available && order_ > 1 &&
         e.confidence[0] < e.confidence[static_cast<std::size_t>(best_twin(e))] + params_.margin)
       return TrainingPause::ambiguous;
     return TrainingPause::none;
