@@ -187,6 +187,22 @@ TEST_CASE("Falls and penalties replay bit for bit: their confidence resets are r
   }
 }
 
+TEST_CASE("A trial in the hexagonal arena replays bit for bit with its six twins", "[trials][stream][replay]") {
+  Scenario s = builtin_scenario("hexagon-wrong-twin");
+  s.training_s = 10.0;
+  s.timeout_s = 3.0;
+  s.observe_after_command_s = 1.0;
+  const Recording rec = record_trial(s);
+  const Stream stream = read(rec.bytes);
+  CHECK(stream.group.order() == 6);
+  REQUIRE_FALSE(stream.segments.empty());
+  CHECK(stream.segments[0].params.cylinder.columns % 6 == 0);
+  CHECK(stream.segments[0].frames.front().confidence.size() == 6);
+  const ReplayResult r = replay(stream, std::nullopt);
+  CHECK(r.bit_identical);
+  CHECK(r.view_error.count > 0);
+}
+
 TEST_CASE("Replaying with other filter parameters runs and gives other confidences", "[trials][stream][replay]") {
   const Stream s = read(recording().bytes);
   const ReplayResult base = replay(s, std::nullopt);
@@ -256,7 +272,7 @@ TEST_CASE("A truncated stream is rejected with the offset of the missing field",
   }
 }
 
-TEST_CASE("Bad magic, another version and absurd counts are rejected with their offset", "[trials][stream][errors]") {
+TEST_CASE("Bad magic or another version or absurd counts are rejected with their offset", "[trials][stream][errors]") {
   const std::string& full = recording().bytes;
 
   std::string magic = full;
