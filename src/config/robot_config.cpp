@@ -100,6 +100,9 @@ void room_awareness_fields(V& v, P&... p) {
   v.field("landmark_fraction", p.landmark_fraction...);
   v.field("twin_aware_motion", p.twin_aware_motion...);
   v.field("seed", p.seed...);
+  v.field("min_twin_contrast", p.min_twin_contrast...);
+  v.field("min_contrast_tiles", p.min_contrast_tiles...);
+  v.field("contrast_floor", p.contrast_floor...);
 }
 
 template <class V, class... P>

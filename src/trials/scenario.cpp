@@ -55,6 +55,8 @@ void Scenario::validate() const {
                  name, "': odometry_noise_trans must be in [0, 1], got ", odometry_noise_trans);
   REORIENT_CHECK(isfinite(odometry_noise_rot) && odometry_noise_rot >= 0 && odometry_noise_rot <= 1, "Scenario '",
                  name, "': odometry_noise_rot must be in [0, 1], got ", odometry_noise_rot);
+  REORIENT_CHECK(isfinite(room_twin_similarity) && room_twin_similarity >= 0 && room_twin_similarity <= 1,
+                 "Scenario '", name, "': room_twin_similarity must be in [0, 1], got ", room_twin_similarity);
   positive("fall_s", fall_s);
   REORIENT_CHECK(isfinite(fall_position_sigma) && fall_position_sigma >= 0 && fall_position_sigma <= 1, "Scenario '",
                  name, "': fall_position_sigma must be in [0, 1] m, got ", fall_position_sigma);
@@ -149,7 +151,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     throw InputError(source + ": base: " + e.what());
   }
   s.name = source;
-  f.get("name", s.name).get("world", s.world);
+  f.get("name", s.name).get("world", s.world).get("room_twin_similarity", s.room_twin_similarity);
   std::array<double, 3> start{s.start.x(), s.start.y(), s.start.heading()};
   f.get("start", start);
   s.start = Pose2d(start[0], start[1], start[2]);

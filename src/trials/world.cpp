@@ -14,9 +14,12 @@ namespace reorient::trials {
 
 TrialWorld make_world(const Scenario& scenario, std::uint32_t room_seed) {
   scenario.validate();
+  sim::RoomParams room;
+  room.twin_similarity = scenario.room_twin_similarity;
   if (scenario.world == "spl_2012") {
     const SplFieldModel<double> field(SplFieldDimensions::spl_2012());
-    return TrialWorld{scenario.world, sim::World(field, sim::Room::generate(field, room_seed)), field.symmetry_group(),
+    return TrialWorld{scenario.world, sim::World(field, sim::Room::generate(field, room_seed, room)),
+                      field.symmetry_group(),
                       RoomAwarenessParams<double>{}.cylinder, nullptr};
   }
   // hexagon_arena (Scenario::validate admits no other): map → symmetry group → landmarks and rendering,
@@ -30,7 +33,7 @@ TrialWorld make_world(const Scenario& scenario, std::uint32_t room_seed) {
   cylinder.columns = 24;  // a multiple of n, so a twin's view is the same tiles turned (Cylinder::rotate_tile)
   cylinder.center = sym.group.center();
   return TrialWorld{scenario.world,
-                    sim::World::arena(arena, sim::Room::generate(arena.half_extent(), arena.center(), room_seed)),
+                    sim::World::arena(arena, sim::Room::generate(arena.half_extent(), arena.center(), room_seed, room)),
                     sym.group, cylinder, std::make_shared<const LandmarkMap<double>>(landmark_map(map))};
 }
 

@@ -196,10 +196,14 @@ TEST_CASE("The thesis configuration file", "[config][robot_config]") {
   CHECK(c == thesis_defaults);
 }
 
-TEST_CASE("Our configuration file is the library default", "[config][robot_config]") {
+TEST_CASE("Our configuration file is the library default with the twin-contrast check on", "[config][robot_config]") {
   const RobotConfig ours = reorient::load_robot_config(REORIENT_SOURCE_DIR "/examples/spl_nao/config/ours.yaml");
   CHECK(ours.room_awareness.twin_aware_motion);
-  CHECK(ours == RobotConfig{});
+  CHECK(ours.controller.pause_training_when_ambiguous);
+  CHECK(ours.room_awareness.min_twin_contrast == 0.2);
+  RobotConfig expected;
+  expected.room_awareness.min_twin_contrast = 0.2;
+  CHECK(ours == expected);
 }
 
 TEST_CASE("An unknown key is named with its line and column", "[config][robot_config][errors]") {

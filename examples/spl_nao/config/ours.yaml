@@ -1,13 +1,19 @@
-# Our configuration: the thesis' (thesis.yaml) with the view filter's motion model made twin-aware —
-# F^R rotates each view particle about the camera of the twin of the estimate it is nearest to — so the
-# feature's confidences permute exactly with the twins (docs/room-awareness.md, "twin-aware F^R"), and
-# with the teammates' ball fused in by the SPL/NAO example (team_ball). Every key not listed keeps the
-# library default, which for the room-awareness is the thesis' final configuration.
+# Our configuration: the thesis' room-awareness (thesis.yaml) with three changes —
+#  - F^R made twin-aware: each view particle rotates about the camera of the estimate's twin it is
+#    nearest to, so the feature's confidences permute exactly with the twins;
+#  - the twin-contrast check: evidence only while the hall itself tells the twins apart where the camera
+#    looks (min_twin_contrast), so a hall that looks alike from both ends gives no command rather than
+#    a wrong one;
+#  - the behaviour pauses training while the evidence is against the pose (the controller's default);
+# and the teammates' ball fused in by the SPL/NAO example (team_ball). Keys not listed keep the library
+# defaults (docs/configuration.md).
 #
 # docs/trials.md compares both files over the scenarios of Table 4.1.
 
 room_awareness:
   twin_aware_motion: true  # F^R about the nearest twin's camera (our addition to §3.5.2)
+  min_twin_contrast: 0.2   # averaged twin contrast needed for evidence (docs/room-awareness.md)
+  contrast_floor: 0.2      # τ of the contrast, SSD units
   cylinder:
     radius: 4          # m (§3.4.1)
     rows: 2
@@ -22,5 +28,7 @@ room_awareness:
     resample_rate: 0.02
     injection: true
     injection_rate: 0.01
+controller:
+  pause_training_when_ambiguous: true
 team_ball:
   sigma: 0.5           # m, own minus teammate's world ball position, both errors together

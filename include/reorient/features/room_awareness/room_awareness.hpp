@@ -33,6 +33,7 @@
 #include "reorient/features/room_awareness/background_model.hpp"
 #include "reorient/features/room_awareness/cylinder.hpp"
 #include "reorient/features/room_awareness/distances.hpp"
+#include "reorient/features/room_awareness/twin_contrast.hpp"
 #include "reorient/features/room_awareness/view_confidence.hpp"
 #include "reorient/features/room_awareness/view_filter.hpp"
 #include "reorient/features/room_awareness/view_motion_models.hpp"
@@ -54,6 +55,13 @@ struct RoomAwarenessParams {
   Scalar landmark_fraction{0.5};              ///< weight fraction in a region to report it as the landmark in view
   bool twin_aware_motion{true};               ///< F^R about the twin camera nearest each particle (ViewMotion::apply)
   std::uint32_t seed{20121212};               ///< the feature's RNG (motion noise, resampling, injection)
+  /// Evidence is available only while the twin contrast (twin_contrast.hpp), averaged over the
+  /// confidence's average_cycles, reaches this, in [0, 1]; 0 disables the check (the thesis has none).
+  /// Guards against halls that look alike from the twins, where the view confidences would confirm any
+  /// estimate.
+  Scalar min_twin_contrast{0};
+  int min_contrast_tiles{3};  ///< perceived tiles a frame needs for a contrast, ≥ 1
+  Scalar contrast_floor{0.2};  ///< τ of the contrast, in the SSD units of eq. 3.21, ≥ 0
 
   void validate() const {
     using std::isfinite;
@@ -66,6 +74,12 @@ struct RoomAwarenessParams {
         "RoomAwarenessParams: min_trained_fraction must be in [0, 1], got ", min_trained_fraction);
     REORIENT_CHECK(isfinite(landmark_fraction) && landmark_fraction >= Scalar(0) && landmark_fraction <= Scalar(1),
                    "RoomAwarenessParams: landmark_fraction must be in [0, 1], got ", landmark_fraction);
+    REORIENT_CHECK(isfinite(min_twin_contrast) && min_twin_contrast >= Scalar(0) && min_twin_contrast <= Scalar(1),
+                   "RoomAwarenessParams: min_twin_contrast must be in [0, 1], got ", min_twin_contrast);
+    REORIENT_CHECK(isfinite(contrast_floor) && contrast_floor >= Scalar(0),
+                   "RoomAwarenessParams: contrast_floor must be finite and >= 0, got ", contrast_floor);
+    REORIENT_CHECK(min_contrast_tiles >= 1, "RoomAwarenessParams: min_contrast_tiles must be >= 1, got ",
+                   min_contrast_tiles);
   }
 };
 
@@ -117,12 +131,14 @@ class RoomAwareness {
     cycles_since_measurement_ = filter_.has_measurement() ? 0 : std::min(cycles_since_measurement_ + 1, kLongAgo);
     reorient::region_fractions(cylinder_, filter_.particles(), regions_, fractions_);
 
+    update_contrast(perceived);
     if (pose_trusted)
       for (const auto& [tile, histogram] : perceived) model_.update(tile, histogram);
 
     evidence_.confidence.assign(confidence_.confidences().begin(), confidence_.confidences().end());
     evidence_.available = view.has_value() && trained_fraction() >= params_.min_trained_fraction &&
-                          cycles_since_measurement_ < params_.confidence.average_cycles;
+                          cycles_since_measurement_ < params_.confidence.average_cycles &&
+                          (params_.min_twin_contrast <= Scalar(0) || contrast_ >= params_.min_twin_contrast);
     evidence_.landmark.clear();
     for (std::size_t i = 0; i < regions_.size(); ++i)
       if (fractions_[i] >= params_.landmark_fraction && fractions_[i] > Scalar(0)) {
@@ -167,6 +183,10 @@ class RoomAwareness {
   }
 
   const SymmetryEvidence<Scalar>& last_evidence() const { return evidence_; }
+  /// The twin contrast κ averaged over the last average_cycles frames (0 before the first frame), and
+  /// the last frame's twin distances D_m (twin_contrast.hpp).
+  Scalar twin_contrast() const { return contrast_; }
+  const std::vector<Scalar>& twin_distances() const { return twin_distances_; }
   const BackgroundModel<Scalar>& model() const { return model_; }
   /// Mutable for pausing training (set_training) and the like.
   BackgroundModel<Scalar>& model() { return model_; }
@@ -206,6 +226,25 @@ class RoomAwareness {
   std::mt19937 rng_;
   PoseMetric<Scalar> metric_{};
   std::optional<Pose2<Scalar>> last_estimate_;
+  // κ of the frame into a moving average over average_cycles (frames without a contrast count as 0).
+  void update_contrast(const Perceived& perceived) {
+    const int n = group_.order();
+    reorient::twin_distances(cylinder_, model_, perceived, n, params_.filter.distance, params_.min_contrast_tiles,
+                             twin_distances_);
+    const Scalar k = reorient::twin_contrast(twin_distances_, params_.contrast_floor);
+    const std::size_t window = static_cast<std::size_t>(params_.confidence.average_cycles);
+    if (contrast_history_.size() != window) contrast_history_.assign(window, Scalar(0));
+    contrast_history_[contrast_next_] = k;
+    contrast_next_ = (contrast_next_ + 1) % window;
+    Scalar sum(0);
+    for (const Scalar v : contrast_history_) sum += v;
+    contrast_ = sum / Scalar(window);
+  }
+
+  std::vector<Scalar> twin_distances_;
+  std::vector<Scalar> contrast_history_;
+  std::size_t contrast_next_{0};
+  Scalar contrast_{0};
   static constexpr int kLongAgo = 1 << 30;
   int cycles_since_measurement_{kLongAgo};
 };

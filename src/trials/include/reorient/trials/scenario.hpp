@@ -57,6 +57,9 @@ struct Scenario {
   /// sideline of the −x half, facing into the field (the start position of §4.3, not on the centre line
   /// so the view is not mirror-ambiguous).
   Pose2d start{-1.5, -2.0, 1.5707963267948966};
+  /// How alike the hall looks from the twin poses, in [0, 1] (sim::RoomParams::twin_similarity): 0 is
+  /// the generator's asymmetric hall, 1 a hall the half turn maps onto itself. Real halls lie between.
+  double room_twin_similarity{0.0};
   TrialEvent event{TrialEvent::twin_belief};
   TrialMotion motion{TrialMotion::stand};
   /// Waypoints of the walk (world frame, m) and its speeds.

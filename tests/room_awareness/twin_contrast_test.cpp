@@ -1,0 +1,132 @@
+// Twin contrast: the distances of the perception to the model under each twin, and the check that
+// makes the room-awareness abstain in a hall that looks the same from the twins.
+#include <catch2/catch.hpp>
+#include <rapidcheck/catch.h>
+
+#include <algorithm>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "reorient/features/room_awareness/room_awareness.hpp"
+#include "reorient/features/room_awareness/twin_contrast.hpp"
+#include "synthetic_room.hpp"
+
+using namespace reorient;
+using reorient::testing::perceive_columns;
+using reorient::testing::random_histogram;
+using reorient::testing::random_room;
+
+namespace {
+
+/// A model of a hall the half turn maps onto itself: tile t and its twin tile hold the same histogram.
+BackgroundModel<double> symmetric_room(const Cylinderd& cyl, std::mt19937& rng) {
+  BackgroundModel<double> model(cyl.tiles(), 10);
+  for (int t = 0; t < cyl.tiles(); ++t) {
+    const int twin = cyl.rotate_tile(t, 1, 2);
+    model.update(t, t < twin ? random_histogram<double>(rng) : model.mean(twin));
+  }
+  return model;
+}
+
+}  // namespace
+
+TEST_CASE("The twin distances find the twin whose model tiles the perception came from", "[room_awareness][contrast]") {
+  const Cylinderd cyl(CylinderParams<double>{});
+  std::mt19937 rng(3);
+  const BackgroundModel<double> room = random_room(cyl, rng);
+  std::vector<double> d;
+  // The camera looks at column 4; an estimate on the twin labels what it sees as column 4 + 13.
+  const auto wrong = perceive_columns(cyl, room, 4, 4 + 13, 0.002, rng);
+  twin_distances(cyl, room, wrong, 2, ViewDistanceParams<double>{}, 3, d);
+  REQUIRE(d.size() == 2);
+  CHECK(d[1] < d[0]);
+  CHECK(twin_contrast(d, 0.2) > 0.2);  // above the gate ours.yaml uses
+  const auto right = perceive_columns(cyl, room, 4, 4, 0.002, rng);
+  twin_distances(cyl, room, right, 2, ViewDistanceParams<double>{}, 3, d);
+  CHECK(d[0] < d[1]);
+}
+
+TEST_CASE("A hall that looks the same from both twins has no contrast", "[room_awareness][contrast]") {
+  const Cylinderd cyl(CylinderParams<double>{});
+  std::mt19937 rng(5);
+  const BackgroundModel<double> room = symmetric_room(cyl, rng);
+  std::vector<double> d;
+  const auto seen = perceive_columns(cyl, room, 7, 7 + 13, 0.002, rng);
+  twin_distances(cyl, room, seen, 2, ViewDistanceParams<double>{}, 3, d);
+  CHECK(d[0] == Approx(d[1]).margin(1e-12));
+  CHECK(twin_contrast(d, 0.2) < 1e-9);
+}
+
+TEST_CASE("The contrast is a permutation-invariant number in 0 to 1 that the floor only lowers",
+          "[room_awareness][contrast]") {
+  rc::prop("contrast laws", [] {
+    const auto n = *rc::gen::inRange<std::size_t>(2, 7);
+    const auto raw = *rc::gen::container<std::vector<int>>(n, rc::gen::inRange(0, 100000));
+    std::vector<double> d;
+    for (int v : raw) d.push_back(v / 50000.0);
+    const double floor = *rc::gen::inRange(0, 1000) / 1000.0;
+    const double k = twin_contrast(d, floor);
+    RC_ASSERT(k >= 0.0);
+    RC_ASSERT(k <= 1.0);
+    std::vector<double> p = d;
+    std::reverse(p.begin(), p.end());
+    RC_ASSERT(twin_contrast(p, floor) == k);
+    RC_ASSERT(twin_contrast(d, floor + 0.5) <= k);
+    std::vector<double> equal(n, d[0]);
+    RC_ASSERT(twin_contrast(equal, floor) == 0.0);
+  });
+  CHECK(twin_contrast(std::vector<double>{0.1}, 0.2) == 0.0);  // n = 1: nothing to tell apart
+  CHECK(twin_contrast(std::vector<double>{0.1, std::numeric_limits<double>::infinity()}, 0.2) == 0.0);
+}
+
+TEST_CASE("Unseen twin tiles cost the unseen penalty or are skipped as the view distance says",
+          "[room_awareness][contrast]") {
+  const Cylinderd cyl(CylinderParams<double>{});
+  std::mt19937 rng(9);
+  BackgroundModel<double> half(cyl.tiles(), 10);  // only columns 0…12 trained, as by a robot that stood still
+  for (int t = 0; t < cyl.tiles(); ++t)
+    if (cyl.column_of(t) <= 12) half.update(t, random_histogram<double>(rng));
+  const auto seen = perceive_columns(cyl, half, 5, 5 + 13, 0.002, rng);
+  std::vector<double> d;
+  ViewDistanceParams<double> p;
+  twin_distances(cyl, half, seen, 2, p, 3, d);
+  CHECK(d[0] == Approx(p.unseen_penalty));
+  CHECK(d[1] < 0.01);
+  p.unseen = UnseenTiles::skip;
+  twin_distances(cyl, half, seen, 2, p, 3, d);
+  CHECK(d[0] == std::numeric_limits<double>::infinity());
+  CHECK(twin_contrast(d, 0.2) == 0.0);
+}
+
+TEST_CASE("With min_twin_contrast the room-awareness abstains in a symmetric hall and not in an asymmetric one",
+          "[room_awareness][contrast]") {
+  const SymmetryGroupd field(2, Eigen::Vector2d::Zero());
+  const CameraView<double> cam{Eigen::Vector3d(-1.5, -2.0, 0.5), 1.5707963267948966, 0.0};
+  const Cylinderd cyl(CylinderParams<double>{});
+  const int view_column = cyl.tile_at(expected_view_point(cyl, cam)->theta, 1.0) % cyl.columns();
+  const Pose2d estimate(-1.5, -2.0, 1.5707963267948966);
+  for (const bool symmetric : {true, false}) {
+    std::mt19937 rng(11);
+    const BackgroundModel<double> room = symmetric ? symmetric_room(cyl, rng) : random_room(cyl, rng);
+    RoomAwarenessParams<double> p;
+    p.min_twin_contrast = 0.2;
+    RoomAwarenessd feature(field, p);
+    feature.set_model(room);
+    bool available = false;
+    for (int k = 0; k < 30; ++k) {
+      // The truth looks at the twin's column: the estimate is on the wrong twin.
+      const auto seen = perceive_columns(cyl, room, view_column + 13, view_column, 0.002, rng);
+      available = feature.update(seen, CameraMotion<double>::stationary(cam), estimate, false).available;
+    }
+    CHECK(available == !symmetric);
+    if (symmetric) CHECK(feature.twin_contrast() < 0.05);
+    else CHECK(feature.twin_contrast() > p.min_twin_contrast);
+  }
+  RoomAwarenessParams<double> bad;
+  bad.min_twin_contrast = 1.5;
+  CHECK_THROWS_WITH(RoomAwarenessd(field, bad), Catch::Contains("min_twin_contrast"));
+  bad = RoomAwarenessParams<double>{};
+  bad.contrast_floor = -1;
+  CHECK_THROWS_WITH(RoomAwarenessd(field, bad), Catch::Contains("contrast_floor"));
+}
