@@ -132,7 +132,8 @@ std::function<int()> add_simulate_command(CLI::App& app) {
     const std::string stream_path = (dir / "stream.bin").string();
     std::ofstream stream_file(stream_path, std::ios::binary | std::ios::trunc);
     if (!stream_file) throw InputError("simulate: cannot write '" + stream_path + "'");
-    trials::StreamWriter stream(stream_file);
+    // run_trial fuses with the scenario's robot configuration's combine params, else the defaults.
+    trials::StreamWriter stream(stream_file, scenario.robot ? scenario.robot->combine : CombineParams<double>{});
 
     std::vector<trials::FrameRecord> history, snapshots;
     trials::TrialObserver obs;

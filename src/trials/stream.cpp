@@ -74,7 +74,13 @@ std::uint8_t enum_byte(E e) {
 }
 
 /// Every field of RoomAwarenessParams, one by one: a replay must build the very same instance, and a
-/// field added to the params without being added here would silently fall back to its default.
+/// field added to the params without being added here would silently fall back to its default. The
+/// size check below catches such an addition on the common 64-bit ABIs: when it fires, write the new
+/// field here and in read_params, bump kStreamVersion, and update the size.
+#if defined(__x86_64__) || defined(__aarch64__)
+static_assert(sizeof(RoomAwarenessParams<double>) == 256,
+              "RoomAwarenessParams changed: record the new field in the stream (put_params / read_params)");
+#endif
 void put_params(std::ostream& out, const RoomAwarenessParams<double>& p) {
   put_f64(out, p.cylinder.radius);
   put_i32(out, p.cylinder.rows);
@@ -108,12 +114,17 @@ void put_params(std::ostream& out, const RoomAwarenessParams<double>& p) {
   put_f64(out, p.landmark_fraction);
   put_bool(out, p.twin_aware_motion);
   put_u32(out, p.seed);
+  put_f64(out, p.min_twin_contrast);
+  put_i32(out, p.min_contrast_tiles);
+  put_f64(out, p.contrast_floor);
 }
 
 void put_segment_header(std::ostream& out, const RoomAwarenessParams<double>& params,
-                        const std::vector<ViewRegion>& regions, const BackgroundModel<double>& model) {
+                        const CombineParams<double>& combine, const std::vector<ViewRegion>& regions,
+                        const BackgroundModel<double>& model) {
   put_u8(out, static_cast<std::uint8_t>(kSegmentTag));
   put_params(out, params);
+  put_f64(out, combine.floor);
   put_u32(out, static_cast<std::uint32_t>(regions.size()));
   for (const ViewRegion& r : regions) {
     put_u32(out, static_cast<std::uint32_t>(r.label.size()));
@@ -287,7 +298,7 @@ CameraView<double> read_camera(Reader& r, const char* what) {
   return c;
 }
 
-RoomAwarenessParams<double> read_params(Reader& r) {
+RoomAwarenessParams<double> read_params(Reader& r, std::uint32_t version) {
   const std::uint64_t at = r.offset();
   RoomAwarenessParams<double> p;
   p.cylinder.radius = r.f64("cylinder radius");
@@ -322,6 +333,14 @@ RoomAwarenessParams<double> read_params(Reader& r) {
   p.landmark_fraction = r.f64("landmark_fraction");
   p.twin_aware_motion = r.boolean("twin_aware_motion");
   p.seed = r.u32("seed");
+  if (version >= 2) {
+    p.min_twin_contrast = r.f64("min_twin_contrast");
+    p.min_contrast_tiles = r.int_in("min_contrast_tiles", 1, 1 << 30);
+    p.contrast_floor = r.f64("contrast_floor");
+  } else {
+    // Recorded before the twin contrast existed: the feature ran without its check.
+    p.min_twin_contrast = 0;
+  }
   try {
     p.validate();
   } catch (const InvalidArgument& e) {
@@ -330,10 +349,19 @@ RoomAwarenessParams<double> read_params(Reader& r) {
   return p;
 }
 
-StreamSegment read_segment(Reader& r, const SymmetryGroupd& group) {
+StreamSegment read_segment(Reader& r, const SymmetryGroupd& group, std::uint32_t version) {
   const std::uint64_t at = r.offset();
   StreamSegment s;
-  s.params = read_params(r);
+  s.params = read_params(r, version);
+  if (version >= 2) {
+    const std::uint64_t combine_at = r.offset();
+    s.combine.floor = r.f64("combine floor");
+    try {
+      s.combine.validate();
+    } catch (const InvalidArgument& e) {
+      r.fail(combine_at, e.what());
+    }
+  }
   const std::uint32_t regions = r.count("region count", kMaxRegions);
   for (std::uint32_t i = 0; i < regions; ++i) {
     ViewRegion v;
@@ -427,7 +455,9 @@ bool same_group(const SymmetryGroupd& a, const SymmetryGroupd& b) {
 
 }  // namespace
 
-StreamWriter::StreamWriter(std::ostream& out) : out_(out) {}
+StreamWriter::StreamWriter(std::ostream& out, const CombineParams<double>& combine) : out_(out), combine_(combine) {
+  combine_.validate();
+}
 
 StreamWriter::~StreamWriter() {
   if (!finished_ && segments_ > 0 && std::uncaught_exceptions() == 0) {
@@ -447,7 +477,7 @@ void StreamWriter::begin_segment(const RoomAwarenessd& fresh) {
   }
   REORIENT_CHECK(same_group(fresh.group(), group_), "StreamWriter::begin_segment: the feature's group (order ",
                  fresh.group().order(), ") is not the stream's (order ", group_.order(), ")");
-  put_segment_header(out_, fresh.params(), fresh.regions(), fresh.model());
+  put_segment_header(out_, fresh.params(), combine_, fresh.regions(), fresh.model());
   ++segments_;
 }
 
@@ -499,7 +529,7 @@ void write_stream(std::ostream& out, const Stream& stream) {
   put_header(out, stream.group);
   std::uint64_t frames = 0;
   for (const auto& s : stream.segments) {
-    put_segment_header(out, s.params, s.regions, s.model);
+    put_segment_header(out, s.params, s.combine, s.regions, s.model);
     for (const auto& f : s.frames) {
       put_frame(out, f);
       ++frames;
@@ -518,8 +548,9 @@ Stream read_stream(std::istream& in, const std::string& source) {
     r.fail(0, "not a reorient stream (bad magic, expected 'REORSTRM')");
   const std::uint64_t version_at = r.offset();
   const std::uint32_t version = r.u32("version");
-  if (version != kStreamVersion)
-    r.fail(version_at, detail::concat("stream version ", version, ", this build reads version ", kStreamVersion));
+  if (version < kStreamOldestVersion || version > kStreamVersion)
+    r.fail(version_at, detail::concat("stream version ", version, ", this build reads versions ", kStreamOldestVersion,
+                                      " to ", kStreamVersion));
   const std::uint64_t bins_at = r.offset();
   const std::uint32_t bins = r.u32("histogram bins");
   if (bins != static_cast<std::uint32_t>(kColourBins))
@@ -554,7 +585,7 @@ Stream read_stream(std::istream& in, const std::string& source) {
       break;
     }
     if (tag == kSegmentTag) {
-      s.segments.push_back(read_segment(r, s.group));
+      s.segments.push_back(read_segment(r, s.group, version));
     } else if (tag == kFrameTag) {
       if (s.segments.empty()) r.fail(at, "frame record before the first segment");
       StreamSegment& seg = s.segments.back();

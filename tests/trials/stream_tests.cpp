@@ -34,12 +34,16 @@ struct Recording {
   int available{0};
 };
 
+/// Bytes of a segment written after the seed since version 2: the twin contrast's f64, i32, f64 and the
+/// combine floor's f64.
+constexpr std::size_t kStreamNewerParamBytes = 8 + 4 + 8 + 8;
+
 /// Records `scenario` (trial seed 7, room seed 1) through the observer.
 Recording record_trial(const Scenario& s) {
   const TrialWorld world = make_world(s, 1);
   std::ostringstream out(std::ios::binary);
   Recording r;
-  StreamWriter writer(out);
+  StreamWriter writer(out, s.robot ? s.robot->combine : CombineParams<double>{});
   std::optional<Cylinder<double>> cyl;
   TrialObserver obs;
   obs.on_frame = [&](const FrameRecord& f) {
@@ -187,6 +191,24 @@ TEST_CASE("Falls and penalties replay bit for bit: their confidence resets are r
   }
 }
 
+TEST_CASE("A robot configuration with the twin contrast check on and another combine floor replays bit for bit", "[trials][stream][replay]") {
+  Scenario s = builtin_scenario("wrong-side-head");
+  s.training_s = 10.0;
+  s.timeout_s = 3.0;
+  s.observe_after_command_s = 1.0;
+  RobotConfig robot;
+  robot.room_awareness.cylinder = make_world(s, 1).cylinder;
+  robot.room_awareness.min_twin_contrast = 0.05;
+  robot.combine.floor = 0.05;
+  s.robot = robot;
+  const Recording rec = record_trial(s);
+  const Stream stream = read(rec.bytes);
+  REQUIRE(stream.segments.size() == 2);
+  CHECK(stream.segments[1].combine.floor == 0.05);
+  CHECK(replay(stream, std::nullopt).bit_identical);
+  CHECK(stream.segments[1].params.min_twin_contrast == 0.05);
+}
+
 TEST_CASE("A trial in the hexagonal arena replays bit for bit with its six twins", "[trials][stream][replay]") {
   Scenario s = builtin_scenario("hexagon-wrong-twin");
   s.training_s = 10.0;
@@ -257,6 +279,45 @@ TEST_CASE("An override with another cylinder is rejected naming the field", "[tr
   CHECK_THROWS_AS(replay(s, p), InvalidArgument);
 }
 
+TEST_CASE("The twin-contrast parameters are recorded and a version 1 stream reads with the check off", "[trials][stream]") {
+  const Stream s = read(recording().bytes);
+  Stream changed = s;
+  for (auto& seg : changed.segments) {
+    seg.params.min_twin_contrast = 0.25;
+    seg.params.min_contrast_tiles = 5;
+    seg.params.contrast_floor = 0.125;
+  }
+  std::ostringstream out(std::ios::binary);
+  write_stream(out, changed);
+  const Stream back = read(out.str());
+  CHECK(back.segments[1].params.min_twin_contrast == 0.25);
+  CHECK(back.segments[1].params.min_contrast_tiles == 5);
+  CHECK(back.segments[1].params.contrast_floor == 0.125);
+
+  // Version 1: the same records without the fields written after the seed since version 2 (the
+  // recording had the contrast check off, as every version 1 recording).
+  REQUIRE(s.segments[0].params.min_twin_contrast == 0);
+  std::ostringstream current(std::ios::binary);
+  write_stream(current, s);
+  std::string v1 = current.str();
+  put_u32_at(v1, 8, 1);
+  // Each segment's params end with the seed and the newer fields, then come the u32 region count (0),
+  // the model's training flag and its u64 byte count, then the model text.
+  const std::size_t newer = kStreamNewerParamBytes;
+  std::size_t from = 0;
+  for (int k = 0; k < 2; ++k) {
+    const std::size_t at = v1.find("reorient-background-model", from);
+    REQUIRE(at != std::string::npos);
+    v1.erase(at - 8 - 1 - 4 - newer, newer);
+    from = at - newer + 1;
+  }
+  const Stream old = read(v1);
+  REQUIRE(old.segments.size() == 2);
+  CHECK(old.segments[0].params.min_twin_contrast == 0);
+  CHECK(old.segments[0].params.seed == s.segments[0].params.seed);
+  CHECK(replay(old, std::nullopt).bit_identical);
+}
+
 TEST_CASE("A truncated stream is rejected with the offset of the missing field", "[trials][stream][errors]") {
   const std::string& full = recording().bytes;
   const std::size_t frame = first_frame_at(full);
@@ -281,8 +342,10 @@ TEST_CASE("Bad magic or another version or absurd counts are rejected with their
   CHECK_THAT(read_error("hello, this is not a stream at all"), Contains("magic"));
 
   std::string version = full;
-  put_u32_at(version, 8, 2);
-  CHECK_THAT(read_error(version), Contains("byte 8:") && Contains("version 2"));
+  put_u32_at(version, 8, kStreamVersion + 1);
+  CHECK_THAT(read_error(version), Contains("byte 8:") && Contains("version " + std::to_string(kStreamVersion + 1)));
+  put_u32_at(version, 8, 0);
+  CHECK_THAT(read_error(version), Contains("byte 8:") && Contains("version 0"));
 
   // The model's byte count at its limit and beyond: an absurd size is refused before anything is read,
   // a large one that the data does not hold ends as a truncation (memory follows the bytes that arrive).
