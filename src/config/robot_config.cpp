@@ -103,6 +103,7 @@ void room_awareness_fields(V& v, P&... p) {
   v.field("min_twin_contrast", p.min_twin_contrast...);
   v.field("min_contrast_tiles", p.min_contrast_tiles...);
   v.field("contrast_floor", p.contrast_floor...);
+  v.field("contrast_evidence_temperature", p.contrast_evidence_temperature...);
 }
 
 template <class V, class... P>

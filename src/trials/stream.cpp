@@ -78,7 +78,7 @@ std::uint8_t enum_byte(E e) {
 /// size check below catches such an addition on the common 64-bit ABIs: when it fires, write the new
 /// field here and in read_params, bump kStreamVersion, and update the size.
 #if defined(__x86_64__) || defined(__aarch64__)
-static_assert(sizeof(RoomAwarenessParams<double>) == 256,
+static_assert(sizeof(RoomAwarenessParams<double>) == 272,
               "RoomAwarenessParams changed: record the new field in the stream (put_params / read_params)");
 #endif
 void put_params(std::ostream& out, const RoomAwarenessParams<double>& p) {
@@ -117,6 +117,7 @@ void put_params(std::ostream& out, const RoomAwarenessParams<double>& p) {
   put_f64(out, p.min_twin_contrast);
   put_i32(out, p.min_contrast_tiles);
   put_f64(out, p.contrast_floor);
+  put_f64(out, p.contrast_evidence_temperature);
 }
 
 void put_segment_header(std::ostream& out, const RoomAwarenessParams<double>& params,
@@ -341,6 +342,8 @@ RoomAwarenessParams<double> read_params(Reader& r, std::uint32_t version) {
     // Recorded before the twin contrast existed: the feature ran without its check.
     p.min_twin_contrast = 0;
   }
+  // Before version 3 the feature had no contrast evidence to fuse.
+  p.contrast_evidence_temperature = version >= 3 ? r.f64("contrast_evidence_temperature") : 0.0;
   try {
     p.validate();
   } catch (const InvalidArgument& e) {

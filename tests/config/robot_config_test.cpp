@@ -203,6 +203,7 @@ TEST_CASE("Our configuration file is the library default with the twin-contrast 
   CHECK(ours.room_awareness.min_twin_contrast == 0.2);
   RobotConfig expected;
   expected.room_awareness.min_twin_contrast = 0.2;
+  expected.room_awareness.contrast_evidence_temperature = 0.05;
   CHECK(ours == expected);
 }
 

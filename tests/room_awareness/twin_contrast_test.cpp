@@ -130,3 +130,35 @@ TEST_CASE("With min_twin_contrast the room-awareness abstains in a symmetric hal
   bad.contrast_floor = -1;
   CHECK_THROWS_WITH(RoomAwarenessd(field, bad), Catch::Contains("contrast_floor"));
 }
+
+TEST_CASE("The contrast evidence points at the twin the perception came from and follows a relabel",
+          "[room_awareness][contrast]") {
+  const SymmetryGroupd field(2, Eigen::Vector2d::Zero());
+  const CameraView<double> cam{Eigen::Vector3d(-1.5, -2.0, 0.5), 1.5707963267948966, 0.0};
+  const Cylinderd cyl(CylinderParams<double>{});
+  const int view_column = cyl.tile_at(expected_view_point(cyl, cam)->theta, 1.0) % cyl.columns();
+  const Pose2d estimate(-1.5, -2.0, 1.5707963267948966);
+  std::mt19937 rng(13);
+  const BackgroundModel<double> room = random_room(cyl, rng);
+  RoomAwarenessParams<double> p;
+  p.min_twin_contrast = 0.2;
+  p.contrast_evidence_temperature = 0.05;
+  RoomAwarenessd feature(field, p);
+  feature.set_model(room);
+  CHECK_FALSE(feature.contrast_evidence().available);
+  for (int k = 0; k < 20; ++k)
+    feature.update(perceive_columns(cyl, room, view_column + 13, view_column, 0.002, rng),
+                   CameraMotion<double>::stationary(cam), estimate, false);
+  REQUIRE(feature.contrast_evidence().available);
+  CHECK(feature.contrast_evidence().confidence[1] > 0.9);  // the truth is the estimate's twin
+  // The estimate jumps to its twin (a flip): the same distances now say "you are right".
+  const Pose2d flipped = field.apply(1, estimate);
+  const CameraView<double> flipped_cam{Eigen::Vector3d(1.5, 2.0, 0.5), -1.5707963267948966, 0.0};
+  feature.update(perceive_columns(cyl, room, view_column + 13, view_column + 13, 0.002, rng),
+                 CameraMotion<double>::stationary(flipped_cam), flipped, false);
+  CHECK(feature.contrast_evidence().confidence[0] > 0.9);
+  feature.reset_confidences();
+  CHECK_FALSE(feature.contrast_evidence().available);
+  p.contrast_evidence_temperature = -0.1;
+  CHECK_THROWS_WITH(RoomAwarenessd(field, p), Catch::Contains("contrast_evidence_temperature"));
+}

@@ -3,7 +3,8 @@
 #    nearest to, so the feature's confidences permute exactly with the twins;
 #  - the twin-contrast check: evidence only while the hall itself tells the twins apart where the camera
 #    looks (min_twin_contrast), so a hall that looks alike from both ends gives no command rather than
-#    a wrong one;
+#    a wrong one, and the twin distances' own verdict fused next to the view confidences
+#    (contrast_evidence_temperature);
 #  - the behaviour pauses training while the evidence is against the pose (the controller's default);
 # and the teammates' ball fused in by the SPL/NAO example (team_ball). Keys not listed keep the library
 # defaults (docs/configuration.md).
@@ -14,6 +15,7 @@ room_awareness:
   twin_aware_motion: true  # F^R about the nearest twin's camera (our addition to §3.5.2)
   min_twin_contrast: 0.2   # averaged twin contrast needed for evidence (docs/room-awareness.md)
   contrast_floor: 0.2      # τ of the contrast, SSD units
+  contrast_evidence_temperature: 0.05  # T of c_m ∝ exp(−D̄_m / T), SSD units
   cylinder:
     radius: 4          # m (§3.4.1)
     rows: 2

@@ -138,6 +138,9 @@ class ReorientingLocalization {
     out_.trained = !in.fallen && !in.penalised && (in.pose_trusted || trusted_next_);
     const SymmetryEvidence<Scalar>& room = feature_.update(seen_.tiles, out_.motion, est, out_.trained);
     evidence_.assign(1, room);
+    // The twin distances' own verdict, when the feature computes it (contrast_evidence_temperature > 0).
+    if (params_.room_awareness.contrast_evidence_temperature > Scalar(0))
+      evidence_.push_back(feature_.contrast_evidence());
     if (auto more = extra(est)) evidence_.push_back(std::move(*more));
     out_.fused = combine(evidence_, params_.combine);
     gate_evidence_ = out_.fused;

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <random>
 #include <utility>
@@ -62,6 +63,10 @@ struct RoomAwarenessParams {
   Scalar min_twin_contrast{0};
   int min_contrast_tiles{3};  ///< perceived tiles a frame needs for a contrast, ≥ 1
   Scalar contrast_floor{0.2};  ///< τ of the contrast, in the SSD units of eq. 3.21, ≥ 0
+  /// Temperature T of the contrast evidence (contrast_evidence()), in SSD units; 0 disables it. The twin
+  /// distances, averaged over average_cycles, become c_m ∝ exp(−D̄_m / T): a direct comparison of the
+  /// perception with the model under each twin, next to the view filter's.
+  Scalar contrast_evidence_temperature{0};
 
   void validate() const {
     using std::isfinite;
@@ -78,6 +83,9 @@ struct RoomAwarenessParams {
                    "RoomAwarenessParams: min_twin_contrast must be in [0, 1], got ", min_twin_contrast);
     REORIENT_CHECK(isfinite(contrast_floor) && contrast_floor >= Scalar(0),
                    "RoomAwarenessParams: contrast_floor must be finite and >= 0, got ", contrast_floor);
+    REORIENT_CHECK(isfinite(contrast_evidence_temperature) && contrast_evidence_temperature >= Scalar(0),
+                   "RoomAwarenessParams: contrast_evidence_temperature must be finite and >= 0, got ",
+                   contrast_evidence_temperature);
     REORIENT_CHECK(min_contrast_tiles >= 1, "RoomAwarenessParams: min_contrast_tiles must be >= 1, got ",
                    min_contrast_tiles);
   }
@@ -104,6 +112,7 @@ class RoomAwareness {
         rng_(params_.seed) {
     check_regions(cylinder_, regions_);
     fractions_.assign(regions_.size(), Scalar(0));
+    contrast_evidence_.set_neutral(group_.order());
   }
 
   /// One frame (see the file comment). Returns the evidence for `estimate`'s twins, valid until the next
@@ -114,7 +123,10 @@ class RoomAwareness {
     check_perceived(cylinder_, perceived);
     if (last_estimate_) {
       const int k = group_.closest_element(*last_estimate_, estimate, metric_);
-      if (k != 0) confidence_.relabel(k);
+      if (k != 0) {
+        confidence_.relabel(k);
+        relabel_distances(k);
+      }
     }
     last_estimate_ = estimate;
 
@@ -167,7 +179,15 @@ class RoomAwareness {
   void reset_confidences() {
     confidence_.reset();
     evidence_.confidence.assign(evidence_.confidence.size(), Scalar(0));
+    mean_distances_.clear();
+    contrast_evidence_.set_neutral(group_.order());
   }
+
+  /// The contrast evidence of the last update (params.contrast_evidence_temperature > 0): c_m ∝
+  /// exp(−(D̄_m − min D̄) / T) over the averaged twin distances, indexed like last_evidence(); unavailable
+  /// when disabled, before a frame with a distance for every twin, after reset_confidences(), and while
+  /// the averaged contrast is below min_twin_contrast.
+  const SymmetryEvidence<Scalar>& contrast_evidence() const { return contrast_evidence_; }
 
   /// Replaces the background model (e.g. one loaded with BackgroundModel::load); tiles must match.
   void set_model(BackgroundModel<Scalar> model) {
@@ -239,9 +259,58 @@ class RoomAwareness {
     Scalar sum(0);
     for (const Scalar v : contrast_history_) sum += v;
     contrast_ = sum / Scalar(window);
+    update_contrast_evidence();
+  }
+
+  // D̄_m: exponential average over about average_cycles frames of the twin distances; frames with a twin
+  // unmeasured (+∞) leave it unchanged.
+  void update_contrast_evidence() {
+    const Scalar T = params_.contrast_evidence_temperature;
+    const int n = group_.order();
+    if (!(T > Scalar(0))) return;
+    bool finite = true;
+    for (const Scalar d : twin_distances_) finite = finite && d < std::numeric_limits<Scalar>::infinity();
+    if (finite) {
+      if (mean_distances_.empty()) {
+        mean_distances_ = twin_distances_;
+      } else {
+        const Scalar a = Scalar(1) / Scalar(params_.confidence.average_cycles);
+        for (int m = 0; m < n; ++m)
+          mean_distances_[static_cast<std::size_t>(m)] +=
+              a * (twin_distances_[static_cast<std::size_t>(m)] - mean_distances_[static_cast<std::size_t>(m)]);
+      }
+    }
+    if (mean_distances_.empty()) {
+      contrast_evidence_.set_neutral(n);
+      return;
+    }
+    const Scalar lo = *std::min_element(mean_distances_.begin(), mean_distances_.end());
+    contrast_evidence_.confidence.resize(static_cast<std::size_t>(n));
+    Scalar sum(0);
+    for (int m = 0; m < n; ++m) {
+      using std::exp;
+      const Scalar w = exp(-(mean_distances_[static_cast<std::size_t>(m)] - lo) / T);
+      contrast_evidence_.confidence[static_cast<std::size_t>(m)] = w;
+      sum += w;
+    }
+    for (auto& c : contrast_evidence_.confidence) c /= sum;
+    // The same gate as the view confidences': where the hall does not tell the twins apart, the small
+    // differences left in D̄ are noise and the training history, not evidence.
+    contrast_evidence_.available = params_.min_twin_contrast <= Scalar(0) || contrast_ >= params_.min_twin_contrast;
+  }
+
+  // The estimate jumped to its k-th twin: distance m of the old frame is distance m − k of the new one.
+  void relabel_distances(int k) {
+    if (mean_distances_.empty()) return;
+    const int n = group_.order();
+    std::vector<Scalar> old = mean_distances_;
+    for (int m = 0; m < n; ++m)
+      mean_distances_[static_cast<std::size_t>(m)] = old[static_cast<std::size_t>((m + k) % n)];
   }
 
   std::vector<Scalar> twin_distances_;
+  std::vector<Scalar> mean_distances_;
+  SymmetryEvidence<Scalar> contrast_evidence_;
   std::vector<Scalar> contrast_history_;
   std::size_t contrast_next_{0};
   Scalar contrast_{0};
