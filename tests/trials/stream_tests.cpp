@@ -34,9 +34,9 @@ struct Recording {
   int available{0};
 };
 
-/// Bytes of a segment written after the seed since version 2: the twin contrast's f64, i32, f64 and the
-/// combine floor's f64.
-constexpr std::size_t kStreamNewerParamBytes = 8 + 4 + 8 + 8;
+/// Bytes of a segment written after the seed since version 2: the twin contrast's f64, i32, f64, the
+/// contrast evidence temperature's f64 (version 3) and the combine floor's f64.
+constexpr std::size_t kStreamNewerParamBytes = 8 + 4 + 8 + 8 + 8;
 
 /// Records `scenario` (trial seed 7, room seed 1) through the observer.
 Recording record_trial(const Scenario& s) {
@@ -191,7 +191,7 @@ TEST_CASE("Falls and penalties replay bit for bit: their confidence resets are r
   }
 }
 
-TEST_CASE("A robot configuration with the twin contrast check on and another combine floor replays bit for bit", "[trials][stream][replay]") {
+TEST_CASE("A robot configuration with the twin contrast on and another combine floor replays bit for bit", "[trials][stream][replay]") {
   Scenario s = builtin_scenario("wrong-side-head");
   s.training_s = 10.0;
   s.timeout_s = 3.0;
@@ -199,14 +199,19 @@ TEST_CASE("A robot configuration with the twin contrast check on and another com
   RobotConfig robot;
   robot.room_awareness.cylinder = make_world(s, 1).cylinder;
   robot.room_awareness.min_twin_contrast = 0.05;
+  robot.room_awareness.contrast_evidence_temperature = 0.05;
   robot.combine.floor = 0.05;
   s.robot = robot;
   const Recording rec = record_trial(s);
   const Stream stream = read(rec.bytes);
   REQUIRE(stream.segments.size() == 2);
   CHECK(stream.segments[1].combine.floor == 0.05);
+  CHECK(stream.segments[1].params.contrast_evidence_temperature == 0.05);
   CHECK(replay(stream, std::nullopt).bit_identical);
-  CHECK(stream.segments[1].params.min_twin_contrast == 0.05);
+  // Without the contrast evidence the fusion gives other confidences.
+  RoomAwarenessParams<double> off = stream.segments[0].params;
+  off.contrast_evidence_temperature = 0;
+  CHECK_FALSE(replay(stream, off).bit_identical);
 }
 
 TEST_CASE("A trial in the hexagonal arena replays bit for bit with its six twins", "[trials][stream][replay]") {
@@ -286,6 +291,7 @@ TEST_CASE("The twin-contrast parameters are recorded and a version 1 stream read
     seg.params.min_twin_contrast = 0.25;
     seg.params.min_contrast_tiles = 5;
     seg.params.contrast_floor = 0.125;
+    seg.params.contrast_evidence_temperature = 0.0625;
   }
   std::ostringstream out(std::ios::binary);
   write_stream(out, changed);
@@ -293,6 +299,7 @@ TEST_CASE("The twin-contrast parameters are recorded and a version 1 stream read
   CHECK(back.segments[1].params.min_twin_contrast == 0.25);
   CHECK(back.segments[1].params.min_contrast_tiles == 5);
   CHECK(back.segments[1].params.contrast_floor == 0.125);
+  CHECK(back.segments[1].params.contrast_evidence_temperature == 0.0625);
 
   // Version 1: the same records without the fields written after the seed since version 2 (the
   // recording had the contrast check off, as every version 1 recording).
@@ -311,9 +318,26 @@ TEST_CASE("The twin-contrast parameters are recorded and a version 1 stream read
     v1.erase(at - 8 - 1 - 4 - newer, newer);
     from = at - newer + 1;
   }
+  // Version 2: without the contrast evidence temperature (between the contrast floor and the combine
+  // floor).
+  std::string v2 = current.str();
+  put_u32_at(v2, 8, 2);
+  from = 0;
+  for (int k = 0; k < 2; ++k) {
+    const std::size_t at = v2.find("reorient-background-model", from);
+    REQUIRE(at != std::string::npos);
+    v2.erase(at - 8 - 1 - 4 - 8 - 8, 8);
+    from = at - 8 + 1;
+  }
+  const Stream two = read(v2);
+  CHECK(two.segments[1].params.contrast_floor == s.segments[1].params.contrast_floor);
+  CHECK(two.segments[1].params.contrast_evidence_temperature == 0);
+  CHECK(replay(two, std::nullopt).bit_identical);
+
   const Stream old = read(v1);
   REQUIRE(old.segments.size() == 2);
   CHECK(old.segments[0].params.min_twin_contrast == 0);
+  CHECK(old.segments[0].params.contrast_evidence_temperature == 0);
   CHECK(old.segments[0].params.seed == s.segments[0].params.seed);
   CHECK(replay(old, std::nullopt).bit_identical);
 }

@@ -6,11 +6,11 @@
 /// eq. 4.1–4.4). `reorient simulate` writes one (DIR/stream.bin), `reorient replay` reads it
 /// (replay.hpp). See docs/trials.md, "Recorded streams and replay".
 ///
-/// Binary layout, version 2. Every integer is little-endian two's complement of the stated width,
+/// Binary layout, version 3. Every integer is little-endian two's complement of the stated width,
 /// every real an IEEE-754 binary64 stored as its 64 bit pattern (little-endian), so a value read back is
 /// the value written, bit for bit; a bool is one byte, 0 or 1.
 ///
-///     header    8 bytes "REORSTRM", u32 version (2), u32 histogram bins (kColourBins)
+///     header    8 bytes "REORSTRM", u32 version (3), u32 histogram bins (kColourBins)
 ///     group     i32 order n, f64 centre x, f64 centre y, u32 mirror axis count,
 ///               per axis f64 point x, f64 point y, f64 angle
 ///     records   each starts with a one-byte tag:
@@ -26,7 +26,7 @@
 ///                        confidence: f64 window, i32 average_cycles
 ///                        f64 min_trained_fraction, f64 landmark_fraction, bool twin_aware_motion,
 ///                        u32 seed, from version 2: f64 min_twin_contrast, i32 min_contrast_tiles,
-///                        f64 contrast_floor
+///                        f64 contrast_floor, from version 3: f64 contrast_evidence_temperature
 ///               combine  f64 floor of the CombineParams the evidence was fused with (from version 2)
 ///               regions  u32 count, per region u32 label length, label bytes, i32 first_column,
 ///                        i32 columns
@@ -49,13 +49,15 @@
 /// was not) and on the re-entry after a penalty (not penalised after a frame that was), so the writer
 /// records bit 3 on those frames.
 ///
-/// The recorded confidences are the FUSED evidence (combine() of the feature's raw evidence with the
-/// recorded CombineParams, what the controller saw); a replay fuses the same way and compares.
+/// The recorded confidences are the FUSED evidence (combine() of the feature's raw evidence, and of its
+/// contrast evidence when contrast_evidence_temperature > 0 — what the controller saw); a replay fuses
+/// the same way and compares.
 ///
 /// Versions. Version 1 lacks the twin-contrast fields (min_twin_contrast, min_contrast_tiles,
 /// contrast_floor) and the combine floor; such a stream was recorded by a feature without the contrast
 /// check, fused with the default CombineParams, and reads with min_twin_contrast = 0 (the check off)
-/// and the default floor, the same behaviour. Writing always uses the current version.
+/// and the default floor. Versions 1 and 2 lack contrast_evidence_temperature: their features had no
+/// contrast evidence, they read with 0 (off). In each case the behaviour that recorded them. Writing always uses the current version.
 ///
 /// Reading checks everything before use: magic, version, bin count, enum values, that every real is
 /// finite, that every count is within the bounds the data implies (confidences = n, tiles within the
@@ -81,7 +83,7 @@
 namespace reorient::trials {
 
 inline constexpr char kStreamMagic[8] = {'R', 'E', 'O', 'R', 'S', 'T', 'R', 'M'};
-inline constexpr std::uint32_t kStreamVersion = 2;
+inline constexpr std::uint32_t kStreamVersion = 3;
 /// The oldest version read_stream still reads.
 inline constexpr std::uint32_t kStreamOldestVersion = 1;
 
