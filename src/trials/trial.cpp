@@ -33,6 +33,11 @@ std::uint32_t stream_seed(std::uint64_t trial_seed, std::uint32_t stream) {
   return out[0];
 }
 
+bool same_cylinder(const CylinderParams<double>& a, const CylinderParams<double>& b) {
+  return a.radius == b.radius && a.rows == b.rows && a.columns == b.columns && a.z_min == b.z_min &&
+         a.z_max == b.z_max && a.first_column_angle == b.first_column_angle && a.center == b.center;
+}
+
 /// Uniform in [0, 1) from the raw 32-bit output (the std distributions are implementation-defined).
 double unit(std::mt19937& rng) { return static_cast<double>(rng()) / 4294967296.0; }
 /// Standard normal by Box–Muller from two raw draws, for the same reason.
@@ -111,6 +116,10 @@ class Run {
     ReorientingLocalizationParams<double> p;
     if (s.robot) {
       p.room_awareness = s.robot->room_awareness;
+      // A configuration that leaves the cylinder at the library default (the SPL field's) gets the
+      // world's: a file written for the field then also runs in the arena, whose 6-fold group needs a
+      // multiple of 6 columns about its own centre. An explicit cylinder is used as given.
+      if (same_cylinder(p.room_awareness.cylinder, CylinderParams<double>{})) p.room_awareness.cylinder = w.cylinder;
       p.controller = s.robot->controller;
       p.perception = s.robot->perception;
       p.combine = s.robot->combine;

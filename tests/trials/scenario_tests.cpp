@@ -214,3 +214,17 @@ TEST_CASE("Bad scenario files are refused with the file, line and key named", "[
   CHECK_THROWS_AS(load_scenario("/nonexistent/scenario.yaml"), InputError);
   CHECK(resolve_scenario("kidnap-twin").event == TrialEvent::kidnap_twin);
 }
+
+TEST_CASE("A robot configuration with the default cylinder runs in the arena on the arena's cylinder",
+          "[trials][scenario]") {
+  Scenario s = parse_scenario("base: hexagon-wrong-twin\ntraining_s: 20\ntimeout_s: 30\nrobot:\n  room_awareness:\n"
+                              "    min_twin_contrast: 0.2\n",
+                              "arena.yaml");
+  const TrialResult r = run_trial(s, 2, 3);
+  CHECK(r.first_command == ReorientationCommand::flip);
+  CHECK(r.correct);
+  // An explicit cylinder that does not follow the 6-fold group is refused with the reason.
+  s.robot->room_awareness.cylinder.columns = 26;
+  s.robot->room_awareness.cylinder.center = Eigen::Vector2d(1.0, 2.0);
+  CHECK_THROWS_WITH(run_trial(s, 2, 3), Contains("multiple of 6"));
+}
