@@ -352,9 +352,21 @@ TEST_CASE("Training is paused in each pause condition and runs when the pose is 
   CHECK(step(in).pause == TrainingPause::ambiguous);
   in.evidence = evidence({0.0, 0.0});  // freshly reset view confidences
   CHECK(step(in).pause == TrainingPause::ambiguous);
-  // Unavailable evidence: training follows pose trust alone (the model must be able to bootstrap).
+  // Unavailable evidence right after evidence against the pose: that verdict still holds.
+  in.evidence = evidence({0.5, 0.5}, false);
+  CHECK(step(in).pause == TrainingPause::ambiguous);
+  // ... until evidence for the pose arrives; then unavailable evidence trains again.
+  in.evidence = evidence({0.9, 0.1});
+  CHECK(step(in).train_background);
   in.evidence = evidence({0.5, 0.5}, false);
   CHECK(step(in).train_background);
+  {
+    // With no available evidence yet, training follows pose trust alone (the model must bootstrap).
+    Controller fresh(2);
+    Input u = trusted(0.1);
+    u.evidence = evidence({0.5, 0.5}, false);
+    CHECK(fresh.step(u).train_background);
+  }
 
   // Within settle_s after a localization reset.
   in = trusted(0);

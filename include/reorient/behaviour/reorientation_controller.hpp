@@ -167,8 +167,11 @@ class ReorientationController {
   ///     flip disarms flips until a cycle whose (considered) evidence shows no flip condition — a reset
   ///     view confidence gives such a cycle at once, stale evidence never does.
   ///  7. Training (§3.4.3, §4.3) only when none of: fallen, penalised, within settle_s of a command or a
-  ///     reset, cluster_weight < min_cluster_weight or cluster_spread > max_cluster_spread, available
-  ///     evidence with c_0 < max_{m≠0} c_m + margin.
+  ///     reset, cluster_weight < min_cluster_weight or cluster_spread > max_cluster_spread, evidence
+  ///     with c_0 < max_{m≠0} c_m + margin — the current evidence, or while it is unavailable the last
+  ///     available one since the last command or reset (so a feature that falls silent for a few frames
+  ///     does not let a robot on the wrong twin learn its wrong view; with no verdict yet, training
+  ///     bootstraps).
   /// Throws InvalidArgument for evidence of another order, invalid available evidence, an input number
   /// out of range, or a time earlier than the previous cycle's (the state is then unchanged).
   Decision step(const Input& in) {
@@ -217,6 +220,10 @@ class ReorientationController {
       flip_streak_ = purge_streak_ = 0;
       d.reset_confidences = true;
     }
+    // Rule 7's memory: while the evidence is unavailable, its last available verdict about the pose
+    // still holds; a command or a reset starts afresh (the evidence was about the old estimate).
+    if (in.reset || d.command != ReorientationCommand::none) last_against_ = false;
+    else if (considered && order_ > 1) last_against_ = against(e);
 
     d.pause = training_pause(in);
     d.train_background = d.pause == TrainingPause::none;
@@ -267,10 +274,14 @@ class ReorientationController {
     if (in.cluster_weight < params_.min_cluster_weight || in.cluster_spread > params_.max_cluster_spread)
       return TrainingPause::poor_localization;
     const SymmetryEvidence<Scalar>& e = in.evidence;
-    if (params_.pause_training_when_ambiguous && e.available && order_ > 1 &&
-        e.confidence[0] < e.confidence[static_cast<std::size_t>(best_twin(e))] + params_.margin)
+    if (params_.pause_training_when_ambiguous && order_ > 1 && (e.available ? against(e) : last_against_))
       return TrainingPause::ambiguous;
     return TrainingPause::none;
+  }
+
+  /// The evidence does not favour the estimate: c_0 < max_{m≠0} c_m + margin.
+  bool against(const SymmetryEvidence<Scalar>& e) const {
+    return e.confidence[0] < e.confidence[static_cast<std::size_t>(best_twin(e))] + params_.margin;
   }
 
   int order_;
@@ -278,6 +289,7 @@ class ReorientationController {
   std::optional<Scalar> last_time_, last_command_, last_event_;
   int flip_streak_{0}, flip_m_{-1}, purge_streak_{0};
   bool flip_armed_{true};
+  bool last_against_{false};  ///< the last available evidence (since the last command/reset) was against the pose
 };
 
 using ReorientationControllerf = ReorientationController<float>;

@@ -57,7 +57,8 @@ struct RoomAwarenessParams {
   bool twin_aware_motion{true};               ///< F^R about the twin camera nearest each particle (ViewMotion::apply)
   std::uint32_t seed{20121212};               ///< the feature's RNG (motion noise, resampling, injection)
   /// Evidence is available only while the twin contrast (twin_contrast.hpp), averaged over the
-  /// confidence's average_cycles, reaches this, in [0, 1]; 0 disables the check (the thesis has none).
+  /// confidence's average_cycles, reaches this (and until it falls below half of it again), in [0, 1];
+  /// 0 disables the check (the thesis has none).
   /// Guards against halls that look alike from the twins, where the view confidences would confirm any
   /// estimate.
   Scalar min_twin_contrast{0};
@@ -150,7 +151,7 @@ class RoomAwareness {
     evidence_.confidence.assign(confidence_.confidences().begin(), confidence_.confidences().end());
     evidence_.available = view.has_value() && trained_fraction() >= params_.min_trained_fraction &&
                           cycles_since_measurement_ < params_.confidence.average_cycles &&
-                          (params_.min_twin_contrast <= Scalar(0) || contrast_ >= params_.min_twin_contrast);
+                          contrast_open();
     evidence_.landmark.clear();
     for (std::size_t i = 0; i < regions_.size(); ++i)
       if (fractions_[i] >= params_.landmark_fraction && fractions_[i] > Scalar(0)) {
@@ -259,8 +260,14 @@ class RoomAwareness {
     Scalar sum(0);
     for (const Scalar v : contrast_history_) sum += v;
     contrast_ = sum / Scalar(window);
+    // Hysteresis: the gate opens at min_twin_contrast and closes only below half of it, so that the
+    // evidence does not flicker while the head sweeps across parts of the hall of varying contrast.
+    const Scalar open_at = params_.min_twin_contrast;
+    gate_open_ = open_at <= Scalar(0) || contrast_ >= open_at || (gate_open_ && contrast_ >= open_at / Scalar(2));
     update_contrast_evidence();
   }
+
+  bool contrast_open() const { return params_.min_twin_contrast <= Scalar(0) || gate_open_; }
 
   // D̄_m: exponential average over about average_cycles frames of the twin distances; frames with a twin
   // unmeasured (+∞) leave it unchanged.
@@ -296,7 +303,7 @@ class RoomAwareness {
     for (auto& c : contrast_evidence_.confidence) c /= sum;
     // The same gate as the view confidences': where the hall does not tell the twins apart, the small
     // differences left in D̄ are noise and the training history, not evidence.
-    contrast_evidence_.available = params_.min_twin_contrast <= Scalar(0) || contrast_ >= params_.min_twin_contrast;
+    contrast_evidence_.available = contrast_open();
   }
 
   // The estimate jumped to its k-th twin: distance m of the old frame is distance m − k of the new one.
@@ -314,6 +321,7 @@ class RoomAwareness {
   std::vector<Scalar> contrast_history_;
   std::size_t contrast_next_{0};
   Scalar contrast_{0};
+  bool gate_open_{false};
   static constexpr int kLongAgo = 1 << 30;
   int cycles_since_measurement_{kLongAgo};
 };
