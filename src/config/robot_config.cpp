@@ -104,6 +104,8 @@ void room_awareness_fields(V& v, P&... p) {
   v.field("min_contrast_tiles", p.min_contrast_tiles...);
   v.field("contrast_floor", p.contrast_floor...);
   v.field("contrast_evidence_temperature", p.contrast_evidence_temperature...);
+  v.field("training_outlier_distance", p.training_outlier_distance...);
+  v.field("training_outlier_min_count", p.training_outlier_min_count...);
 }
 
 template <class V, class... P>

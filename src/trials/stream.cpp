@@ -78,7 +78,7 @@ std::uint8_t enum_byte(E e) {
 /// size check below catches such an addition on the common 64-bit ABIs: when it fires, write the new
 /// field here and in read_params, bump kStreamVersion, and update the size.
 #if defined(__x86_64__) || defined(__aarch64__)
-static_assert(sizeof(RoomAwarenessParams<double>) == 272,
+static_assert(sizeof(RoomAwarenessParams<double>) == 288,
               "RoomAwarenessParams changed: record the new field in the stream (put_params / read_params)");
 #endif
 void put_params(std::ostream& out, const RoomAwarenessParams<double>& p) {
@@ -118,6 +118,8 @@ void put_params(std::ostream& out, const RoomAwarenessParams<double>& p) {
   put_i32(out, p.min_contrast_tiles);
   put_f64(out, p.contrast_floor);
   put_f64(out, p.contrast_evidence_temperature);
+  put_f64(out, p.training_outlier_distance);
+  put_i32(out, p.training_outlier_min_count);
 }
 
 void put_segment_header(std::ostream& out, const RoomAwarenessParams<double>& params,
@@ -344,6 +346,13 @@ RoomAwarenessParams<double> read_params(Reader& r, std::uint32_t version) {
   }
   // Before version 3 the feature had no contrast evidence to fuse.
   p.contrast_evidence_temperature = version >= 3 ? r.f64("contrast_evidence_temperature") : 0.0;
+  // Before version 4 every trusted frame was learnt.
+  if (version >= 4) {
+    p.training_outlier_distance = r.f64("training_outlier_distance");
+    p.training_outlier_min_count = r.int_in("training_outlier_min_count", 1, 1 << 30);
+  } else {
+    p.training_outlier_distance = 0;
+  }
   try {
     p.validate();
   } catch (const InvalidArgument& e) {

@@ -204,6 +204,7 @@ TEST_CASE("Our configuration file is the library default with the twin-contrast 
   RobotConfig expected;
   expected.room_awareness.min_twin_contrast = 0.2;
   expected.room_awareness.contrast_evidence_temperature = 0.05;
+  expected.room_awareness.training_outlier_distance = 0.15;
   CHECK(ours == expected);
 }
 

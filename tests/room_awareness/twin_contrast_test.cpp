@@ -162,3 +162,43 @@ TEST_CASE("The contrast evidence points at the twin the perception came from and
   p.contrast_evidence_temperature = -0.1;
   CHECK_THROWS_WITH(RoomAwarenessd(field, p), Catch::Contains("contrast_evidence_temperature"));
 }
+
+TEST_CASE("Training rejects views that contradict an established tile and learns those that do not",
+          "[room_awareness][contrast]") {
+  const SymmetryGroupd field(2, Eigen::Vector2d::Zero());
+  const CameraView<double> cam{Eigen::Vector3d(-1.5, -2.0, 0.5), 1.5707963267948966, 0.0};
+  const Cylinderd cyl(CylinderParams<double>{});
+  const Pose2d estimate(-1.5, -2.0, 1.5707963267948966);
+  std::mt19937 rng(17);
+  const BackgroundModel<double> room = random_room(cyl, rng);
+  RoomAwarenessParams<double> p;
+  // Synthetic tiles are only about 0.08 apart in SSD (flat random histograms), real halls 0.2–1: the
+  // threshold sits between the noise of a right view and the synthetic tiles' spacing.
+  p.training_outlier_distance = 0.04;
+  p.training_outlier_min_count = 3;
+  RoomAwarenessd feature(field, p);
+  BackgroundModel<double> established(cyl.tiles(), p.model_window);
+  for (int k = 0; k < 3; ++k)
+    for (int t = 0; t < cyl.tiles(); ++t) established.update(t, room.mean(t));
+  feature.set_model(established);
+  const int column = 5;
+  // The right view of column 5 (a little noise): learnt.
+  auto right = perceive_columns(cyl, room, column, column, 0.002, rng);
+  feature.update(right, CameraMotion<double>::stationary(cam), estimate, true);
+  CHECK(feature.rejected_tiles() == 0);
+  CHECK(feature.model().count(right.front().first) == 4);
+  // The twin's view labelled as column 5 (a wrong pose): every tile contradicts the model, none is learnt.
+  auto wrong = perceive_columns(cyl, room, column + 13, column, 0.002, rng);
+  for (const auto& [tile, h] : wrong) REQUIRE(ssd_distance(room.mean(tile), h) > 0.04);
+  feature.update(wrong, CameraMotion<double>::stationary(cam), estimate, true);
+  CHECK(feature.rejected_tiles() == static_cast<int>(wrong.size()));
+  CHECK(feature.model().count(wrong.front().first) == 4);
+  // Off (0), the same view is learnt as the thesis does.
+  RoomAwarenessd plain(field, RoomAwarenessParams<double>{});
+  plain.set_model(established);
+  plain.update(wrong, CameraMotion<double>::stationary(cam), estimate, true);
+  CHECK(plain.rejected_tiles() == 0);
+  CHECK(plain.model().count(wrong.front().first) == 4);
+  p.training_outlier_distance = -1;
+  CHECK_THROWS_WITH(RoomAwarenessd(field, p), Catch::Contains("training_outlier_distance"));
+}

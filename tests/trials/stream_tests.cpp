@@ -36,7 +36,7 @@ struct Recording {
 
 /// Bytes of a segment written after the seed since version 2: the twin contrast's f64, i32, f64, the
 /// contrast evidence temperature's f64 (version 3) and the combine floor's f64.
-constexpr std::size_t kStreamNewerParamBytes = 8 + 4 + 8 + 8 + 8;
+constexpr std::size_t kStreamNewerParamBytes = 8 + 4 + 8 + 8 + 8 + 4 + 8;
 
 /// Records `scenario` (trial seed 7, room seed 1) through the observer.
 Recording record_trial(const Scenario& s) {
@@ -292,6 +292,8 @@ TEST_CASE("The twin-contrast parameters are recorded and a version 1 stream read
     seg.params.min_contrast_tiles = 5;
     seg.params.contrast_floor = 0.125;
     seg.params.contrast_evidence_temperature = 0.0625;
+    seg.params.training_outlier_distance = 0.1875;
+    seg.params.training_outlier_min_count = 7;
   }
   std::ostringstream out(std::ios::binary);
   write_stream(out, changed);
@@ -300,6 +302,8 @@ TEST_CASE("The twin-contrast parameters are recorded and a version 1 stream read
   CHECK(back.segments[1].params.min_contrast_tiles == 5);
   CHECK(back.segments[1].params.contrast_floor == 0.125);
   CHECK(back.segments[1].params.contrast_evidence_temperature == 0.0625);
+  CHECK(back.segments[1].params.training_outlier_distance == 0.1875);
+  CHECK(back.segments[1].params.training_outlier_min_count == 7);
 
   // Version 1: the same records without the fields written after the seed since version 2 (the
   // recording had the contrast check off, as every version 1 recording).
@@ -318,17 +322,32 @@ TEST_CASE("The twin-contrast parameters are recorded and a version 1 stream read
     v1.erase(at - 8 - 1 - 4 - newer, newer);
     from = at - newer + 1;
   }
-  // Version 2: without the contrast evidence temperature (between the contrast floor and the combine
-  // floor).
+  // Version 2: without the contrast evidence temperature and the training outlier fields (between the
+  // contrast floor and the combine floor).
   std::string v2 = current.str();
   put_u32_at(v2, 8, 2);
   from = 0;
   for (int k = 0; k < 2; ++k) {
     const std::size_t at = v2.find("reorient-background-model", from);
     REQUIRE(at != std::string::npos);
-    v2.erase(at - 8 - 1 - 4 - 8 - 8, 8);
-    from = at - 8 + 1;
+    v2.erase(at - 8 - 1 - 4 - 8 - 12 - 8, 20);
+    from = at - 20 + 1;
   }
+  // Version 3: without the training outlier fields (f64 distance, i32 count before the combine floor).
+  std::string v3 = current.str();
+  put_u32_at(v3, 8, 3);
+  from = 0;
+  for (int k = 0; k < 2; ++k) {
+    const std::size_t at = v3.find("reorient-background-model", from);
+    REQUIRE(at != std::string::npos);
+    v3.erase(at - 8 - 1 - 4 - 8 - 12, 12);
+    from = at - 12 + 1;
+  }
+  const Stream three = read(v3);
+  CHECK(three.segments[1].params.training_outlier_distance == 0);
+  CHECK(three.segments[1].params.contrast_evidence_temperature ==
+        s.segments[1].params.contrast_evidence_temperature);
+  CHECK(replay(three, std::nullopt).bit_identical);
   const Stream two = read(v2);
   CHECK(two.segments[1].params.contrast_floor == s.segments[1].params.contrast_floor);
   CHECK(two.segments[1].params.contrast_evidence_temperature == 0);

@@ -5,6 +5,8 @@
 #    looks (min_twin_contrast), so a hall that looks alike from both ends gives no command rather than
 #    a wrong one, and the twin distances' own verdict fused next to the view confidences
 #    (contrast_evidence_temperature);
+#  - training rejects views that contradict established tiles (training_outlier_distance), so a robot
+#    that is wrong without knowing it (kidnapped) does not overwrite the hall it has learnt;
 #  - the behaviour pauses training while the evidence is against the pose (the controller's default);
 # and the teammates' ball fused in by the SPL/NAO example (team_ball). Keys not listed keep the library
 # defaults (docs/configuration.md).
@@ -16,6 +18,7 @@ room_awareness:
   min_twin_contrast: 0.2   # averaged twin contrast needed for evidence (docs/room-awareness.md)
   contrast_floor: 0.2      # τ of the contrast, SSD units
   contrast_evidence_temperature: 0.05  # T of c_m ∝ exp(−D̄_m / T), SSD units
+  training_outlier_distance: 0.15      # SSD to an established tile above which a view is not learnt
   cylinder:
     radius: 4          # m (§3.4.1)
     rows: 2

@@ -68,6 +68,13 @@ struct RoomAwarenessParams {
   /// distances, averaged over average_cycles, become c_m ∝ exp(−D̄_m / T): a direct comparison of the
   /// perception with the model under each twin, next to the view filter's.
   Scalar contrast_evidence_temperature{0};
+  /// Training rejects a perceived histogram whose SSD (eq. 3.21) to an established tile's model exceeds
+  /// this, in SSD units; 0 disables the check (the thesis learns every trusted frame, eq. 3.16–3.17). A
+  /// pose that is wrong maps the view onto tiles that already hold another part of the hall; a right pose
+  /// sees what the tile holds, up to lighting (SSD ≈ 0.001–0.07 in the simulated halls, against 0.2–1 for
+  /// another part). "Established": seen at least training_outlier_min_count times.
+  Scalar training_outlier_distance{0};
+  int training_outlier_min_count{10};
 
   void validate() const {
     using std::isfinite;
@@ -87,6 +94,11 @@ struct RoomAwarenessParams {
     REORIENT_CHECK(isfinite(contrast_evidence_temperature) && contrast_evidence_temperature >= Scalar(0),
                    "RoomAwarenessParams: contrast_evidence_temperature must be finite and >= 0, got ",
                    contrast_evidence_temperature);
+    REORIENT_CHECK(isfinite(training_outlier_distance) && training_outlier_distance >= Scalar(0),
+                   "RoomAwarenessParams: training_outlier_distance must be finite and >= 0, got ",
+                   training_outlier_distance);
+    REORIENT_CHECK(training_outlier_min_count >= 1,
+                   "RoomAwarenessParams: training_outlier_min_count must be >= 1, got ", training_outlier_min_count);
     REORIENT_CHECK(min_contrast_tiles >= 1, "RoomAwarenessParams: min_contrast_tiles must be >= 1, got ",
                    min_contrast_tiles);
   }
@@ -145,8 +157,15 @@ class RoomAwareness {
     reorient::region_fractions(cylinder_, filter_.particles(), regions_, fractions_);
 
     update_contrast(perceived);
+    rejected_ = 0;
     if (pose_trusted)
-      for (const auto& [tile, histogram] : perceived) model_.update(tile, histogram);
+      for (const auto& [tile, histogram] : perceived) {
+        if (contradicts_model(tile, histogram)) {
+          ++rejected_;
+          continue;
+        }
+        model_.update(tile, histogram);
+      }
 
     evidence_.confidence.assign(confidence_.confidences().begin(), confidence_.confidences().end());
     evidence_.available = view.has_value() && trained_fraction() >= params_.min_trained_fraction &&
@@ -207,6 +226,9 @@ class RoomAwareness {
   /// The twin contrast κ averaged over the last average_cycles frames (0 before the first frame), and
   /// the last frame's twin distances D_m (twin_contrast.hpp).
   Scalar twin_contrast() const { return contrast_; }
+  /// Perceived tiles the last update did not learn because they contradicted the model
+  /// (training_outlier_distance).
+  int rejected_tiles() const { return rejected_; }
   const std::vector<Scalar>& twin_distances() const { return twin_distances_; }
   const BackgroundModel<Scalar>& model() const { return model_; }
   /// Mutable for pausing training (set_training) and the like.
@@ -267,6 +289,12 @@ class RoomAwareness {
     update_contrast_evidence();
   }
 
+  bool contradicts_model(int tile, const ColourHistogram<Scalar>& h) const {
+    const Scalar limit = params_.training_outlier_distance;
+    return limit > Scalar(0) && model_.count(tile) >= params_.training_outlier_min_count &&
+           ssd_distance(model_.mean(tile), h) > limit;
+  }
+
   bool contrast_open() const { return params_.min_twin_contrast <= Scalar(0) || gate_open_; }
 
   // D̄_m: exponential average over about average_cycles frames of the twin distances; frames with a twin
@@ -322,6 +350,7 @@ class RoomAwareness {
   std::size_t contrast_next_{0};
   Scalar contrast_{0};
   bool gate_open_{false};
+  int rejected_{0};
   static constexpr int kLongAgo = 1 << 30;
   int cycles_since_measurement_{kLongAgo};
 };

@@ -6,7 +6,7 @@
 /// eq. 4.1–4.4). `reorient simulate` writes one (DIR/stream.bin), `reorient replay` reads it
 /// (replay.hpp). See docs/trials.md, "Recorded streams and replay".
 ///
-/// Binary layout, version 3. Every integer is little-endian two's complement of the stated width,
+/// Binary layout, version 4. Every integer is little-endian two's complement of the stated width,
 /// every real an IEEE-754 binary64 stored as its 64 bit pattern (little-endian), so a value read back is
 /// the value written, bit for bit; a bool is one byte, 0 or 1.
 ///
@@ -26,7 +26,8 @@
 ///                        confidence: f64 window, i32 average_cycles
 ///                        f64 min_trained_fraction, f64 landmark_fraction, bool twin_aware_motion,
 ///                        u32 seed, from version 2: f64 min_twin_contrast, i32 min_contrast_tiles,
-///                        f64 contrast_floor, from version 3: f64 contrast_evidence_temperature
+///                        f64 contrast_floor, from version 3: f64 contrast_evidence_temperature,
+///                        from version 4: f64 training_outlier_distance, i32 training_outlier_min_count
 ///               combine  f64 floor of the CombineParams the evidence was fused with (from version 2)
 ///               regions  u32 count, per region u32 label length, label bytes, i32 first_column,
 ///                        i32 columns
@@ -83,7 +84,7 @@
 namespace reorient::trials {
 
 inline constexpr char kStreamMagic[8] = {'R', 'E', 'O', 'R', 'S', 'T', 'R', 'M'};
-inline constexpr std::uint32_t kStreamVersion = 3;
+inline constexpr std::uint32_t kStreamVersion = 4;
 /// The oldest version read_stream still reads.
 inline constexpr std::uint32_t kStreamOldestVersion = 1;
 
