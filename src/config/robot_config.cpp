@@ -1,11 +1,9 @@
 #include "reorient/config/robot_config.hpp"
 
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <utility>
 
@@ -298,14 +296,7 @@ void validate_robot_config(const RobotConfig& config, const std::string& source)
 }
 
 RobotConfig parse_robot_config(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    std::string where = source;
-    if (!e.mark.is_null()) where += ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
-    throw InputError(where + ": malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = parse_yaml_document(yaml_text, source);
   RobotConfig config;
   YamlFields fields(root, source);
   read_robot_config(fields, config);
@@ -315,12 +306,7 @@ RobotConfig parse_robot_config(const std::string& yaml_text, const std::string& 
 }
 
 RobotConfig load_robot_config(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open robot configuration: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read robot configuration: " + std::strerror(errno));
-  return parse_robot_config(text.str(), path);
+  return parse_robot_config(read_text_file(path, "robot configuration"), path);
 }
 
 std::string to_yaml(const RobotConfig& config) {

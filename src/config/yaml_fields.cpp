@@ -1,7 +1,11 @@
 #include "reorient/config/yaml_fields.hpp"
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
 #include <system_error>
 
 #include "reorient/error.hpp"
@@ -235,6 +239,25 @@ std::vector<YAML::Node> YamlFields::read_sequence(const YAML::Node& node, const 
   items.reserve(size);
   for (const YAML::Node& item : node) items.push_back(item);
   return items;
+}
+
+YAML::Node parse_yaml_document(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    std::string where = source;
+    if (!e.mark.is_null()) where += ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
+    throw InputError(where + ": malformed YAML: " + e.msg);
+  }
+}
+
+std::string read_text_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open " + what + ": " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read " + what + ": " + std::strerror(errno));
+  return text.str();
 }
 
 }  // namespace reorient

@@ -1,9 +1,7 @@
 #include "reorient/trials/scenario.hpp"
 
-#include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <array>
 #include <sstream>
 
@@ -133,14 +131,7 @@ Scenario builtin_scenario(const std::string& name) {
 }
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    std::string where = source;
-    if (!e.mark.is_null()) where += ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
-    throw InputError(where + ": malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = parse_yaml_document(yaml_text, source);
   YamlFields f(root, source);
   std::string base = "wrong-side-head";
   f.get("base", base);
@@ -200,11 +191,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
 }
 
 Scenario load_scenario(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open scenario file: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), path);
+  return parse_scenario(read_text_file(path, "scenario file"), path);
 }
 
 Scenario resolve_scenario(const std::string& name_or_file) {

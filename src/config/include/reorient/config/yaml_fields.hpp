@@ -156,4 +156,10 @@ class YamlFields {
   std::shared_ptr<State> state_;
 };
 
+/// The YAML document in `text`; InputError "source:line:column: malformed YAML: …" when it does not parse.
+YAML::Node parse_yaml_document(const std::string& text, const std::string& source);
+
+/// The whole file at `path`; InputError "path: cannot open <what>: <reason>" when it cannot be read.
+std::string read_text_file(const std::string& path, const std::string& what);
+
 }  // namespace reorient
