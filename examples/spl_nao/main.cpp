@@ -126,13 +126,7 @@ int run(const Options& opt) {
     const bool snapshot = k == training || k == total - 1;
     if (snapshot) {
       const auto& feature = robot.core().feature();
-      r.view_particles = feature.filter().particles();
-      if (const auto v = expected_view_point(feature.cylinder(), camera_view(c.estimate.pose, f.head_yaw, 0.0, mount)))
-        for (int m = 0; m < group.order(); ++m)
-          r.expected_views.push_back(WallPoint<double>{wrap_angle(v->theta + group.angle(m)), v->z});
-      r.true_view = expected_view_point(feature.cylinder(), camera_view(truth, f.head_yaw, 0.0, mount));
-      r.confidence_window = std::min(feature.params().confidence.window, pi_v<double> / group.order());
-      for (const auto& tile : robot.core().perception().tiles) r.perceived_tiles.push_back(tile.first);
+      trials::record_views(r, feature, robot.core().perception(), mount, f.head_pitch);
       r.mcl_particles.assign(robot.core().localization().particles().begin(),
                              robot.core().localization().particles().end());
       r.image = bgr.clone();
@@ -142,6 +136,7 @@ int run(const Options& opt) {
       trials::write_png(opt.out + "/camera_" + tag + ".png", trials::plot_camera(r));
       trials::write_png(opt.out + "/cylinder_" + tag + ".png", trials::plot_cylinder(feature.cylinder(), r));
       r.view_particles.clear();
+      r.perceived.clear();
       r.mcl_particles.clear();
       r.image.release();
     }

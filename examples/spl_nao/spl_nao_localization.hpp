@@ -44,7 +44,7 @@ class SplNaoLocalization {
                      const reorient::RobotConfig& config, bool goal_identity_known)
       : loc_(Mcl(reorient::OdometryMotionModel<double>(), reorient::SplSensorModel<double>(field, config.sensor),
                  field.symmetry_group(), config.mcl),
-             camera, params(config, goal_identity_known)),
+             camera, reorient::reorienting_localization_params(config, goal_identity_known)),
         ball_(config.team_ball) {}
 
   /// One frame: localization, both features, the controller, the command applied.
@@ -79,16 +79,6 @@ class SplNaoLocalization {
   const reorient::ReorientingLocalization<Mcl>& core() const { return loc_; }
 
  private:
-  static reorient::ReorientingLocalizationParams<double> params(const reorient::RobotConfig& c, bool gate) {
-    reorient::ReorientingLocalizationParams<double> p;
-    p.room_awareness = c.room_awareness;
-    p.controller = c.controller;
-    p.perception = c.perception;
-    p.combine = c.combine;
-    p.gate_injection = gate;
-    return p;
-  }
-
   reorient::ReorientingLocalization<Mcl> loc_;
   reorient::TeamBall<double> ball_;
 };

@@ -378,9 +378,7 @@ void RenderParams::validate() const {
 }
 
 CameraExtrinsics<double> head_extrinsics(const CameraMount<double>& mount, double head_yaw, double head_pitch) {
-  mount.validate();
-  return CameraExtrinsics<double>::from_head(mount.neck_height, mount.forward, mount.up, head_yaw, head_pitch,
-                                             mount.camera_pitch);
+  return reorient::head_extrinsics(mount, head_yaw, head_pitch);
 }
 
 cv::Mat render(const World& world, const Pose2d& robot_pose, double head_yaw, double head_pitch,

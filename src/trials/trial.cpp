@@ -115,14 +115,11 @@ class Run {
                                                              std::uint32_t feature_seed) {
     ReorientingLocalizationParams<double> p;
     if (s.robot) {
-      p.room_awareness = s.robot->room_awareness;
+      p = reorienting_localization_params(*s.robot, s.goal_known);
       // A configuration that leaves the cylinder at the library default (the SPL field's) gets the
       // world's: a file written for the field then also runs in the arena, whose 6-fold group needs a
       // multiple of 6 columns about its own centre. An explicit cylinder is used as given.
       if (same_cylinder(p.room_awareness.cylinder, CylinderParams<double>{})) p.room_awareness.cylinder = w.cylinder;
-      p.controller = s.robot->controller;
-      p.perception = s.robot->perception;
-      p.combine = s.robot->combine;
     } else {
       p.room_awareness.cylinder = w.cylinder;
       // Sample every pixel at batch resolutions; from 320 px on every 2nd (tiles stay well sampled).
@@ -221,7 +218,11 @@ class Run {
     Step out;
     out.decision = c.decision;
     out.estimate_right = world_.group.closest_element(truth, c.estimate.pose) == 0;
-    out.estimate_right_after = world_.group.closest_element(truth, robot_.localization().estimate().pose) == 0;
+    // Without a command the belief is as the decision saw it; only a command needs a fresh estimate.
+    out.estimate_right_after =
+        c.decision.command == ReorientationCommand::none
+            ? out.estimate_right
+            : world_.group.closest_element(truth, robot_.localization().estimate().pose) == 0;
     if (observer_) record(c, in, std::move(feature_start), bgr);
     ++frame_;
     return out;
@@ -255,19 +256,8 @@ class Run {
     r.evidence_available = c.fused.available;
     r.decision = c.decision;
     r.decision.train_background = c.trained;  // what this frame trained with
-    const auto& feature = robot_.feature();
-    r.view_particles = feature.filter().particles();
-    const Cylinder<double>& cyl = feature.cylinder();
-    const auto& mount = robot_.params().mount;
-    if (const auto v = expected_view_point(cyl, camera_view(c.estimate.pose, in.head_yaw, in.head_pitch, mount)))
-      for (int m = 0; m < world_.group.order(); ++m)
-        r.expected_views.push_back(WallPoint<double>{wrap_angle(v->theta + world_.group.angle(m)), v->z});
-    r.true_camera = camera_view(body_.truth(), in.head_yaw, in.head_pitch, mount);
-    r.true_view = expected_view_point(cyl, r.true_camera);
-    r.confidence_window = std::min(feature.params().confidence.window, pi_v<double> / world_.group.order());
     const Perception<double>& seen = robot_.perception();
-    for (const auto& t : seen.tiles) r.perceived_tiles.push_back(t.first);
-    r.perceived = seen.tiles;
+    record_views(r, robot_.feature(), seen, robot_.params().mount, in.head_pitch);
     r.motion = c.motion;
     r.feature_start = std::move(feature_start);
     r.mcl_particles.assign(robot_.localization().particles().begin(), robot_.localization().particles().end());
@@ -342,6 +332,23 @@ TrialResult run_with(const Scenario& scenario, const TrialWorld& world, std::uin
 }
 
 }  // namespace
+
+void record_views(FrameRecord& r, const RoomAwarenessd& feature, const Perception<double>& seen,
+                  const CameraMount<double>& mount, double head_pitch) {
+  const SymmetryGroupd& g = feature.group();
+  const Cylinder<double>& cyl = feature.cylinder();
+  r.view_particles = feature.filter().particles();
+  r.expected_views.clear();
+  if (const auto v = expected_view_point(cyl, camera_view(r.estimate, r.head_yaw, head_pitch, mount)))
+    for (int m = 0; m < g.order(); ++m)
+      r.expected_views.push_back(WallPoint<double>{wrap_angle(v->theta + g.angle(m)), v->z});
+  r.true_camera = camera_view(r.truth, r.head_yaw, head_pitch, mount);
+  r.true_view = expected_view_point(cyl, r.true_camera);
+  r.confidence_window = std::min(feature.params().confidence.window, pi_v<double> / g.order());
+  r.perceived_tiles.clear();
+  for (const auto& t : seen.tiles) r.perceived_tiles.push_back(t.first);
+  r.perceived = seen.tiles;
+}
 
 const char* to_string(ReorientationCommand c) {
   switch (c) {

@@ -132,8 +132,8 @@ class ReorientingLocalization {
     out_.motion = last_view_ ? CameraMotion<Scalar>{*last_view_, now} : CameraMotion<Scalar>::stationary(now);
     seen_.tiles.clear();
     if (in.image)
-      perceive(*in.image, feature_.cylinder(), est, head_extrinsics(in.head_yaw, in.head_pitch), camera_,
-               params_.perception, seen_);
+      perceive(*in.image, feature_.cylinder(), est, head_extrinsics(params_.mount, in.head_yaw, in.head_pitch),
+               camera_, params_.perception, seen_);
     const bool autonomous = !in.pose_trusted;
     out_.trained = !in.fallen && !in.penalised && (in.pose_trusted || trusted_next_);
     const SymmetryEvidence<Scalar>& room = feature_.update(seen_.tiles, out_.motion, est, out_.trained);
@@ -184,18 +184,10 @@ class ReorientingLocalization {
   }
 
   /// Re-placement (e.g. the sideline after a penalty): the belief becomes equal-weight Gaussian clouds
-  /// around `poses`, count particles spread over them in turn.
+  /// around `poses` (MonteCarloLocalization::initialize_around), and the next cycle is a reset.
   template <class Rng>
   void reinitialize(const std::vector<Pose>& poses, Scalar sigma_xy, Scalar sigma_theta, Rng& rng) {
-    REORIENT_CHECK(!poses.empty(), "ReorientingLocalization::reinitialize: poses must not be empty");
-    std::normal_distribution<Scalar> nxy(Scalar(0), sigma_xy), nth(Scalar(0), sigma_theta);
-    typename Mcl::Belief b(mcl_.params().particle_count);
-    for (std::size_t i = 0; i < b.size(); ++i) {
-      const Pose& p = poses[i % poses.size()];
-      b[i].pose = Pose(p.x() + nxy(rng), p.y() + nxy(rng), p.heading() + nth(rng));
-      b[i].weight = Scalar(1);
-    }
-    mcl_.set_particles(std::move(b));
+    mcl_.initialize_around(poses, sigma_xy, sigma_theta, rng);
     localization_reset();
   }
 
@@ -219,10 +211,6 @@ class ReorientingLocalization {
   const Perception<Scalar>& perception() const { return seen_; }
   const Params& params() const { return params_; }
   const PinholeCamera<Scalar>& camera() const { return camera_; }
-  CameraExtrinsics<Scalar> head_extrinsics(Scalar yaw, Scalar pitch) const {
-    const CameraMount<Scalar>& m = params_.mount;
-    return CameraExtrinsics<Scalar>::from_head(m.neck_height, m.forward, m.up, yaw, pitch, m.camera_pitch);
-  }
 
  private:
   static const Params& checked(const Params& p) {

@@ -284,14 +284,23 @@ class MonteCarloLocalization {
   /// particle_count particles Gaussian around `mean`: σ_xy [m] per axis, σ_θ [rad]; equal weights.
   template <class Rng>
   void initialize_around(const Pose& mean, Scalar sigma_xy, Scalar sigma_theta, Rng& rng) {
+    initialize_around(std::vector<Pose>{mean}, sigma_xy, sigma_theta, rng);
+  }
+
+  /// The same around several poses, particle i around means[i mod |means|]: e.g. every pose the rules
+  /// allow after a re-placement, which on a symmetric field come as twins.
+  template <class Rng>
+  void initialize_around(const std::vector<Pose>& means, Scalar sigma_xy, Scalar sigma_theta, Rng& rng) {
     using std::isfinite;
+    REORIENT_CHECK(!means.empty(), "MonteCarloLocalization::initialize_around: means must not be empty");
     REORIENT_CHECK(isfinite(sigma_xy) && sigma_xy >= Scalar(0),
                    "MonteCarloLocalization::initialize_around: sigma_xy must be finite and >= 0, got ", sigma_xy);
     REORIENT_CHECK(isfinite(sigma_theta) && sigma_theta >= Scalar(0),
                    "MonteCarloLocalization::initialize_around: sigma_theta must be finite and >= 0, got ", sigma_theta);
     particles_.resize(params_.particle_count);
     const Scalar w = Scalar(1) / Scalar(particles_.size());
-    for (auto& p : particles_) p = ParticleType{jitter(mean, sigma_xy, sigma_theta, rng), w};
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+      particles_[i] = ParticleType{jitter(means[i % means.size()], sigma_xy, sigma_theta, rng), w};
   }
 
   /// Moves every particle by a motion-model sample of the odometry increment `delta` (robot frame).

@@ -21,6 +21,7 @@
 #include "reorient/error.hpp"
 #include "reorient/features/room_awareness/cylinder.hpp"
 #include "reorient/geometry/angle.hpp"
+#include "reorient/geometry/pinhole_camera.hpp"
 #include "reorient/geometry/pose2.hpp"
 
 namespace reorient {
@@ -140,6 +141,15 @@ CameraView<Scalar> camera_view(const Pose2<Scalar>& robot, Scalar head_yaw, Scal
   v.elevation = -(head_pitch + mount.camera_pitch);
   v.validate();
   return v;
+}
+
+/// The extrinsics (M_ext, thesis eq. 3.8–3.9) of the camera on `mount` for the head joints: the same
+/// camera camera_view() describes, for projecting tiles into the image.
+template <class Scalar>
+CameraExtrinsics<Scalar> head_extrinsics(const CameraMount<Scalar>& mount, Scalar head_yaw, Scalar head_pitch) {
+  mount.validate();
+  return CameraExtrinsics<Scalar>::from_head(mount.neck_height, mount.forward, mount.up, head_yaw, head_pitch,
+                                             mount.camera_pitch);
 }
 
 /// The camera view of an optical centre and an axis direction, both in the world frame.

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "reorient/behaviour/reorientation_controller.hpp"
+#include "reorient/behaviour/reorienting_localization.hpp"
 #include "reorient/belief/mcl/monte_carlo_localization.hpp"
 #include "reorient/belief/mcl/spl_sensor_model.hpp"
 #include "reorient/config/yaml_fields.hpp"
@@ -46,6 +47,20 @@ RobotConfig load_robot_config(const std::string& path);
 /// Every key of `config`, in member order. Doubles are written in the shortest form that reads back to
 /// the same value (±∞ as `.inf` / `-.inf`), so parse_robot_config(to_yaml(c), s) == c exactly.
 std::string to_yaml(const RobotConfig& config);
+
+/// The sections of `config` that ReorientingLocalization takes (room-awareness, controller, perception,
+/// combine; the mount keeps its default), with the injection gate on when the goal identity is known.
+/// The MCL, sensor and team-ball sections go to the localization and the features themselves.
+inline ReorientingLocalizationParams<double> reorienting_localization_params(const RobotConfig& config,
+                                                                             bool gate_injection) {
+  ReorientingLocalizationParams<double> p;
+  p.room_awareness = config.room_awareness;
+  p.controller = config.controller;
+  p.perception = config.perception;
+  p.combine = config.combine;
+  p.gate_injection = gate_injection;
+  return p;
+}
 
 /// Reads the seven sections from `fields` into `config` (absent keys untouched), for documents that
 /// embed a robot configuration among other keys (e.g. a scenario file). Neither finish() nor validation

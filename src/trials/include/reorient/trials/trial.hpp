@@ -15,6 +15,7 @@
 #include "reorient/belief/mcl/landmark_percepts.hpp"
 #include "reorient/belief/particle_traits.hpp"
 #include "reorient/features/room_awareness/cylinder.hpp"
+#include "reorient/features/room_awareness/histogram_extraction.hpp"
 #include "reorient/features/room_awareness/room_awareness.hpp"
 #include "reorient/features/room_awareness/tile_projection.hpp"
 #include "reorient/features/room_awareness/view_particle.hpp"
@@ -134,6 +135,12 @@ TrialResult run_trial(const Scenario& scenario, const TrialWorld& world, std::ui
 /// As above, calling `observer.on_frame` for every frame of both phases (training and trial).
 TrialResult run_trial(const Scenario& scenario, const TrialWorld& world, std::uint64_t trial_seed,
                       const TrialObserver& observer);
+
+/// Fills the room-awareness part of `r` from the feature after its update and this frame's perception:
+/// view particles, the expected view points of r.estimate and its twins, the true camera (from r.truth)
+/// and its view point, the confidence window, the perceived tiles. Uses r.estimate, r.truth, r.head_yaw.
+void record_views(FrameRecord& r, const RoomAwarenessd& feature, const Perception<double>& seen,
+                  const CameraMount<double>& mount, double head_pitch);
 
 const char* to_string(ReorientationCommand c);
 
