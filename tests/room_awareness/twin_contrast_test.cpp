@@ -29,6 +29,16 @@ BackgroundModel<double> symmetric_room(const Cylinderd& cyl, std::mt19937& rng) 
   return model;
 }
 
+/// The SPL field's group and a robot on the sideline at (−1.5, −2) facing the field, with its camera's
+/// view column on the default cylinder.
+struct SidelineRig {
+  SymmetryGroupd field{2, Eigen::Vector2d::Zero()};
+  CameraView<double> cam{Eigen::Vector3d(-1.5, -2.0, 0.5), 1.5707963267948966, 0.0};
+  Cylinderd cyl{CylinderParams<double>{}};
+  Pose2d estimate{-1.5, -2.0, 1.5707963267948966};
+  int view_column() const { return cyl.tile_at(expected_view_point(cyl, cam)->theta, 1.0) % cyl.columns(); }
+};
+
 }  // namespace
 
 TEST_CASE("The twin distances find the twin whose model tiles the perception came from", "[room_awareness][contrast]") {
@@ -101,11 +111,9 @@ TEST_CASE("Unseen twin tiles cost the unseen penalty or are skipped as the view 
 
 TEST_CASE("With min_twin_contrast the room-awareness abstains in a symmetric hall and not in an asymmetric one",
           "[room_awareness][contrast]") {
-  const SymmetryGroupd field(2, Eigen::Vector2d::Zero());
-  const CameraView<double> cam{Eigen::Vector3d(-1.5, -2.0, 0.5), 1.5707963267948966, 0.0};
-  const Cylinderd cyl(CylinderParams<double>{});
-  const int view_column = cyl.tile_at(expected_view_point(cyl, cam)->theta, 1.0) % cyl.columns();
-  const Pose2d estimate(-1.5, -2.0, 1.5707963267948966);
+  const SidelineRig rig;
+  const auto& [field, cam, cyl, estimate] = rig;
+  const int view_column = rig.view_column();
   for (const bool symmetric : {true, false}) {
     std::mt19937 rng(11);
     const BackgroundModel<double> room = symmetric ? symmetric_room(cyl, rng) : random_room(cyl, rng);
@@ -133,11 +141,9 @@ TEST_CASE("With min_twin_contrast the room-awareness abstains in a symmetric hal
 
 TEST_CASE("The contrast evidence points at the twin the perception came from and follows a relabel",
           "[room_awareness][contrast]") {
-  const SymmetryGroupd field(2, Eigen::Vector2d::Zero());
-  const CameraView<double> cam{Eigen::Vector3d(-1.5, -2.0, 0.5), 1.5707963267948966, 0.0};
-  const Cylinderd cyl(CylinderParams<double>{});
-  const int view_column = cyl.tile_at(expected_view_point(cyl, cam)->theta, 1.0) % cyl.columns();
-  const Pose2d estimate(-1.5, -2.0, 1.5707963267948966);
+  const SidelineRig rig;
+  const auto& [field, cam, cyl, estimate] = rig;
+  const int view_column = rig.view_column();
   std::mt19937 rng(13);
   const BackgroundModel<double> room = random_room(cyl, rng);
   RoomAwarenessParams<double> p;
@@ -165,10 +171,8 @@ TEST_CASE("The contrast evidence points at the twin the perception came from and
 
 TEST_CASE("Training rejects views that contradict an established tile and learns those that do not",
           "[room_awareness][contrast]") {
-  const SymmetryGroupd field(2, Eigen::Vector2d::Zero());
-  const CameraView<double> cam{Eigen::Vector3d(-1.5, -2.0, 0.5), 1.5707963267948966, 0.0};
-  const Cylinderd cyl(CylinderParams<double>{});
-  const Pose2d estimate(-1.5, -2.0, 1.5707963267948966);
+  const SidelineRig rig;
+  const auto& [field, cam, cyl, estimate] = rig;
   std::mt19937 rng(17);
   const BackgroundModel<double> room = random_room(cyl, rng);
   RoomAwarenessParams<double> p;
