@@ -91,11 +91,8 @@ ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParam
         if (f.localization_reset) feature.reset_confidences();
         // The controller saw the fused evidence; fusing the one feature's raw evidence the same way
         // gives the values the stream recorded.
-        // With the contrast evidence on, ReorientingLocalization fuses it next to the view confidences.
-        std::vector<SymmetryEvidence<double>> raw{feature.update(f.perceived, f.motion, f.estimate,
-                                                                 f.train_background)};
-        if (feature.params().contrast_evidence_temperature > 0) raw.push_back(feature.contrast_evidence());
-        const SymmetryEvidence<double> fused = combine(raw, seg.combine);
+        feature.update(f.perceived, f.motion, f.estimate, f.train_background);
+        const SymmetryEvidence<double> fused = combine(feature.evidences(), seg.combine);
         rf.confidence = fused.confidence;
         rf.evidence_available = fused.available;
         // Eq. 4.1: the particles' unweighted mean view point, after this frame's update (where

@@ -7,11 +7,14 @@
 #include <cstdint>
 #include <cstring>
 #include <exception>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "reorient/config/robot_config.hpp"
+#include "reorient/enum_names.hpp"
 #include "reorient/error.hpp"
 
 namespace reorient::trials {
@@ -25,6 +28,7 @@ constexpr std::uint32_t kMaxMirrorAxes = 2 * kMaxOrder;
 constexpr std::uint32_t kMaxRegions = 4096;
 constexpr std::uint32_t kMaxLabel = 4096;
 constexpr std::uint64_t kMaxModelBytes = std::uint64_t(1) << 30;
+constexpr std::uint64_t kMaxSectionBytes = std::uint64_t(1) << 20;
 
 constexpr char kSegmentTag = 'S';
 constexpr char kFrameTag = 'F';
@@ -68,66 +72,19 @@ void put_camera(std::ostream& out, const CameraView<double>& c) {
   put_f64(out, c.elevation);
 }
 
-template <class E>
-std::uint8_t enum_byte(E e) {
-  return static_cast<std::uint8_t>(static_cast<int>(e));
-}
-
-/// Every field of RoomAwarenessParams, one by one: a replay must build the very same instance, and a
-/// field added to the params without being added here would silently fall back to its default. The
-/// size check below catches such an addition on the common 64-bit ABIs: when it fires, write the new
-/// field here and in read_params, bump kStreamVersion, and update the size.
-#if defined(__x86_64__) || defined(__aarch64__)
-static_assert(sizeof(RoomAwarenessParams<double>) == 288,
-              "RoomAwarenessParams changed: record the new field in the stream (put_params / read_params)");
-#endif
-void put_params(std::ostream& out, const RoomAwarenessParams<double>& p) {
-  put_f64(out, p.cylinder.radius);
-  put_i32(out, p.cylinder.rows);
-  put_i32(out, p.cylinder.columns);
-  put_f64(out, p.cylinder.z_min);
-  put_f64(out, p.cylinder.z_max);
-  put_f64(out, p.cylinder.first_column_angle);
-  put_f64(out, p.cylinder.center.x());
-  put_f64(out, p.cylinder.center.y());
-  put_i32(out, p.model_window);
-  const ViewFilterParams<double>& f = p.filter;
-  put_i32(out, f.particles);
-  put_u8(out, enum_byte(f.distance.kind));
-  put_u8(out, enum_byte(f.distance.patch_norm));
-  put_u8(out, enum_byte(f.distance.unseen));
-  put_f64(out, f.distance.unseen_penalty);
-  put_u8(out, enum_byte(f.motion.model));
-  put_f64(out, f.motion.alpha);
-  put_f64(out, f.motion.alpha_per_radian);
-  put_f64(out, f.motion.alpha_per_metre);
-  put_f64(out, f.resample_rate);
-  put_bool(out, f.injection);
-  put_f64(out, f.injection_rate);
-  put_f64(out, f.temperature);
-  put_u8(out, enum_byte(f.initialisation));
-  put_f64(out, f.initial_theta);
-  put_f64(out, f.initial_z);
-  put_f64(out, p.confidence.window);
-  put_i32(out, p.confidence.average_cycles);
-  put_f64(out, p.min_trained_fraction);
-  put_f64(out, p.landmark_fraction);
-  put_bool(out, p.twin_aware_motion);
-  put_u32(out, p.seed);
-  put_f64(out, p.min_twin_contrast);
-  put_i32(out, p.min_contrast_tiles);
-  put_f64(out, p.contrast_floor);
-  put_f64(out, p.contrast_evidence_temperature);
-  put_f64(out, p.training_outlier_distance);
-  put_i32(out, p.training_outlier_min_count);
+/// A section's parameters as the schema writes them (parameter_schema.hpp): u64 byte count, then the
+/// YAML text, whose exact round trip the configuration tests check.
+void put_text(std::ostream& out, const std::string& text) {
+  put_u64(out, text.size());
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
 }
 
 void put_segment_header(std::ostream& out, const RoomAwarenessParams<double>& params,
                         const CombineParams<double>& combine, const std::vector<ViewRegion>& regions,
                         const BackgroundModel<double>& model) {
   put_u8(out, static_cast<std::uint8_t>(kSegmentTag));
-  put_params(out, params);
-  put_f64(out, combine.floor);
+  put_text(out, section_to_yaml(params));
+  put_text(out, section_to_yaml(combine));
   put_u32(out, static_cast<std::uint32_t>(regions.size()));
   for (const ViewRegion& r : regions) {
     put_u32(out, static_cast<std::uint32_t>(r.label.size()));
@@ -251,13 +208,14 @@ class Reader {
     return v;
   }
 
-  /// An enum stored as one byte, with values 0 … last.
+  /// An enum stored as one byte, its index in EnumNames<E> (enum_names.hpp).
   template <class E>
-  E enumeration(const char* what, E last) {
+  E enumeration(const char* what) {
     const std::uint64_t at = offset_;
     const std::uint8_t v = u8(what);
-    if (v > static_cast<int>(last)) fail(at, detail::concat(what, ": unknown value ", int(v)));
-    return static_cast<E>(v);
+    const std::optional<E> e = enum_from_index<E>(v);
+    if (!e) fail(at, detail::concat(what, ": unknown value ", int(v), " (", enum_name_list<E>(), ")"));
+    return *e;
   }
 
   /// `n` bytes of text, read in chunks so that the memory used follows the bytes that really arrive.
@@ -301,7 +259,9 @@ CameraView<double> read_camera(Reader& r, const char* what) {
   return c;
 }
 
-RoomAwarenessParams<double> read_params(Reader& r, std::uint32_t version) {
+/// Versions 1–4 stored the room-awareness parameters field by field, its additions as switches (0 or
+/// false = off); each is read into the component it became, so the same instance is rebuilt.
+RoomAwarenessParams<double> read_legacy_params(Reader& r, std::uint32_t version) {
   const std::uint64_t at = r.offset();
   RoomAwarenessParams<double> p;
   p.cylinder.radius = r.f64("cylinder radius");
@@ -315,11 +275,11 @@ RoomAwarenessParams<double> read_params(Reader& r, std::uint32_t version) {
   p.model_window = r.int_in("model_window", 1, 1 << 30);
   ViewFilterParams<double>& f = p.filter;
   f.particles = r.int_in("filter particles", 1, 1000000);
-  f.distance.kind = r.enumeration("distance kind", ViewDistanceKind::patch);
-  f.distance.patch_norm = r.enumeration("distance patch norm", HistogramNorm::chi2);
-  f.distance.unseen = r.enumeration("distance unseen tiles", UnseenTiles::penalty);
+  f.distance.kind = r.enumeration<ViewDistanceKind>("distance kind");
+  f.distance.patch_norm = r.enumeration<HistogramNorm>("distance patch norm");
+  f.distance.unseen = r.enumeration<UnseenTiles>("distance unseen tiles");
   f.distance.unseen_penalty = r.f64("distance unseen_penalty");
-  f.motion.model = r.enumeration("motion model", ViewMotionModel::static_noise);
+  f.motion.model = r.enumeration<ViewMotionModel>("motion model");
   f.motion.alpha = r.f64("motion alpha");
   f.motion.alpha_per_radian = r.f64("motion alpha_per_radian");
   f.motion.alpha_per_metre = r.f64("motion alpha_per_metre");
@@ -327,31 +287,32 @@ RoomAwarenessParams<double> read_params(Reader& r, std::uint32_t version) {
   f.injection = r.boolean("filter injection");
   f.injection_rate = r.f64("filter injection_rate");
   f.temperature = r.f64("filter temperature");
-  f.initialisation = r.enumeration("filter initialisation", ViewInitialisation::given);
+  f.initialisation = r.enumeration<ViewInitialisation>("filter initialisation");
   f.initial_theta = r.f64("filter initial_theta");
   f.initial_z = r.f64("filter initial_z");
   p.confidence.window = r.f64("confidence window");
   p.confidence.average_cycles = r.int_in("confidence average_cycles", 1, 100000);
   p.min_trained_fraction = r.f64("min_trained_fraction");
   p.landmark_fraction = r.f64("landmark_fraction");
-  p.twin_aware_motion = r.boolean("twin_aware_motion");
+  if (r.boolean("twin_aware_motion")) p.twin_aware_motion.emplace();
   p.seed = r.u32("seed");
+  // Recorded before version 2: the feature ran without the twin contrast; before 3 without its
+  // evidence; before 4 every trusted frame was learnt.
+  double min_twin_contrast = 0, temperature = 0;
+  TwinContrastParams<double> contrast;
   if (version >= 2) {
-    p.min_twin_contrast = r.f64("min_twin_contrast");
-    p.min_contrast_tiles = r.int_in("min_contrast_tiles", 1, 1 << 30);
-    p.contrast_floor = r.f64("contrast_floor");
-  } else {
-    // Recorded before the twin contrast existed: the feature ran without its check.
-    p.min_twin_contrast = 0;
+    min_twin_contrast = r.f64("min_twin_contrast");
+    contrast.min_tiles = r.int_in("min_contrast_tiles", 1, 1 << 30);
+    contrast.floor = r.f64("contrast_floor");
   }
-  // Before version 3 the feature had no contrast evidence to fuse.
-  p.contrast_evidence_temperature = version >= 3 ? r.f64("contrast_evidence_temperature") : 0.0;
-  // Before version 4 every trusted frame was learnt.
+  if (version >= 3) temperature = r.f64("contrast_evidence_temperature");
+  if (min_twin_contrast > 0) contrast.gate = TwinContrastGateParams<double>{min_twin_contrast};
+  if (temperature > 0) contrast.evidence = ContrastEvidenceParams<double>{temperature};
+  if (contrast.gate || contrast.evidence) p.twin_contrast = contrast;
   if (version >= 4) {
-    p.training_outlier_distance = r.f64("training_outlier_distance");
-    p.training_outlier_min_count = r.int_in("training_outlier_min_count", 1, 1 << 30);
-  } else {
-    p.training_outlier_distance = 0;
+    const double distance = r.f64("training_outlier_distance");
+    const int min_count = r.int_in("training_outlier_min_count", 1, 1 << 30);
+    if (distance > 0) p.training_guard = TrainingGuardParams<double>{distance, min_count};
   }
   try {
     p.validate();
@@ -361,11 +322,27 @@ RoomAwarenessParams<double> read_params(Reader& r, std::uint32_t version) {
   return p;
 }
 
+/// A section recorded as its YAML text (version 5 on).
+template <class Params>
+Params read_section(Reader& r, const char* what) {
+  const std::uint64_t at = r.offset();
+  const std::uint64_t bytes = r.u64(what);
+  if (bytes > kMaxSectionBytes) r.fail(at, detail::concat(what, " byte count ", bytes, " exceeds the limit ", kMaxSectionBytes));
+  const std::uint64_t text_at = r.offset();
+  const std::string text = r.text(bytes, what);
+  return parse_section<Params>(text, detail::concat(r.source(), ": byte ", text_at, ": ", what));
+}
+
 StreamSegment read_segment(Reader& r, const SymmetryGroupd& group, std::uint32_t version) {
   const std::uint64_t at = r.offset();
   StreamSegment s;
-  s.params = read_params(r, version);
-  if (version >= 2) {
+  if (version >= 5) {
+    s.params = read_section<RoomAwarenessParams<double>>(r, "room_awareness parameters");
+    s.combine = read_section<CombineParams<double>>(r, "combine parameters");
+  } else {
+    s.params = read_legacy_params(r, version);
+  }
+  if (version >= 2 && version < 5) {
     const std::uint64_t combine_at = r.offset();
     s.combine.floor = r.f64("combine floor");
     try {

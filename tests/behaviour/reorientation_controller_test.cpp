@@ -304,7 +304,7 @@ TEST_CASE("Any evidence sequence gives at most one command per cooldown window",
 
 TEST_CASE("With the thesis training policy ambiguous evidence does not pause training", "[behaviour]") {
   ReorientationControllerParams<double> p;
-  p.pause_training_when_ambiguous = false;
+  REQUIRE_FALSE(p.ambiguity_pause);  // absent by default: the thesis trains whenever localized
   Controller c(2, p);
   Input in = input(evidence({0.1, 0.9}), 0.1);  // the evidence says the estimate is on the twin
   in.cluster_weight = 0.8;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "reorient/config/robot_config.hpp"
 #include "reorient/error.hpp"
@@ -69,8 +70,20 @@ RobotConfig random_valid_config() {
   ra.confidence.window = in(0.01, 1.0);
   ra.confidence.average_cycles = in(1, 100);
   ra.landmark_fraction = in(0.0, 1.0);
-  ra.twin_aware_motion = *rc::gen::arbitrary<bool>();
   ra.seed = *rc::gen::arbitrary<std::uint32_t>();
+  // Each optional component present or absent, with random parameters when present.
+  if (*rc::gen::arbitrary<bool>()) ra.twin_aware_motion.emplace();
+  if (*rc::gen::arbitrary<bool>()) {
+    reorient::TwinContrastParams<double> tc;
+    tc.min_tiles = in(1, 20);
+    tc.floor = in(0.0, 1.0);
+    if (*rc::gen::arbitrary<bool>()) tc.gate = reorient::TwinContrastGateParams<double>{in(0.01, 1.0)};
+    if (*rc::gen::arbitrary<bool>()) tc.evidence = reorient::ContrastEvidenceParams<double>{in(1e-3, 1.0)};
+    ra.twin_contrast = tc;
+  }
+  if (*rc::gen::arbitrary<bool>())
+    ra.training_guard = reorient::TrainingGuardParams<double>{in(1e-3, 2.0), in(1, 100)};
+  if (*rc::gen::arbitrary<bool>()) c.controller.ambiguity_pause.emplace();
 
   c.controller.flip_threshold = in(0.01, 1.0);
   c.controller.margin = in(0.0, 0.99);
@@ -186,26 +199,82 @@ TEST_CASE("The thesis configuration file", "[config][robot_config]") {
   CHECK(ra.filter.resample_rate == 0.02);
   CHECK(ra.filter.injection);
   CHECK(ra.filter.injection_rate == 0.01);
-  // The thesis rotates view particles about the estimated camera only; our default is twin-aware.
+  // No optional component: F^R about the estimated camera only, every trusted view learnt, no contrast.
   CHECK_FALSE(ra.twin_aware_motion);
-  // Apart from that the library defaults are the thesis' final configuration (docs/room-awareness.md);
-  // if a default moves away from the thesis, this says so.
-  RobotConfig thesis_defaults;
-  thesis_defaults.room_awareness.twin_aware_motion = false;
-  thesis_defaults.controller.pause_training_when_ambiguous = false;
-  CHECK(c == thesis_defaults);
+  CHECK_FALSE(ra.twin_contrast);
+  CHECK_FALSE(ra.training_guard);
+  CHECK_FALSE(c.controller.ambiguity_pause);
+  // thesis.yaml is the library's default configuration written out (docs/configuration.md); if a
+  // default moves away from it, this says so.
+  CHECK(c == RobotConfig{});
 }
 
-TEST_CASE("Our configuration file is the library default with the twin-contrast check on", "[config][robot_config]") {
+TEST_CASE("Our configuration file is the library default with four components on", "[config][robot_config]") {
   const RobotConfig ours = reorient::load_robot_config(REORIENT_SOURCE_DIR "/examples/spl_nao/config/ours.yaml");
-  CHECK(ours.room_awareness.twin_aware_motion);
-  CHECK(ours.controller.pause_training_when_ambiguous);
-  CHECK(ours.room_awareness.min_twin_contrast == 0.2);
+  REQUIRE(ours.room_awareness.twin_contrast);
+  REQUIRE(ours.room_awareness.twin_contrast->gate);
+  CHECK(ours.room_awareness.twin_contrast->gate->open_at == 0.2);
   RobotConfig expected;
-  expected.room_awareness.min_twin_contrast = 0.2;
-  expected.room_awareness.contrast_evidence_temperature = 0.05;
-  expected.room_awareness.training_outlier_distance = 0.15;
+  expected.room_awareness.twin_aware_motion.emplace();
+  reorient::TwinContrastParams<double> contrast;
+  contrast.gate = reorient::TwinContrastGateParams<double>{0.2};
+  contrast.evidence = reorient::ContrastEvidenceParams<double>{0.05};
+  expected.room_awareness.twin_contrast = contrast;
+  expected.room_awareness.training_guard = reorient::TrainingGuardParams<double>{0.15, 10};
+  expected.controller.ambiguity_pause.emplace();
   CHECK(ours == expected);
+  // Written out, an empty component is `{}` and an absent one is not there at all.
+  const std::string text = reorient::to_yaml(ours);
+  CHECK_THAT(text, Contains("  twin_aware_motion: {}\n"));
+  CHECK_THAT(reorient::to_yaml(RobotConfig{}), !Contains("twin_aware_motion") && !Contains("training_guard"));
+}
+
+TEST_CASE("A component section switches the component on, its absence leaves it off", "[config][robot_config]") {
+  const RobotConfig on = reorient::parse_robot_config(
+      "room_awareness:\n  training_guard: {}\n  twin_contrast:\n    gate:\n      open_at: 0.3\n"
+      "controller:\n  ambiguity_pause:\n",
+      "robot.yaml");
+  REQUIRE(on.room_awareness.training_guard);
+  CHECK(on.room_awareness.training_guard->max_distance == reorient::TrainingGuardParams<double>{}.max_distance);
+  REQUIRE(on.room_awareness.twin_contrast);
+  CHECK(on.room_awareness.twin_contrast->gate->open_at == 0.3);
+  CHECK_FALSE(on.room_awareness.twin_contrast->evidence);
+  CHECK(on.controller.ambiguity_pause);
+  CHECK_FALSE(on.room_awareness.twin_aware_motion);
+  CHECK_THAT(error_of("room_awareness:\n  training_guard:\n    max_distance: 0\n"),
+             Contains("TrainingGuardParams: max_distance must be finite and > 0, got 0"));
+  CHECK_THAT(error_of("room_awareness:\n  twin_contrast:\n    gate:\n      opens_at: 0.3\n"),
+             Contains("robot.yaml:4:7: room_awareness.twin_contrast.gate.opens_at: unknown key"));
+}
+
+TEST_CASE("Every parameter of the schema is documented in docs/configuration.md", "[config][robot_config]") {
+  // Each section's table follows its heading "### `section`"; a row names the key below the section.
+  const std::string doc = reorient::read_text_file(REORIENT_SOURCE_DIR "/docs/configuration.md", "docs");
+  const std::vector<std::string> keys = reorient::parameter_keys();
+  CHECK(keys.size() > 80);
+  for (const std::string& key : keys) {
+    INFO(key);
+    const std::string section = key.substr(0, key.find('.'));
+    const std::size_t begin = doc.find("### `" + section + "`");
+    REQUIRE(begin != std::string::npos);
+    const std::size_t end = doc.find("\n### ", begin + 1);
+    const std::string table = doc.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+    CHECK_THAT(table, Contains("| `" + key.substr(section.size() + 1) + "` |"));
+  }
+}
+
+TEST_CASE("A section round-trips through its YAML text exactly", "[config][robot_config]") {
+  rc::prop("parse_section(section_to_yaml(p)) == p", [] {
+    const RobotConfig c = random_valid_config();
+    RobotConfig back;
+    back.room_awareness =
+        reorient::parse_section<reorient::RoomAwarenessParams<double>>(reorient::section_to_yaml(c.room_awareness), "s");
+    back.combine = reorient::parse_section<reorient::CombineParams<double>>(reorient::section_to_yaml(c.combine), "s");
+    RobotConfig expected;
+    expected.room_awareness = c.room_awareness;
+    expected.combine = c.combine;
+    RC_ASSERT(back == expected);
+  });
 }
 
 TEST_CASE("An unknown key is named with its line and column", "[config][robot_config][errors]") {

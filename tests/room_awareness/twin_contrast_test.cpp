@@ -109,7 +109,7 @@ TEST_CASE("Unseen twin tiles cost the unseen penalty or are skipped as the view 
   CHECK(twin_contrast(d, 0.2) == 0.0);
 }
 
-TEST_CASE("With min_twin_contrast the room-awareness abstains in a symmetric hall and not in an asymmetric one",
+TEST_CASE("With the twin-contrast gate the room-awareness abstains in a symmetric hall and not in an asymmetric one",
           "[room_awareness][contrast]") {
   const SidelineRig rig;
   const auto& [field, cam, cyl, estimate] = rig;
@@ -118,7 +118,7 @@ TEST_CASE("With min_twin_contrast the room-awareness abstains in a symmetric hal
     std::mt19937 rng(11);
     const BackgroundModel<double> room = symmetric ? symmetric_room(cyl, rng) : random_room(cyl, rng);
     RoomAwarenessParams<double> p;
-    p.min_twin_contrast = 0.2;
+    p.twin_contrast.emplace().gate = TwinContrastGateParams<double>{0.2};
     RoomAwarenessd feature(field, p);
     feature.set_model(room);
     bool available = false;
@@ -128,15 +128,18 @@ TEST_CASE("With min_twin_contrast the room-awareness abstains in a symmetric hal
       available = feature.update(seen, CameraMotion<double>::stationary(cam), estimate, false).available;
     }
     CHECK(available == !symmetric);
-    if (symmetric) CHECK(feature.twin_contrast() < 0.05);
-    else CHECK(feature.twin_contrast() > p.min_twin_contrast);
+    REQUIRE(feature.twin_contrast() != nullptr);
+    if (symmetric) CHECK(feature.twin_contrast()->contrast() < 0.05);
+    else CHECK(feature.twin_contrast()->contrast() > 0.2);
   }
   RoomAwarenessParams<double> bad;
-  bad.min_twin_contrast = 1.5;
-  CHECK_THROWS_WITH(RoomAwarenessd(field, bad), Catch::Contains("min_twin_contrast"));
+  bad.twin_contrast.emplace().gate = TwinContrastGateParams<double>{1.5};
+  CHECK_THROWS_WITH(RoomAwarenessd(field, bad), Catch::Contains("open_at"));
   bad = RoomAwarenessParams<double>{};
-  bad.contrast_floor = -1;
-  CHECK_THROWS_WITH(RoomAwarenessd(field, bad), Catch::Contains("contrast_floor"));
+  bad.twin_contrast.emplace().floor = -1;
+  CHECK_THROWS_WITH(RoomAwarenessd(field, bad), Catch::Contains("floor"));
+  // Absent, the feature computes no contrast at all and never holds its evidence back.
+  CHECK(RoomAwarenessd(field, RoomAwarenessParams<double>{}).twin_contrast() == nullptr);
 }
 
 TEST_CASE("The contrast evidence points at the twin the perception came from and follows a relabel",
@@ -147,26 +150,39 @@ TEST_CASE("The contrast evidence points at the twin the perception came from and
   std::mt19937 rng(13);
   const BackgroundModel<double> room = random_room(cyl, rng);
   RoomAwarenessParams<double> p;
-  p.min_twin_contrast = 0.2;
-  p.contrast_evidence_temperature = 0.05;
+  TwinContrastParams<double>& contrast = p.twin_contrast.emplace();
+  contrast.gate = TwinContrastGateParams<double>{0.2};
+  contrast.evidence = ContrastEvidenceParams<double>{0.05};
   RoomAwarenessd feature(field, p);
   feature.set_model(room);
-  CHECK_FALSE(feature.contrast_evidence().available);
+  const auto contrast_evidence = [&]() -> const SymmetryEvidence<double>& { return feature.twin_contrast()->evidence(); };
+  CHECK_FALSE(contrast_evidence().available);
   for (int k = 0; k < 20; ++k)
     feature.update(perceive_columns(cyl, room, view_column + 13, view_column, 0.002, rng),
                    CameraMotion<double>::stationary(cam), estimate, false);
-  REQUIRE(feature.contrast_evidence().available);
-  CHECK(feature.contrast_evidence().confidence[1] > 0.9);  // the truth is the estimate's twin
+  REQUIRE(contrast_evidence().available);
+  CHECK(contrast_evidence().confidence[1] > 0.9);  // the truth is the estimate's twin
+  // The feature hands both evidences on, view confidences first.
+  REQUIRE(feature.evidences().size() == 2);
+  CHECK(feature.evidences()[1].confidence == contrast_evidence().confidence);
+  CHECK(feature.evidences()[0].confidence == feature.last_evidence().confidence);
   // The estimate jumps to its twin (a flip): the same distances now say "you are right".
   const Pose2d flipped = field.apply(1, estimate);
   const CameraView<double> flipped_cam{Eigen::Vector3d(1.5, 2.0, 0.5), -1.5707963267948966, 0.0};
   feature.update(perceive_columns(cyl, room, view_column + 13, view_column + 13, 0.002, rng),
                  CameraMotion<double>::stationary(flipped_cam), flipped, false);
-  CHECK(feature.contrast_evidence().confidence[0] > 0.9);
+  CHECK(contrast_evidence().confidence[0] > 0.9);
   feature.reset_confidences();
-  CHECK_FALSE(feature.contrast_evidence().available);
-  p.contrast_evidence_temperature = -0.1;
-  CHECK_THROWS_WITH(RoomAwarenessd(field, p), Catch::Contains("contrast_evidence_temperature"));
+  CHECK_FALSE(contrast_evidence().available);
+  p.twin_contrast->evidence->temperature = -0.1;
+  CHECK_THROWS_WITH(RoomAwarenessd(field, p), Catch::Contains("temperature"));
+  // Without its evidence part the component adds no evidence of its own.
+  p.twin_contrast->evidence.reset();
+  RoomAwarenessd gated(field, p);
+  gated.set_model(room);
+  gated.update(perceive_columns(cyl, room, view_column, view_column, 0.002, rng), CameraMotion<double>::stationary(cam),
+               estimate, false);
+  CHECK(gated.evidences().size() == 1);
 }
 
 TEST_CASE("Training rejects views that contradict an established tile and learns those that do not",
@@ -178,8 +194,7 @@ TEST_CASE("Training rejects views that contradict an established tile and learns
   RoomAwarenessParams<double> p;
   // Synthetic tiles are only about 0.08 apart in SSD (flat random histograms), real halls 0.2–1: the
   // threshold sits between the noise of a right view and the synthetic tiles' spacing.
-  p.training_outlier_distance = 0.04;
-  p.training_outlier_min_count = 3;
+  p.training_guard = TrainingGuardParams<double>{0.04, 3};
   RoomAwarenessd feature(field, p);
   BackgroundModel<double> established(cyl.tiles(), p.model_window);
   for (int k = 0; k < 3; ++k)
@@ -197,12 +212,12 @@ TEST_CASE("Training rejects views that contradict an established tile and learns
   feature.update(wrong, CameraMotion<double>::stationary(cam), estimate, true);
   CHECK(feature.rejected_tiles() == static_cast<int>(wrong.size()));
   CHECK(feature.model().count(wrong.front().first) == 4);
-  // Off (0), the same view is learnt as the thesis does.
+  // Without the guard, the same view is learnt as the thesis does.
   RoomAwarenessd plain(field, RoomAwarenessParams<double>{});
   plain.set_model(established);
   plain.update(wrong, CameraMotion<double>::stationary(cam), estimate, true);
   CHECK(plain.rejected_tiles() == 0);
   CHECK(plain.model().count(wrong.front().first) == 4);
-  p.training_outlier_distance = -1;
-  CHECK_THROWS_WITH(RoomAwarenessd(field, p), Catch::Contains("training_outlier_distance"));
+  p.training_guard->max_distance = -1;
+  CHECK_THROWS_WITH(RoomAwarenessd(field, p), Catch::Contains("max_distance"));
 }

@@ -18,8 +18,15 @@ using Catch::Contains;
 
 namespace {
 
+/// `name`, shorter, with the twin-aware F^R and the ambiguity pause (the configuration these checks of
+/// the scenarios' mechanics were written against; the thesis' configuration loses some of these trials
+/// in room 3, docs/trials.md).
 Scenario shortened(const std::string& name) {
   Scenario s = builtin_scenario(name);
+  RobotConfig robot;
+  robot.room_awareness.twin_aware_motion.emplace();
+  robot.controller.ambiguity_pause.emplace();
+  s.robot = robot;
   s.training_s = 20.0;
   s.timeout_s = 40.0;
   s.observe_after_command_s = 3.0;
@@ -218,7 +225,7 @@ TEST_CASE("Bad scenario files are refused with the file, line and key named", "[
 TEST_CASE("A robot configuration with the default cylinder runs in the arena on the arena's cylinder",
           "[trials][scenario]") {
   Scenario s = parse_scenario("base: hexagon-wrong-twin\ntraining_s: 20\ntimeout_s: 30\nrobot:\n  room_awareness:\n"
-                              "    min_twin_contrast: 0.2\n",
+                              "    twin_contrast:\n      gate:\n        open_at: 0.2\n",
                               "arena.yaml");
   const TrialResult r = run_trial(s, 2, 3);
   CHECK(r.first_command == ReorientationCommand::flip);

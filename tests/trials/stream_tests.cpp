@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "reorient/config/robot_config.hpp"
+#include "reorient/config/yaml_fields.hpp"
 #include "reorient/error.hpp"
 #include "reorient/features/room_awareness/evaluation.hpp"
 #include "reorient/trials/replay.hpp"
@@ -33,10 +35,6 @@ struct Recording {
   int segments{0};
   int available{0};
 };
-
-/// Bytes of a segment written after the seed since version 2: the twin contrast's f64, i32, f64, the
-/// contrast evidence temperature's f64 (version 3) and the combine floor's f64.
-constexpr std::size_t kStreamNewerParamBytes = 8 + 4 + 8 + 8 + 8 + 4 + 8;
 
 /// Records `scenario` (trial seed 7, room seed 1) through the observer.
 Recording record_trial(const Scenario& s) {
@@ -198,19 +196,20 @@ TEST_CASE("A robot configuration with the twin contrast on and another combine f
   s.observe_after_command_s = 1.0;
   RobotConfig robot;
   robot.room_awareness.cylinder = make_world(s, 1).cylinder;
-  robot.room_awareness.min_twin_contrast = 0.05;
-  robot.room_awareness.contrast_evidence_temperature = 0.05;
+  TwinContrastParams<double>& contrast = robot.room_awareness.twin_contrast.emplace();
+  contrast.gate = TwinContrastGateParams<double>{0.05};
+  contrast.evidence = ContrastEvidenceParams<double>{0.05};
   robot.combine.floor = 0.05;
   s.robot = robot;
   const Recording rec = record_trial(s);
   const Stream stream = read(rec.bytes);
   REQUIRE(stream.segments.size() == 2);
   CHECK(stream.segments[1].combine.floor == 0.05);
-  CHECK(stream.segments[1].params.contrast_evidence_temperature == 0.05);
+  CHECK(stream.segments[1].params.twin_contrast->evidence->temperature == 0.05);
   CHECK(replay(stream, std::nullopt).bit_identical);
   // Without the contrast evidence the fusion gives other confidences.
   RoomAwarenessParams<double> off = stream.segments[0].params;
-  off.contrast_evidence_temperature = 0;
+  off.twin_contrast->evidence.reset();
   CHECK_FALSE(replay(stream, off).bit_identical);
 }
 
@@ -284,81 +283,110 @@ TEST_CASE("An override with another cylinder is rejected naming the field", "[tr
   CHECK_THROWS_AS(replay(s, p), InvalidArgument);
 }
 
-TEST_CASE("The twin-contrast parameters are recorded and a version 1 stream reads with the check off", "[trials][stream]") {
+TEST_CASE("Every room-awareness parameter and component is recorded through the schema", "[trials][stream]") {
   const Stream s = read(recording().bytes);
   Stream changed = s;
   for (auto& seg : changed.segments) {
-    seg.params.min_twin_contrast = 0.25;
-    seg.params.min_contrast_tiles = 5;
-    seg.params.contrast_floor = 0.125;
-    seg.params.contrast_evidence_temperature = 0.0625;
-    seg.params.training_outlier_distance = 0.1875;
-    seg.params.training_outlier_min_count = 7;
+    seg.params.twin_aware_motion.emplace();
+    TwinContrastParams<double>& c = seg.params.twin_contrast.emplace();
+    c.min_tiles = 5;
+    c.floor = 0.125;
+    c.gate = TwinContrastGateParams<double>{0.25};
+    c.evidence = ContrastEvidenceParams<double>{0.0625};
+    seg.params.training_guard = TrainingGuardParams<double>{0.1875, 7};
+    seg.params.filter.motion.alpha = 0.1 + 0.2;  // a double with no short decimal form
+    seg.combine.floor = 1.0 / 3.0;
   }
   std::ostringstream out(std::ios::binary);
   write_stream(out, changed);
   const Stream back = read(out.str());
-  CHECK(back.segments[1].params.min_twin_contrast == 0.25);
-  CHECK(back.segments[1].params.min_contrast_tiles == 5);
-  CHECK(back.segments[1].params.contrast_floor == 0.125);
-  CHECK(back.segments[1].params.contrast_evidence_temperature == 0.0625);
-  CHECK(back.segments[1].params.training_outlier_distance == 0.1875);
-  CHECK(back.segments[1].params.training_outlier_min_count == 7);
+  for (std::size_t k = 0; k < 2; ++k) {
+    CHECK(section_to_yaml(back.segments[k].params) == section_to_yaml(changed.segments[k].params));
+    CHECK(back.segments[k].combine.floor == 1.0 / 3.0);
+    CHECK(back.segments[k].params.filter.motion.alpha == 0.1 + 0.2);
+  }
+  REQUIRE(back.segments[1].params.twin_contrast);
+  CHECK(*back.segments[1].params.twin_contrast == *changed.segments[1].params.twin_contrast);
+  CHECK(*back.segments[1].params.training_guard == *changed.segments[1].params.training_guard);
+  // The section is plain YAML inside the stream.
+  CHECK(out.str().find("training_guard:\n  max_distance: 0.1875\n  min_count: 7\n") != std::string::npos);
+}
 
-  // Version 1: the same records without the fields written after the seed since version 2 (the
-  // recording had the contrast check off, as every version 1 recording).
-  REQUIRE(s.segments[0].params.min_twin_contrast == 0);
-  std::ostringstream current(std::ios::binary);
-  write_stream(current, s);
-  std::string v1 = current.str();
-  put_u32_at(v1, 8, 1);
-  // Each segment's params end with the seed and the newer fields, then come the u32 region count (0),
-  // the model's training flag and its u64 byte count, then the model text.
-  const std::size_t newer = kStreamNewerParamBytes;
+namespace {
+
+std::string fixture(const char* name) {
+  return reorient::read_text_file(std::string(REORIENT_SOURCE_DIR "/tests/data/") + name, "stream fixture");
+}
+
+/// Erases `bytes` bytes that end `before_seed_end` bytes before each segment's model text (the model's
+/// text is preceded by its u64 byte count, its bool training flag and the u32 region count 0).
+std::string erase_before_model(std::string b, std::size_t end_offset, std::size_t bytes) {
   std::size_t from = 0;
   for (int k = 0; k < 2; ++k) {
-    const std::size_t at = v1.find("reorient-background-model", from);
+    const std::size_t at = b.find("reorient-background-model", from);
     REQUIRE(at != std::string::npos);
-    v1.erase(at - 8 - 1 - 4 - newer, newer);
-    from = at - newer + 1;
+    b.erase(at - 8 - 1 - 4 - end_offset - bytes, bytes);
+    from = at - bytes + 1;
   }
-  // Version 2: without the contrast evidence temperature and the training outlier fields (between the
-  // contrast floor and the combine floor).
-  std::string v2 = current.str();
-  put_u32_at(v2, 8, 2);
-  from = 0;
-  for (int k = 0; k < 2; ++k) {
-    const std::size_t at = v2.find("reorient-background-model", from);
-    REQUIRE(at != std::string::npos);
-    v2.erase(at - 8 - 1 - 4 - 8 - 12 - 8, 20);
-    from = at - 20 + 1;
-  }
-  // Version 3: without the training outlier fields (f64 distance, i32 count before the combine floor).
-  std::string v3 = current.str();
-  put_u32_at(v3, 8, 3);
-  from = 0;
-  for (int k = 0; k < 2; ++k) {
-    const std::size_t at = v3.find("reorient-background-model", from);
-    REQUIRE(at != std::string::npos);
-    v3.erase(at - 8 - 1 - 4 - 8 - 12, 12);
-    from = at - 12 + 1;
-  }
-  const Stream three = read(v3);
-  CHECK(three.segments[1].params.training_outlier_distance == 0);
-  CHECK(three.segments[1].params.contrast_evidence_temperature ==
-        s.segments[1].params.contrast_evidence_temperature);
-  CHECK(replay(three, std::nullopt).bit_identical);
-  const Stream two = read(v2);
-  CHECK(two.segments[1].params.contrast_floor == s.segments[1].params.contrast_floor);
-  CHECK(two.segments[1].params.contrast_evidence_temperature == 0);
-  CHECK(replay(two, std::nullopt).bit_identical);
+  return b;
+}
 
-  const Stream old = read(v1);
-  REQUIRE(old.segments.size() == 2);
-  CHECK(old.segments[0].params.min_twin_contrast == 0);
-  CHECK(old.segments[0].params.contrast_evidence_temperature == 0);
-  CHECK(old.segments[0].params.seed == s.segments[0].params.seed);
-  CHECK(replay(old, std::nullopt).bit_identical);
+}  // namespace
+
+TEST_CASE("Version 1-4 streams read into the components their switches became and replay bit for bit",
+          "[trials][stream]") {
+  // Recorded by the version 4 writer: wrong-side-head (10 s training, 3 s trial, seed 7), the default
+  // configuration of its day (twin-aware motion on, every other addition off).
+  const std::string v4 = fixture("stream_v4_default.bin");
+  const Stream four = read(v4);
+  REQUIRE(four.segments.size() == 2);
+  CHECK(four.segments[1].params.twin_aware_motion);
+  CHECK_FALSE(four.segments[1].params.twin_contrast);
+  CHECK_FALSE(four.segments[1].params.training_guard);
+  CHECK(replay(four, std::nullopt).bit_identical);
+
+  // After the seed, version 4 has f64 min_twin_contrast, i32 min_contrast_tiles, f64 contrast_floor
+  // (version 2), f64 contrast_evidence_temperature (version 3), f64 training_outlier_distance and i32
+  // training_outlier_min_count (version 4), then the f64 combine floor (version 2).
+  std::string v3 = erase_before_model(v4, 8, 12);
+  put_u32_at(v3, 8, 3);
+  std::string v2 = erase_before_model(v4, 8, 20);
+  put_u32_at(v2, 8, 2);
+  std::string v1 = erase_before_model(v4, 0, 8 + 4 + 8 + 8 + 8 + 4 + 8);
+  put_u32_at(v1, 8, 1);
+  for (const std::string* old : {&v3, &v2, &v1}) {
+    const Stream s = read(*old);
+    REQUIRE(s.segments.size() == 2);
+    CHECK(s.segments[1].params.seed == four.segments[1].params.seed);
+    CHECK(s.segments[1].params.twin_aware_motion);
+    CHECK_FALSE(s.segments[1].params.twin_contrast);
+    CHECK_FALSE(s.segments[1].params.training_guard);
+    CHECK(s.segments[1].combine.floor == four.segments[1].combine.floor);
+    CHECK(replay(s, std::nullopt).bit_identical);
+  }
+
+  // Recorded by the version 4 writer with every addition on: min_twin_contrast 0.05, min_contrast_tiles
+  // 4, contrast_floor 0.15, contrast_evidence_temperature 0.05, training_outlier_distance 0.15,
+  // training_outlier_min_count 8, combine floor 0.05.
+  const Stream on = read(fixture("stream_v4_components.bin"));
+  REQUIRE(on.segments.size() == 2);
+  const RoomAwarenessParams<double>& p = on.segments[1].params;
+  CHECK(p.twin_aware_motion);
+  REQUIRE(p.twin_contrast);
+  CHECK(p.twin_contrast->min_tiles == 4);
+  CHECK(p.twin_contrast->floor == 0.15);
+  REQUIRE(p.twin_contrast->gate);
+  CHECK(p.twin_contrast->gate->open_at == 0.05);
+  REQUIRE(p.twin_contrast->evidence);
+  CHECK(p.twin_contrast->evidence->temperature == 0.05);
+  REQUIRE(p.training_guard);
+  CHECK(*p.training_guard == TrainingGuardParams<double>{0.15, 8});
+  CHECK(on.segments[1].combine.floor == 0.05);
+  CHECK(replay(on, std::nullopt).bit_identical);
+  // Re-encoded in the current version, the same stream replays the same.
+  std::ostringstream current(std::ios::binary);
+  write_stream(current, on);
+  CHECK(replay(read(current.str()), std::nullopt).bit_identical);
 }
 
 TEST_CASE("A truncated stream is rejected with the offset of the missing field", "[trials][stream][errors]") {

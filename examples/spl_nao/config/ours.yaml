@@ -1,24 +1,28 @@
-# Our configuration: the thesis' room-awareness (thesis.yaml) with three changes —
-#  - F^R made twin-aware: each view particle rotates about the camera of the estimate's twin it is
-#    nearest to, so the feature's confidences permute exactly with the twins;
-#  - the twin-contrast check: evidence only while the hall itself tells the twins apart where the camera
-#    looks (min_twin_contrast), so a hall that looks alike from both ends gives no command rather than
-#    a wrong one, and the twin distances' own verdict fused next to the view confidences
-#    (contrast_evidence_temperature);
-#  - training rejects views that contradict established tiles (training_outlier_distance), so a robot
-#    that is wrong without knowing it (kidnapped) does not overwrite the hall it has learnt;
-#  - the behaviour pauses training while the evidence is against the pose (the controller's default);
+# Our configuration: the thesis' room-awareness (thesis.yaml, the library default) with four components
+# switched on by their sections —
+#  - twin_aware_motion: F^R made twin-aware: each view particle rotates about the camera of the
+#    estimate's twin it is nearest to, so the feature's confidences permute exactly with the twins;
+#  - twin_contrast: evidence only while the hall itself tells the twins apart where the camera looks
+#    (gate), so a hall that looks alike from both ends gives no command rather than a wrong one, and
+#    the twin distances' own verdict fused next to the view confidences (evidence);
+#  - training_guard: training rejects views that contradict established tiles, so a robot that is
+#    wrong without knowing it (kidnapped) does not overwrite the hall it has learnt;
+#  - controller.ambiguity_pause: the behaviour pauses training while the evidence is against the pose;
 # and the teammates' ball fused in by the SPL/NAO example (team_ball). Keys not listed keep the library
 # defaults (docs/configuration.md).
 #
 # docs/trials.md compares both files over the scenarios of Table 4.1.
 
 room_awareness:
-  twin_aware_motion: true  # F^R about the nearest twin's camera (our addition to §3.5.2)
-  min_twin_contrast: 0.2   # averaged twin contrast needed for evidence (docs/room-awareness.md)
-  contrast_floor: 0.2      # τ of the contrast, SSD units
-  contrast_evidence_temperature: 0.05  # T of c_m ∝ exp(−D̄_m / T), SSD units
-  training_outlier_distance: 0.15      # SSD to an established tile above which a view is not learnt
+  twin_aware_motion: {}    # F^R about the nearest twin's camera (our addition to §3.5.2)
+  twin_contrast:
+    floor: 0.2             # τ of the contrast, SSD units
+    gate:
+      open_at: 0.2         # averaged twin contrast needed for evidence (docs/room-awareness.md)
+    evidence:
+      temperature: 0.05    # T of c_m ∝ exp(−D̄_m / T), SSD units
+  training_guard:
+    max_distance: 0.15     # SSD to an established tile above which a view is not learnt
   cylinder:
     radius: 4          # m (§3.4.1)
     rows: 2
@@ -34,6 +38,6 @@ room_awareness:
     injection: true
     injection_rate: 0.01
 controller:
-  pause_training_when_ambiguous: true
+  ambiguity_pause: {}      # no training while the evidence is against the pose
 team_ball:
   sigma: 0.5           # m, own minus teammate's world ball position, both errors together

@@ -1,18 +1,18 @@
 # The visual room-awareness as the thesis configured it for its closed-loop experiments (§4.3): motion
 # noise α = 0.02 and resample rate 0.02 with injection on, the SSD distance d_ssd and the motion model
 # F^R, on the virtual wall of §3.4.1 with the particle count of §4.2. F^R rotates every view particle
-# about the one estimated camera, as the thesis does (twin_aware_motion: false).
+# about the one estimated camera, as the thesis does (no twin_aware_motion section).
 #
 # The behaviour trains the background whenever the robot is up, in play and localized, whatever the
-# room-awareness says (controller.pause_training_when_ambiguous: false): the thesis' policy, and the
-# cause of its failed trials (§4.3). Our controller's default pauses training instead.
+# room-awareness says (no controller.ambiguity_pause section): the thesis' policy, and the cause of its
+# failed trials (§4.3).
 #
-# Only these parameters are listed; every other key of every section keeps the library default
-# (docs/configuration.md lists them all). Load with reorient::load_robot_config(path), or pass the file
-# to `reorient trials --config`.
+# This is the library's default configuration written out: every key below has its default value and
+# no optional component is present, so an empty file means the same. docs/configuration.md ("The
+# default configuration") lists where the default still differs from the thesis. Load with
+# reorient::load_robot_config(path), or pass the file to `reorient trials --config`.
 
 room_awareness:
-  twin_aware_motion: false  # F^R about the estimated camera only (§3.5.2); ours rotates about each twin's camera
   cylinder:
     radius: 4          # m, radius of the virtual cylindrical wall about the field centre (§3.4.1, Fig. 3.7)
     rows: 2            # tile rows on the wall (§3.4.1: 52 tiles in two rows)
@@ -27,5 +27,3 @@ room_awareness:
     resample_rate: 0.02  # fraction of N resampled per cycle (§4.2.5.1, §4.3: two of one hundred)
     injection: true    # inject particles at the distance minima (§4.2.5.3, §4.3: active injection)
     injection_rate: 0.01  # fraction of N injected per cycle (§3.5.4: one percent)
-controller:
-  pause_training_when_ambiguous: false  # train whenever localized (§3.4.3); ours pauses while the evidence is against the pose

@@ -27,6 +27,8 @@
 #include <utility>
 #include <vector>
 
+#include "reorient/behaviour/ambiguity_pause.hpp"
+#include "reorient/enum_names.hpp"
 #include "reorient/error.hpp"
 #include "reorient/features/room_awareness/cylinder.hpp"
 #include "reorient/features/room_awareness/view_confidence.hpp"
@@ -67,10 +69,10 @@ struct ReorientationControllerParams {
   Scalar max_cluster_spread{Scalar(0.5)};
   /// — (0, 1]: the injection gate on fused evidence needs the winning twin's confidence to reach this.
   Scalar injection_min_confidence{Scalar(0.6)};
-  /// Pause training while the evidence does not favour the estimate (TrainingPause::ambiguous). Off, the
+  /// Pause training while the evidence does not favour the estimate (ambiguity_pause.hpp). Absent, the
   /// background is trained whenever the robot is up, in play and well localized — the thesis' policy
   /// (§3.4.3), which lets a robot standing on the wrong twin learn the wrong background (§4.3's failures).
-  bool pause_training_when_ambiguous{true};
+  std::optional<AmbiguityPauseParams<Scalar>> ambiguity_pause;
 
   /// Throws InvalidArgument naming the first bad field and its value.
   void validate() const {
@@ -100,6 +102,7 @@ struct ReorientationControllerParams {
     REORIENT_CHECK(!isnan(max_cluster_spread) && max_cluster_spread >= Scalar(0),
                    "ReorientationControllerParams: max_cluster_spread must be >= 0 m, got ", max_cluster_spread);
     unit_open_closed("injection_min_confidence", injection_min_confidence);
+    if (ambiguity_pause) ambiguity_pause->validate();
   }
 };
 
@@ -122,9 +125,30 @@ struct ReorientationInput {
 };
 
 enum class ReorientationCommand { none, flip, purge };
+template <>
+struct EnumNames<ReorientationCommand> {
+  static constexpr std::array<std::pair<const char*, ReorientationCommand>, 3> values{{
+    {"none", ReorientationCommand::none},
+    {"flip", ReorientationCommand::flip},
+    {"purge", ReorientationCommand::purge},
+  }};
+};
+
 
 /// Why background training is paused (the first reason that applies, in this order).
 enum class TrainingPause { none, fallen, penalised, settling, poor_localization, ambiguous };
+template <>
+struct EnumNames<TrainingPause> {
+  static constexpr std::array<std::pair<const char*, TrainingPause>, 6> values{{
+    {"none", TrainingPause::none},
+    {"fallen", TrainingPause::fallen},
+    {"penalised", TrainingPause::penalised},
+    {"settling", TrainingPause::settling},
+    {"poor_localization", TrainingPause::poor_localization},
+    {"ambiguous", TrainingPause::ambiguous},
+  }};
+};
+
 
 /// What the caller does in this cycle.
 struct ReorientationDecision {
@@ -274,7 +298,7 @@ class ReorientationController {
     if (in.cluster_weight < params_.min_cluster_weight || in.cluster_spread > params_.max_cluster_spread)
       return TrainingPause::poor_localization;
     const SymmetryEvidence<Scalar>& e = in.evidence;
-    if (params_.pause_training_when_ambiguous && order_ > 1 && (e.available ? against(e) : last_against_))
+    if (params_.ambiguity_pause && order_ > 1 && (e.available ? against(e) : last_against_))
       return TrainingPause::ambiguous;
     return TrainingPause::none;
   }

@@ -136,11 +136,8 @@ class ReorientingLocalization {
                camera_, params_.perception, seen_);
     const bool autonomous = !in.pose_trusted;
     out_.trained = !in.fallen && !in.penalised && (in.pose_trusted || trusted_next_);
-    const SymmetryEvidence<Scalar>& room = feature_.update(seen_.tiles, out_.motion, est, out_.trained);
-    evidence_.assign(1, room);
-    // The twin distances' own verdict, when the feature computes it (contrast_evidence_temperature > 0).
-    if (params_.room_awareness.contrast_evidence_temperature > Scalar(0))
-      evidence_.push_back(feature_.contrast_evidence());
+    feature_.update(seen_.tiles, out_.motion, est, out_.trained);
+    evidence_ = feature_.evidences();
     if (auto more = extra(est)) evidence_.push_back(std::move(*more));
     out_.fused = combine(evidence_, params_.combine);
     gate_evidence_ = out_.fused;

@@ -31,6 +31,7 @@
 #include <utility>
 #include <vector>
 
+#include "reorient/enum_names.hpp"
 #include "reorient/error.hpp"
 #include "reorient/features/room_awareness/background_model.hpp"
 #include "reorient/features/room_awareness/colour_histogram.hpp"
@@ -49,6 +50,14 @@ enum class HistogramNorm {
   ssd,   ///< eq. 3.21
   chi2,  ///< eq. 3.22
 };
+template <>
+struct EnumNames<HistogramNorm> {
+  static constexpr std::array<std::pair<const char*, HistogramNorm>, 2> values{{
+    {"ssd", HistogramNorm::ssd},
+    {"chi2", HistogramNorm::chi2},
+  }};
+};
+
 
 /// How a view hypothesis is scored against the model.
 enum class ViewDistanceKind {
@@ -56,12 +65,29 @@ enum class ViewDistanceKind {
   chi2,   ///< f = χ²; as ssd
   patch,  ///< eq. 3.23: the patch slides along rows and columns; f = `patch_norm`
 };
+template <>
+struct EnumNames<ViewDistanceKind> {
+  static constexpr std::array<std::pair<const char*, ViewDistanceKind>, 3> values{{
+    {"ssd", ViewDistanceKind::ssd},
+    {"chi2", ViewDistanceKind::chi2},
+    {"patch", ViewDistanceKind::patch},
+  }};
+};
+
 
 /// What an unmatched pair (shifted off the band, or onto a tile the model has not seen) contributes.
 enum class UnseenTiles {
   skip,     ///< nothing: the mean is over matched tiles only
   penalty,  ///< `unseen_penalty`, counted like a matched tile
 };
+template <>
+struct EnumNames<UnseenTiles> {
+  static constexpr std::array<std::pair<const char*, UnseenTiles>, 2> values{{
+    {"skip", UnseenTiles::skip},
+    {"penalty", UnseenTiles::penalty},
+  }};
+};
+
 
 template <class Scalar>
 struct ViewDistanceParams {

@@ -34,7 +34,9 @@
 #include "reorient/features/room_awareness/background_model.hpp"
 #include "reorient/features/room_awareness/cylinder.hpp"
 #include "reorient/features/room_awareness/distances.hpp"
-#include "reorient/features/room_awareness/twin_contrast.hpp"
+#include "reorient/features/room_awareness/training_guard.hpp"
+#include "reorient/features/room_awareness/twin_aware_motion.hpp"
+#include "reorient/features/room_awareness/twin_contrast_monitor.hpp"
 #include "reorient/features/room_awareness/view_confidence.hpp"
 #include "reorient/features/room_awareness/view_filter.hpp"
 #include "reorient/features/room_awareness/view_motion_models.hpp"
@@ -46,6 +48,10 @@
 
 namespace reorient {
 
+/// The feature's parameters. Default-constructed, they are the library's default configuration: the
+/// thesis' final configuration (§4.3) with none of the optional components (docs/configuration.md,
+/// "The default configuration", lists where it still differs from the thesis). Each component is an
+/// optional section: present = on, with its own parameters; absent = off, at no cost.
 template <class Scalar>
 struct RoomAwarenessParams {
   CylinderParams<Scalar> cylinder{};          ///< the wall (thesis: r = 4 m, 2 × 26 tiles)
@@ -54,27 +60,13 @@ struct RoomAwarenessParams {
   ViewConfidenceParams<Scalar> confidence{};  ///< window and moving average
   Scalar min_trained_fraction{0.5};           ///< fraction of tiles seen at least once before evidence is available
   Scalar landmark_fraction{0.5};              ///< weight fraction in a region to report it as the landmark in view
-  bool twin_aware_motion{true};               ///< F^R about the twin camera nearest each particle (ViewMotion::apply)
   std::uint32_t seed{20121212};               ///< the feature's RNG (motion noise, resampling, injection)
-  /// Evidence is available only while the twin contrast (twin_contrast.hpp), averaged over the
-  /// confidence's average_cycles, reaches this (and until it falls below half of it again), in [0, 1];
-  /// 0 disables the check (the thesis has none).
-  /// Guards against halls that look alike from the twins, where the view confidences would confirm any
-  /// estimate.
-  Scalar min_twin_contrast{0};
-  int min_contrast_tiles{3};  ///< perceived tiles a frame needs for a contrast, ≥ 1
-  Scalar contrast_floor{0.2};  ///< τ of the contrast, in the SSD units of eq. 3.21, ≥ 0
-  /// Temperature T of the contrast evidence (contrast_evidence()), in SSD units; 0 disables it. The twin
-  /// distances, averaged over average_cycles, become c_m ∝ exp(−D̄_m / T): a direct comparison of the
-  /// perception with the model under each twin, next to the view filter's.
-  Scalar contrast_evidence_temperature{0};
-  /// Training rejects a perceived histogram whose SSD (eq. 3.21) to an established tile's model exceeds
-  /// this, in SSD units; 0 disables the check (the thesis learns every trusted frame, eq. 3.16–3.17). A
-  /// pose that is wrong maps the view onto tiles that already hold another part of the hall; a right pose
-  /// sees what the tile holds, up to lighting (SSD ≈ 0.001–0.07 in the simulated halls, against 0.2–1 for
-  /// another part). "Established": seen at least training_outlier_min_count times.
-  Scalar training_outlier_distance{0};
-  int training_outlier_min_count{10};
+  /// F^R about the twin camera nearest each particle (twin_aware_motion.hpp).
+  std::optional<TwinAwareMotionParams<Scalar>> twin_aware_motion;
+  /// The twin contrast, its gate on the evidence and its own evidence (twin_contrast_monitor.hpp).
+  std::optional<TwinContrastParams<Scalar>> twin_contrast;
+  /// Training refuses views that contradict established tiles (training_guard.hpp).
+  std::optional<TrainingGuardParams<Scalar>> training_guard;
 
   void validate() const {
     using std::isfinite;
@@ -87,20 +79,9 @@ struct RoomAwarenessParams {
         "RoomAwarenessParams: min_trained_fraction must be in [0, 1], got ", min_trained_fraction);
     REORIENT_CHECK(isfinite(landmark_fraction) && landmark_fraction >= Scalar(0) && landmark_fraction <= Scalar(1),
                    "RoomAwarenessParams: landmark_fraction must be in [0, 1], got ", landmark_fraction);
-    REORIENT_CHECK(isfinite(min_twin_contrast) && min_twin_contrast >= Scalar(0) && min_twin_contrast <= Scalar(1),
-                   "RoomAwarenessParams: min_twin_contrast must be in [0, 1], got ", min_twin_contrast);
-    REORIENT_CHECK(isfinite(contrast_floor) && contrast_floor >= Scalar(0),
-                   "RoomAwarenessParams: contrast_floor must be finite and >= 0, got ", contrast_floor);
-    REORIENT_CHECK(isfinite(contrast_evidence_temperature) && contrast_evidence_temperature >= Scalar(0),
-                   "RoomAwarenessParams: contrast_evidence_temperature must be finite and >= 0, got ",
-                   contrast_evidence_temperature);
-    REORIENT_CHECK(isfinite(training_outlier_distance) && training_outlier_distance >= Scalar(0),
-                   "RoomAwarenessParams: training_outlier_distance must be finite and >= 0, got ",
-                   training_outlier_distance);
-    REORIENT_CHECK(training_outlier_min_count >= 1,
-                   "RoomAwarenessParams: training_outlier_min_count must be >= 1, got ", training_outlier_min_count);
-    REORIENT_CHECK(min_contrast_tiles >= 1, "RoomAwarenessParams: min_contrast_tiles must be >= 1, got ",
-                   min_contrast_tiles);
+    if (twin_aware_motion) twin_aware_motion->validate();
+    if (twin_contrast) twin_contrast->validate();
+    if (training_guard) training_guard->validate();
   }
 };
 
@@ -125,7 +106,10 @@ class RoomAwareness {
         rng_(params_.seed) {
     check_regions(cylinder_, regions_);
     fractions_.assign(regions_.size(), Scalar(0));
-    contrast_evidence_.set_neutral(group_.order());
+    if (params_.twin_contrast)
+      contrast_.emplace(*params_.twin_contrast, group_.order(), params_.confidence.average_cycles,
+                        params_.filter.distance);
+    if (params_.training_guard) guard_.emplace(*params_.training_guard);
   }
 
   /// One frame (see the file comment). Returns the evidence for `estimate`'s twins, valid until the next
@@ -138,12 +122,12 @@ class RoomAwareness {
       const int k = group_.closest_element(*last_estimate_, estimate, metric_);
       if (k != 0) {
         confidence_.relabel(k);
-        relabel_distances(k);
+        if (contrast_) contrast_->relabel(k);
       }
     }
     last_estimate_ = estimate;
 
-    const SymmetryGroup<Scalar>* twins = params_.twin_aware_motion ? &group_ : nullptr;
+    const SymmetryGroup<Scalar>* twins = params_.twin_aware_motion ? &group_ : nullptr;  // twin_aware_motion.hpp
     const auto view = expected_view_point(cylinder_, camera.current);
     if (view) {
       const int centre_tile = cylinder_.tile_at(view->theta, clamp_to_band(cylinder_, view->z));
@@ -156,11 +140,11 @@ class RoomAwareness {
     cycles_since_measurement_ = filter_.has_measurement() ? 0 : std::min(cycles_since_measurement_ + 1, kLongAgo);
     reorient::region_fractions(cylinder_, filter_.particles(), regions_, fractions_);
 
-    update_contrast(perceived);
+    if (contrast_) contrast_->update(cylinder_, model_, perceived);
     rejected_ = 0;
     if (pose_trusted)
       for (const auto& [tile, histogram] : perceived) {
-        if (contradicts_model(tile, histogram)) {
+        if (guard_ && guard_->refuses(model_, tile, histogram)) {
           ++rejected_;
           continue;
         }
@@ -170,15 +154,25 @@ class RoomAwareness {
     evidence_.confidence.assign(confidence_.confidences().begin(), confidence_.confidences().end());
     evidence_.available = view.has_value() && trained_fraction() >= params_.min_trained_fraction &&
                           cycles_since_measurement_ < params_.confidence.average_cycles &&
-                          contrast_open();
+                          (!contrast_ || contrast_->open());
     evidence_.landmark.clear();
     for (std::size_t i = 0; i < regions_.size(); ++i)
       if (fractions_[i] >= params_.landmark_fraction && fractions_[i] > Scalar(0)) {
         evidence_.landmark = regions_[i].label;
         break;
       }
+    // Copy-assignment into kept elements: no allocation once the vectors have their size.
+    const bool contrast_evidence = contrast_ && contrast_->params().evidence;
+    evidences_.resize(contrast_evidence ? 2 : 1);
+    evidences_[0] = evidence_;
+    if (contrast_evidence) evidences_[1] = contrast_->evidence();
     return evidence_;
   }
+
+  /// Every evidence the last update produced, to be fused with combine(): the view confidences first
+  /// (= last_evidence()), then each component's own (the twin contrast's, when it has an `evidence`
+  /// part). Callers fuse this list and need not know which components exist.
+  const std::vector<SymmetryEvidence<Scalar>>& evidences() const { return evidences_; }
 
   /// SymmetryBreakingFeature: the last update's evidence, re-indexed to the twins of `estimate` — the
   /// confidences belong to the orbit, so for an estimate nearest to the last one's k-th twin, c_m is the
@@ -199,15 +193,8 @@ class RoomAwareness {
   void reset_confidences() {
     confidence_.reset();
     evidence_.confidence.assign(evidence_.confidence.size(), Scalar(0));
-    mean_distances_.clear();
-    contrast_evidence_.set_neutral(group_.order());
+    if (contrast_) contrast_->reset();
   }
-
-  /// The contrast evidence of the last update (params.contrast_evidence_temperature > 0): c_m ∝
-  /// exp(−(D̄_m − min D̄) / T) over the averaged twin distances, indexed like last_evidence(); unavailable
-  /// when disabled, before a frame with a distance for every twin, after reset_confidences(), and while
-  /// the averaged contrast is below min_twin_contrast.
-  const SymmetryEvidence<Scalar>& contrast_evidence() const { return contrast_evidence_; }
 
   /// Replaces the background model (e.g. one loaded with BackgroundModel::load); tiles must match.
   void set_model(BackgroundModel<Scalar> model) {
@@ -223,13 +210,10 @@ class RoomAwareness {
   }
 
   const SymmetryEvidence<Scalar>& last_evidence() const { return evidence_; }
-  /// The twin contrast κ averaged over the last average_cycles frames (0 before the first frame), and
-  /// the last frame's twin distances D_m (twin_contrast.hpp).
-  Scalar twin_contrast() const { return contrast_; }
-  /// Perceived tiles the last update did not learn because they contradicted the model
-  /// (training_outlier_distance).
+  /// The twin-contrast component (κ̄, D_m, its evidence), or nullptr when the params have none.
+  const TwinContrastMonitor<Scalar>* twin_contrast() const { return contrast_ ? &*contrast_ : nullptr; }
+  /// Perceived tiles the last update did not learn because the training guard refused them.
   int rejected_tiles() const { return rejected_; }
-  const std::vector<Scalar>& twin_distances() const { return twin_distances_; }
   const BackgroundModel<Scalar>& model() const { return model_; }
   /// Mutable for pausing training (set_training) and the like.
   BackgroundModel<Scalar>& model() { return model_; }
@@ -269,87 +253,9 @@ class RoomAwareness {
   std::mt19937 rng_;
   PoseMetric<Scalar> metric_{};
   std::optional<Pose2<Scalar>> last_estimate_;
-  // κ of the frame into a moving average over average_cycles (frames without a contrast count as 0).
-  void update_contrast(const Perceived& perceived) {
-    const int n = group_.order();
-    reorient::twin_distances(cylinder_, model_, perceived, n, params_.filter.distance, params_.min_contrast_tiles,
-                             twin_distances_);
-    const Scalar k = reorient::twin_contrast(twin_distances_, params_.contrast_floor);
-    const std::size_t window = static_cast<std::size_t>(params_.confidence.average_cycles);
-    if (contrast_history_.size() != window) contrast_history_.assign(window, Scalar(0));
-    contrast_history_[contrast_next_] = k;
-    contrast_next_ = (contrast_next_ + 1) % window;
-    Scalar sum(0);
-    for (const Scalar v : contrast_history_) sum += v;
-    contrast_ = sum / Scalar(window);
-    // Hysteresis: the gate opens at min_twin_contrast and closes only below half of it, so that the
-    // evidence does not flicker while the head sweeps across parts of the hall of varying contrast.
-    const Scalar open_at = params_.min_twin_contrast;
-    gate_open_ = open_at <= Scalar(0) || contrast_ >= open_at || (gate_open_ && contrast_ >= open_at / Scalar(2));
-    update_contrast_evidence();
-  }
-
-  bool contradicts_model(int tile, const ColourHistogram<Scalar>& h) const {
-    const Scalar limit = params_.training_outlier_distance;
-    return limit > Scalar(0) && model_.count(tile) >= params_.training_outlier_min_count &&
-           ssd_distance(model_.mean(tile), h) > limit;
-  }
-
-  bool contrast_open() const { return params_.min_twin_contrast <= Scalar(0) || gate_open_; }
-
-  // D̄_m: exponential average over about average_cycles frames of the twin distances; frames with a twin
-  // unmeasured (+∞) leave it unchanged.
-  void update_contrast_evidence() {
-    const Scalar T = params_.contrast_evidence_temperature;
-    const int n = group_.order();
-    if (!(T > Scalar(0))) return;
-    bool finite = true;
-    for (const Scalar d : twin_distances_) finite = finite && d < std::numeric_limits<Scalar>::infinity();
-    if (finite) {
-      if (mean_distances_.empty()) {
-        mean_distances_ = twin_distances_;
-      } else {
-        const Scalar a = Scalar(1) / Scalar(params_.confidence.average_cycles);
-        for (int m = 0; m < n; ++m)
-          mean_distances_[static_cast<std::size_t>(m)] +=
-              a * (twin_distances_[static_cast<std::size_t>(m)] - mean_distances_[static_cast<std::size_t>(m)]);
-      }
-    }
-    if (mean_distances_.empty()) {
-      contrast_evidence_.set_neutral(n);
-      return;
-    }
-    const Scalar lo = *std::min_element(mean_distances_.begin(), mean_distances_.end());
-    contrast_evidence_.confidence.resize(static_cast<std::size_t>(n));
-    Scalar sum(0);
-    for (int m = 0; m < n; ++m) {
-      using std::exp;
-      const Scalar w = exp(-(mean_distances_[static_cast<std::size_t>(m)] - lo) / T);
-      contrast_evidence_.confidence[static_cast<std::size_t>(m)] = w;
-      sum += w;
-    }
-    for (auto& c : contrast_evidence_.confidence) c /= sum;
-    // The same gate as the view confidences': where the hall does not tell the twins apart, the small
-    // differences left in D̄ are noise and the training history, not evidence.
-    contrast_evidence_.available = contrast_open();
-  }
-
-  // The estimate jumped to its k-th twin: distance m of the old frame is distance m − k of the new one.
-  void relabel_distances(int k) {
-    if (mean_distances_.empty()) return;
-    const int n = group_.order();
-    std::vector<Scalar> old = mean_distances_;
-    for (int m = 0; m < n; ++m)
-      mean_distances_[static_cast<std::size_t>(m)] = old[static_cast<std::size_t>((m + k) % n)];
-  }
-
-  std::vector<Scalar> twin_distances_;
-  std::vector<Scalar> mean_distances_;
-  SymmetryEvidence<Scalar> contrast_evidence_;
-  std::vector<Scalar> contrast_history_;
-  std::size_t contrast_next_{0};
-  Scalar contrast_{0};
-  bool gate_open_{false};
+  std::optional<TwinContrastMonitor<Scalar>> contrast_;
+  std::optional<TrainingGuard<Scalar>> guard_;
+  std::vector<SymmetryEvidence<Scalar>> evidences_;
   int rejected_{0};
   static constexpr int kLongAgo = 1 << 30;
   int cycles_since_measurement_{kLongAgo};

@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "reorient/belief/low_variance_resampling.hpp"
+#include "reorient/enum_names.hpp"
 #include "reorient/error.hpp"
 #include "reorient/features/room_awareness/background_model.hpp"
 #include "reorient/features/room_awareness/cylinder.hpp"
@@ -54,6 +55,14 @@ enum class ViewInitialisation {
   uniform,  ///< spread evenly over the whole wall (stratified: deterministic, no RNG needed)
   given,    ///< all at (initial_theta, initial_z); the motion noise spreads them from the first cycle
 };
+template <>
+struct EnumNames<ViewInitialisation> {
+  static constexpr std::array<std::pair<const char*, ViewInitialisation>, 2> values{{
+    {"uniform", ViewInitialisation::uniform},
+    {"given", ViewInitialisation::given},
+  }};
+};
+
 
 template <class Scalar>
 struct ViewFilterParams {

@@ -33,7 +33,9 @@
 #include <Eigen/Core>
 
 #include "reorient/error.hpp"
+#include "reorient/enum_names.hpp"
 #include "reorient/features/room_awareness/cylinder.hpp"
+#include "reorient/features/room_awareness/twin_aware_motion.hpp"
 #include "reorient/features/room_awareness/view_particle.hpp"
 #include "reorient/geometry/angle.hpp"
 #include "reorient/symmetry/symmetry_group.hpp"
@@ -46,6 +48,15 @@ enum class ViewMotionModel {
   about_centre,  ///< F^W (eq. 3.32)
   static_noise,  ///< F^S (eq. 3.33)
 };
+template <>
+struct EnumNames<ViewMotionModel> {
+  static constexpr std::array<std::pair<const char*, ViewMotionModel>, 3> values{{
+    {"about_camera", ViewMotionModel::about_camera},
+    {"about_centre", ViewMotionModel::about_centre},
+    {"static_noise", ViewMotionModel::static_noise},
+  }};
+};
+
 
 template <class Scalar>
 struct ViewMotionParams {
@@ -62,25 +73,6 @@ struct ViewMotionParams {
                    "ViewMotionParams: alpha_per_radian must be finite and >= 0, got ", alpha_per_radian);
     REORIENT_CHECK(isfinite(alpha_per_metre) && alpha_per_metre >= Scalar(0),
                    "ViewMotionParams: alpha_per_metre must be finite and >= 0 rad/m, got ", alpha_per_metre);
-  }
-};
-
-/// The camera's view in the previous and the current frame.
-template <class Scalar>
-struct CameraMotion {
-  CameraView<Scalar> previous;
-  CameraView<Scalar> current;
-
-  /// No motion: the first frame, or a camera that did not move.
-  static CameraMotion stationary(const CameraView<Scalar>& view) { return CameraMotion{view, view}; }
-
-  Scalar yaw_change() const { return angle_diff(current.yaw, previous.yaw); }
-  Scalar elevation_change() const { return current.elevation - previous.elevation; }
-  Scalar translation() const { return (current.centre - previous.centre).template head<2>().norm(); }
-
-  void validate() const {
-    previous.validate();
-    current.validate();
   }
 };
 
@@ -177,14 +169,8 @@ ViewParticle<Scalar> rotate_about_camera(const Cylinder<Scalar>& cylinder, const
   return place_view_particle(cylinder, hit->theta, hit->z, p.weight);
 }
 
-/// Moves a set of view particles by one cycle: the model chosen in the params plus noise.
-///
-/// Twin-aware F^R: the camera centre F^R turns about comes from the pose estimate, which may sit on a
-/// twin of the true pose — that is the very question the filter answers. Given the map's symmetry group,
-/// each particle is turned about the twin camera g_m·c (m chosen per particle: the twin whose expected
-/// view point at t−1 is nearest to the particle's polar angle), so a particle tracking the true view
-/// follows the true camera whichever twin the estimate is on. Without a group (or n = 1) this is plain
-/// F^R about the estimate's camera. F^W and F^S do not use the camera's position and ignore the group.
+/// Moves a set of view particles by one cycle: the model chosen in the params plus noise. Given the
+/// map's symmetry group, F^R is the twin-aware variant (twin_aware_motion.hpp); F^W and F^S ignore it.
 ///
 /// Allocation-free after the first call for a given group order.
 template <class Scalar>
@@ -202,13 +188,13 @@ class ViewMotion {
     motion.validate();
     const ViewMotionNoise<Scalar> sigma = view_motion_noise(params_, motion);
     const bool use_twins = params_.model == ViewMotionModel::about_camera && twins != nullptr && twins->order() > 1 &&
-                           prepare(motion, *twins);
+                           twins_.prepare(cylinder_, motion, *twins);
     for (auto& p : particles) {
       const Scalar nh = sigma.horizontal * detail::standard_normal<Scalar>(rng);
       const Scalar nv = sigma.vertical * detail::standard_normal<Scalar>(rng);
       switch (params_.model) {
         case ViewMotionModel::about_camera:
-          p = rotate_about_camera(cylinder_, p, use_twins ? twin_motion_[nearest_twin(p.theta)] : motion, nh, nv);
+          p = rotate_about_camera(cylinder_, p, use_twins ? twins_.motion_for(p.theta) : motion, nh, nv);
           break;
         case ViewMotionModel::about_centre:
           p = rotate_about_centre(cylinder_, p, motion, nh, nv);
@@ -221,51 +207,9 @@ class ViewMotion {
   }
 
  private:
-  /// Fills the twin camera motions and their previous expected view angles; false when no twin camera
-  /// is inside the cylinder (then plain F^R, which falls back to F^W per particle).
-  bool prepare(const CameraMotion<Scalar>& motion, const SymmetryGroup<Scalar>& group) {
-    const std::size_t n = static_cast<std::size_t>(group.order());
-    twin_motion_.resize(n);
-    twin_theta_.resize(n);
-    bool any = false;
-    for (int m = 0; m < group.order(); ++m) {
-      CameraMotion<Scalar>& t = twin_motion_[static_cast<std::size_t>(m)];
-      t.previous = twin_view(group, m, motion.previous);
-      t.current = twin_view(group, m, motion.current);
-      const auto view = expected_view_point(cylinder_, t.previous);
-      twin_theta_[static_cast<std::size_t>(m)] = view ? view->theta : std::numeric_limits<Scalar>::quiet_NaN();
-      any = any || view.has_value();
-    }
-    return any;
-  }
-
-  static CameraView<Scalar> twin_view(const SymmetryGroup<Scalar>& group, int m, const CameraView<Scalar>& v) {
-    CameraView<Scalar> t = v;
-    const Eigen::Matrix<Scalar, 2, 1> xy = group.apply(m, Eigen::Matrix<Scalar, 2, 1>(v.centre.template head<2>()));
-    t.centre.x() = xy.x();
-    t.centre.y() = xy.y();
-    t.yaw = wrap_angle(v.yaw + group.angle(m));
-    return t;
-  }
-
-  std::size_t nearest_twin(Scalar theta) const {
-    using std::abs;
-    std::size_t best = 0;
-    Scalar best_d = std::numeric_limits<Scalar>::infinity();
-    for (std::size_t m = 0; m < twin_theta_.size(); ++m) {
-      const Scalar d = abs(angle_diff(theta, twin_theta_[m]));  // NaN (camera outside) never wins
-      if (d < best_d) {
-        best_d = d;
-        best = m;
-      }
-    }
-    return best;
-  }
-
   Cylinder<Scalar> cylinder_;
   ViewMotionParams<Scalar> params_;
-  std::vector<CameraMotion<Scalar>> twin_motion_;
-  std::vector<Scalar> twin_theta_;
+  TwinCameras<Scalar> twins_;
 };
 
 }  // namespace reorient

@@ -101,6 +101,25 @@ struct CameraView {
   }
 };
 
+/// The camera's view in the previous and the current frame.
+template <class Scalar>
+struct CameraMotion {
+  CameraView<Scalar> previous;
+  CameraView<Scalar> current;
+
+  /// No motion: the first frame, or a camera that did not move.
+  static CameraMotion stationary(const CameraView<Scalar>& view) { return CameraMotion{view, view}; }
+
+  Scalar yaw_change() const { return angle_diff(current.yaw, previous.yaw); }
+  Scalar elevation_change() const { return current.elevation - previous.elevation; }
+  Scalar translation() const { return (current.centre - previous.centre).template head<2>().norm(); }
+
+  void validate() const {
+    previous.validate();
+    current.validate();
+  }
+};
+
 /// Where the camera sits on the robot: a pan-tilt head (yaw about the robot's z, then pitch) whose joint
 /// is `neck_height` above the ground; the optical centre is `forward` ahead of and `up` above the joint.
 /// Defaults are the NAO v4+ top camera (the values CameraExtrinsics::nao_top_camera uses).

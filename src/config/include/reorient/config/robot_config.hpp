@@ -2,14 +2,17 @@
 /// @file
 /// RobotConfig: every parameter of a robot's reorient stack, read from and written to one YAML file.
 ///
-/// Layout (docs/configuration.md lists every key): top-level sections `room_awareness`, `controller`,
-/// `mcl`, `sensor`, `perception`, `combine`, `team_ball`; inside each, the C++ member names of the
-/// parameter struct, nested structs as nested mappings, enums as their enumerator names, the cylinder
-/// centre as `[x, y]`. Every key is optional: an absent key keeps the struct's default, so a file
-/// states only what differs. Unknown keys, wrong types, NaN and values outside a struct's validate()
-/// domain are InputErrors naming the source (see yaml_fields.hpp).
+/// Layout (docs/configuration.md lists every key; parameter_schema.hpp describes them): top-level
+/// sections `room_awareness`, `controller`, `mcl`, `sensor`, `perception`, `combine`, `team_ball`;
+/// inside each, the C++ member names of the parameter struct, nested structs as nested mappings, enums
+/// as their enumerator names, the cylinder centre as `[x, y]`. Every key is optional: an absent key
+/// keeps the struct's default, so a file states only what differs. An optional component (e.g.
+/// `room_awareness.training_guard`) is on when its section is present — `{}` for one without
+/// parameters — and off when absent, as it is by default. Unknown keys, wrong types, NaN and values
+/// outside a struct's validate() domain are InputErrors naming the source (see yaml_fields.hpp).
 
 #include <string>
+#include <vector>
 
 #include "reorient/behaviour/reorientation_controller.hpp"
 #include "reorient/behaviour/reorienting_localization.hpp"
@@ -23,9 +26,10 @@
 
 namespace reorient {
 
-/// The parameters of one robot's stack; default-constructed = the library defaults (for the room
-/// awareness, the thesis' final configuration, §4.3). Tools read in double; a robot running float
-/// converts the structs it needs.
+/// The parameters of one robot's stack; default-constructed = the library's default configuration: the
+/// thesis' final configuration (§4.3) with no optional component (docs/configuration.md says where it
+/// still differs from the thesis). Tools read in double; a robot running float converts the structs it
+/// needs.
 struct RobotConfig {
   RoomAwarenessParams<double> room_awareness{};
   ReorientationControllerParams<double> controller{};
@@ -70,6 +74,21 @@ void read_robot_config(YamlFields& fields, RobotConfig& config);
 /// Runs every struct's validate() (and PoseMetric's domain check) and rethrows the first failure as
 /// InputError "source: section: message".
 void validate_robot_config(const RobotConfig& config, const std::string& source);
+
+/// The dotted key of every parameter in schema order, the keys inside optional components included
+/// (e.g. "room_awareness.training_guard.max_distance"); docs/configuration.md documents each.
+std::vector<std::string> parameter_keys();
+
+/// One section of a configuration as YAML text (its keys at the top level), written as to_yaml() writes
+/// it; defined for RoomAwarenessParams<double> and CombineParams<double>, the sections a recorded stream
+/// stores. parse_section<Params>(section_to_yaml(p), s) == p exactly.
+template <class Params>
+std::string section_to_yaml(const Params& params);
+
+/// Parses the text section_to_yaml() wrote (or any YAML mapping with that section's keys), strictly,
+/// and validates it; InputError naming `source` otherwise.
+template <class Params>
+Params parse_section(const std::string& yaml_text, const std::string& source);
 
 /// Member-wise equality of every parameter (doubles compared with ==).
 bool operator==(const RobotConfig& a, const RobotConfig& b);

@@ -9,9 +9,9 @@
 ///
 /// Per segment: RoomAwarenessd(group, params, recorded regions), set_model(recorded model), then per
 /// frame reset_confidences() if the localization was reset before it (a fall, a re-placement), then
-/// update(perceived, motion, estimate, train_background), the fused evidence combine(raw) is
-/// compared with the recorded one (the recorded CombineParams, with the feature's contrast evidence when
-/// contrast_evidence_temperature > 0, as ReorientingLocalization fuses), e_mθ is taken after the update, and reset_confidences() follows when
+/// update(perceived, motion, estimate, train_background), the fused evidence combine(evidences()) is
+/// compared with the recorded one (the recorded CombineParams; evidences() holds each component's own
+/// evidence too, as ReorientingLocalization fuses), e_mθ is taken after the update, and reset_confidences() follows when
 /// the recorded decision asked for it — the order run_trial uses.
 ///
 /// Parameters. Without an override each segment uses its recorded params, so the replay must reproduce

@@ -6,29 +6,19 @@
 /// eq. 4.1–4.4). `reorient simulate` writes one (DIR/stream.bin), `reorient replay` reads it
 /// (replay.hpp). See docs/trials.md, "Recorded streams and replay".
 ///
-/// Binary layout, version 4. Every integer is little-endian two's complement of the stated width,
+/// Binary layout, version 5. Every integer is little-endian two's complement of the stated width,
 /// every real an IEEE-754 binary64 stored as its 64 bit pattern (little-endian), so a value read back is
 /// the value written, bit for bit; a bool is one byte, 0 or 1.
 ///
-///     header    8 bytes "REORSTRM", u32 version (3), u32 histogram bins (kColourBins)
+///     header    8 bytes "REORSTRM", u32 version, u32 histogram bins (kColourBins)
 ///     group     i32 order n, f64 centre x, f64 centre y, u32 mirror axis count,
 ///               per axis f64 point x, f64 point y, f64 angle
 ///     records   each starts with a one-byte tag:
 ///       'S' segment: a fresh room-awareness instance (the trial has two: training, then trial)
-///               params   cylinder: f64 radius, i32 rows, i32 columns, f64 z_min, f64 z_max,
-///                                  f64 first_column_angle, f64 centre x, f64 centre y
-///                        i32 model_window
-///                        filter:   i32 particles, u8 distance kind, u8 patch norm, u8 unseen tiles,
-///                                  f64 unseen_penalty, u8 motion model, f64 alpha,
-///                                  f64 alpha_per_radian, f64 alpha_per_metre, f64 resample_rate,
-///                                  bool injection, f64 injection_rate, f64 temperature,
-///                                  u8 initialisation, f64 initial_theta, f64 initial_z
-///                        confidence: f64 window, i32 average_cycles
-///                        f64 min_trained_fraction, f64 landmark_fraction, bool twin_aware_motion,
-///                        u32 seed, from version 2: f64 min_twin_contrast, i32 min_contrast_tiles,
-///                        f64 contrast_floor, from version 3: f64 contrast_evidence_temperature,
-///                        from version 4: f64 training_outlier_distance, i32 training_outlier_min_count
-///               combine  f64 floor of the CombineParams the evidence was fused with (from version 2)
+///               params   u64 byte count, the YAML text of the room_awareness section as the parameter
+///                        schema writes it (reorient::section_to_yaml; every double in its shortest
+///                        exact form, so it reads back bit for bit)
+///               combine  u64 byte count, the YAML text of the combine section the evidence was fused with
 ///               regions  u32 count, per region u32 label length, label bytes, i32 first_column,
 ///                        i32 columns
 ///               model    bool training, u64 byte count, the text of BackgroundModel::save
@@ -50,15 +40,20 @@
 /// was not) and on the re-entry after a penalty (not penalised after a frame that was), so the writer
 /// records bit 3 on those frames.
 ///
-/// The recorded confidences are the FUSED evidence (combine() of the feature's raw evidence, and of its
-/// contrast evidence when contrast_evidence_temperature > 0 — what the controller saw); a replay fuses
-/// the same way and compares.
+/// The recorded confidences are the FUSED evidence (combine() of RoomAwareness::evidences(): the view
+/// confidences and each component's own evidence — what the controller saw); a replay fuses the same way
+/// and compares.
 ///
-/// Versions. Version 1 lacks the twin-contrast fields (min_twin_contrast, min_contrast_tiles,
-/// contrast_floor) and the combine floor; such a stream was recorded by a feature without the contrast
-/// check, fused with the default CombineParams, and reads with min_twin_contrast = 0 (the check off)
-/// and the default floor. Versions 1 and 2 lack contrast_evidence_temperature: their features had no
-/// contrast evidence, they read with 0 (off). In each case the behaviour that recorded them. Writing always uses the current version.
+/// Versions. A parameter added to the schema is recorded without a new version. Versions 1–4 stored the
+/// parameters field by field, in the order of the RoomAwarenessParams of their day, followed (from
+/// version 2) by the f64 combine floor: after the cylinder, model window, filter and confidence fields,
+/// f64 min_trained_fraction, f64 landmark_fraction, bool twin_aware_motion, u32 seed; from version 2
+/// f64 min_twin_contrast, i32 min_contrast_tiles, f64 contrast_floor; from version 3 f64
+/// contrast_evidence_temperature; from version 4 f64 training_outlier_distance, i32
+/// training_outlier_min_count. Each switch reads into the component it became (true / > 0 = present:
+/// twin_aware_motion, twin_contrast with its gate and evidence, training_guard), a field a version lacks
+/// as the behaviour that recorded it (off; version 1: the default combine floor). Writing always uses
+/// the current version.
 ///
 /// Reading checks everything before use: magic, version, bin count, enum values, that every real is
 /// finite, that every count is within the bounds the data implies (confidences = n, tiles within the
@@ -84,7 +79,7 @@
 namespace reorient::trials {
 
 inline constexpr char kStreamMagic[8] = {'R', 'E', 'O', 'R', 'S', 'T', 'R', 'M'};
-inline constexpr std::uint32_t kStreamVersion = 4;
+inline constexpr std::uint32_t kStreamVersion = 5;
 /// The oldest version read_stream still reads.
 inline constexpr std::uint32_t kStreamOldestVersion = 1;
 
