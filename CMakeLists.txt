@@ -12,8 +12,15 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(REORIENT_BUILD_TESTS "Build the test suite" ON)
 option(REORIENT_BUILD_BENCHMARKS "Build reorient_bench (Google Benchmark)" ON)
 option(REORIENT_BUILD_EXAMPLES "Build the examples and the map generator" ON)
+# The header-only core alone (target reorient::core): needs a C++17 compiler, CMake and Eigen, nothing else.
+# No wing, example, test or benchmark is configured, so none of their packages is looked for.
+option(REORIENT_CORE_ONLY "Configure, build and install only the header-only core (Eigen only)" OFF)
 
+# The one package the top level finds: each wing finds its own in its CMakeLists.txt.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+include(GNUInstallDirs)
+# Where every component's exported targets and the package configuration are installed.
+set(REORIENT_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/reorient)
 
 # --- core: header-only, Eigen only -------------------------------------------------------------
 add_library(reorient_core INTERFACE)
@@ -26,31 +33,35 @@ set_target_properties(reorient_core PROPERTIES EXPORT_NAME core)
 
 set(REORIENT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 
-add_subdirectory(symmetry)
-add_subdirectory(src)
-if(REORIENT_BUILD_EXAMPLES)
-  add_subdirectory(examples)
-endif()
-
-if(REORIENT_BUILD_TESTS)
-  if(NOT REORIENT_BUILD_EXAMPLES)
-    message(FATAL_ERROR "REORIENT_BUILD_TESTS needs REORIENT_BUILD_EXAMPLES (the tests regenerate the bundled maps)")
+if(REORIENT_CORE_ONLY)
+  message(STATUS "reorient: REORIENT_CORE_ONLY: the header-only core alone (no wings, examples, tests, benchmarks)")
+else()
+  add_subdirectory(symmetry)
+  add_subdirectory(src)
+  if(REORIENT_BUILD_EXAMPLES)
+    add_subdirectory(examples)
   endif()
-  enable_testing()
-  add_subdirectory(tests)
+
+  if(REORIENT_BUILD_TESTS)
+    if(NOT REORIENT_BUILD_EXAMPLES)
+      message(FATAL_ERROR "REORIENT_BUILD_TESTS needs REORIENT_BUILD_EXAMPLES (the tests regenerate the bundled maps)")
+    endif()
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
 endif()
 
-# --- installable package: find_package(reorient) -------------------------------------------------
-include(GNUInstallDirs)
+# --- installable package: find_package(reorient [COMPONENTS ...]) --------------------------------------
+# One exported targets file per component (reorient-<component>-targets.cmake): the core's here, each
+# wing's at the end of its own CMakeLists.txt. reorientConfig.cmake finds a component's dependencies only
+# when that component is asked for (docs/architecture.md, "Installing and consuming the package").
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY symmetry/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY src/vision/include/ src/sim/include/ src/trials/include/ src/config/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS reorient_core reorient_symmetry reorient_vision reorient_sim reorient_sim_map reorient_config reorient_trials EXPORT reorientTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(EXPORT reorientTargets NAMESPACE reorient:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/reorient)
+install(TARGETS reorient_core EXPORT reorient-core-targets)
+install(EXPORT reorient-core-targets FILE reorient-core-targets.cmake NAMESPACE reorient::
+  DESTINATION ${REORIENT_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/reorientConfig.cmake.in ${CMAKE_BINARY_DIR}/reorientConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/reorient)
+  INSTALL_DESTINATION ${REORIENT_INSTALL_CMAKEDIR})
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/reorientConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/reorientConfig.cmake ${CMAKE_BINARY_DIR}/reorientConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/reorient)
+  DESTINATION ${REORIENT_INSTALL_CMAKEDIR})

@@ -26,3 +26,9 @@ target_link_libraries(reorient_symmetry
   PRIVATE CGAL::CGAL Ceres::ceres ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_options(reorient_symmetry PRIVATE ${REORIENT_WARNINGS})
 set_target_properties(reorient_symmetry PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME symmetry)
+
+# Installed as the package component `symmetry` (its dependencies: cmake/reorientConfig.cmake.in).
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS reorient_symmetry EXPORT reorient-symmetry-targets)
+install(EXPORT reorient-symmetry-targets FILE reorient-symmetry-targets.cmake NAMESPACE reorient::
+  DESTINATION ${REORIENT_INSTALL_CMAKEDIR})

@@ -10,3 +10,9 @@ target_include_directories(reorient_config PUBLIC
 target_link_libraries(reorient_config PUBLIC reorient::core yaml-cpp)
 target_compile_options(reorient_config PRIVATE ${REORIENT_WARNINGS})
 set_target_properties(reorient_config PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME config)
+
+# Installed as the package component `config` (its dependencies: cmake/reorientConfig.cmake.in).
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS reorient_config EXPORT reorient-config-targets)
+install(EXPORT reorient-config-targets FILE reorient-config-targets.cmake NAMESPACE reorient::
+  DESTINATION ${REORIENT_INSTALL_CMAKEDIR})

@@ -18,3 +18,14 @@ add_library(reorient::sim_map ALIAS reorient_sim_map)
 target_link_libraries(reorient_sim_map PUBLIC reorient::sim reorient::symmetry)
 target_compile_options(reorient_sim_map PRIVATE ${REORIENT_WARNINGS})
 set_target_properties(reorient_sim_map PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME sim_map)
+
+# Installed as two package components (their dependencies: cmake/reorientConfig.cmake.in): `sim`, free of
+# the map libraries, and `sim_map`, which adds the map wing (component `symmetry`). The headers of both
+# are installed with `sim`.
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS reorient_sim EXPORT reorient-sim-targets)
+install(EXPORT reorient-sim-targets FILE reorient-sim-targets.cmake NAMESPACE reorient::
+  DESTINATION ${REORIENT_INSTALL_CMAKEDIR})
+install(TARGETS reorient_sim_map EXPORT reorient-sim_map-targets)
+install(EXPORT reorient-sim_map-targets FILE reorient-sim_map-targets.cmake NAMESPACE reorient::
+  DESTINATION ${REORIENT_INSTALL_CMAKEDIR})

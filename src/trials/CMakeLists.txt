@@ -13,3 +13,9 @@ target_compile_options(reorient_trials PRIVATE ${REORIENT_WARNINGS})
 set_target_properties(reorient_trials PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME trials)
 # The hexagonal arena scenario reads the bundled map from the source tree.
 target_compile_definitions(reorient_trials PRIVATE REORIENT_MAPS_DIR="${PROJECT_SOURCE_DIR}/examples/maps")
+
+# Installed as the package component `trials` (its dependencies: cmake/reorientConfig.cmake.in).
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS reorient_trials EXPORT reorient-trials-targets)
+install(EXPORT reorient-trials-targets FILE reorient-trials-targets.cmake NAMESPACE reorient::
+  DESTINATION ${REORIENT_INSTALL_CMAKEDIR})

@@ -10,3 +10,9 @@ target_include_directories(reorient_vision PUBLIC
 target_link_libraries(reorient_vision PUBLIC reorient::core opencv_core PRIVATE opencv_imgproc)
 target_compile_options(reorient_vision PRIVATE ${REORIENT_WARNINGS})
 set_target_properties(reorient_vision PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME vision)
+
+# Installed as the package component `vision` (its dependencies: cmake/reorientConfig.cmake.in).
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS reorient_vision EXPORT reorient-vision-targets)
+install(EXPORT reorient-vision-targets FILE reorient-vision-targets.cmake NAMESPACE reorient::
+  DESTINATION ${REORIENT_INSTALL_CMAKEDIR})
