@@ -324,7 +324,9 @@ TEST_CASE("Training is paused in each pause condition and runs when the pose is 
     in.cluster_spread = 0.1;
     return in;
   };
-  Controller c(2);
+  ReorientationControllerParams<double> with_pause;
+  with_pause.ambiguity_pause.emplace();  // the `ambiguous` condition exists only with the component
+  Controller c(2, with_pause);
   const auto& p = c.params();
   double t = 0;
   const auto step = [&](Input in) {
