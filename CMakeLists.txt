@@ -46,7 +46,7 @@ include(CMakePackageConfigHelpers)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY symmetry/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY src/vision/include/ src/sim/include/ src/trials/include/ src/config/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS reorient_core reorient_symmetry reorient_vision reorient_sim reorient_sim_map reorient_config reorient_trials EXPORT reorientTargets
+install(TARGETS reorient_core reorient_symmetry reorient_vision reorient_sim reorient_sim_percepts reorient_sim_map reorient_config reorient_trials EXPORT reorientTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT reorientTargets NAMESPACE reorient:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/reorient)
 configure_package_config_file(cmake/reorientConfig.cmake.in ${CMAKE_BINARY_DIR}/reorientConfig.cmake

@@ -20,7 +20,7 @@ target_compile_options(reorient_example_render_frame PRIVATE ${REORIENT_WARNINGS
 # drives it from the simulator and writes the plots (the README's main command).
 find_package(CLI11 REQUIRED)
 add_executable(reorient_spl_nao spl_nao/main.cpp)
-target_link_libraries(reorient_spl_nao PRIVATE reorient::trials reorient::config reorient::sim reorient::vision
-  CLI11::CLI11 ${OpenCV_LIBS})
+target_link_libraries(reorient_spl_nao PRIVATE reorient::trials reorient::config reorient::sim reorient::sim_percepts
+  reorient::vision CLI11::CLI11 ${OpenCV_LIBS})
 target_compile_definitions(reorient_spl_nao PRIVATE REORIENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(reorient_spl_nao PRIVATE ${REORIENT_WARNINGS})

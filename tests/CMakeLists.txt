@@ -25,7 +25,7 @@ reorient_test(core_tests LIBS reorient::core SOURCES
   core/pose2_test.cpp
   core/symmetry_group_test.cpp)
 
-reorient_test(belief_tests LIBS reorient::core SOURCES
+reorient_test(belief_tests LIBS reorient::core reorient::sim_percepts SOURCES
   belief/reorientation_test.cpp
   belief/foreign_particle_test.cpp
   belief/mcl_models_test.cpp
@@ -52,8 +52,10 @@ reorient_test(room_awareness_tests LIBS reorient::core SOURCES
 # The OpenCV vision wing (cv::Mat views, colour conversions, tile drawing).
 reorient_test(vision_tests LIBS reorient::vision ${OpenCV_LIBS} SOURCES room_awareness/vision_test.cpp)
 
-# The behaviour layer (core only): the reorientation controller.
-reorient_test(behaviour_tests LIBS reorient::core SOURCES behaviour/reorientation_controller_test.cpp)
+# The behaviour layer (core only): the reorientation controller and the ReorientableLocalization requirements.
+reorient_test(behaviour_tests LIBS reorient::core SOURCES
+  behaviour/reorientation_controller_test.cpp
+  behaviour/reorientable_localization_test.cpp)
 
 # The simulator wing: room generation and the ray-casting renderer, with the room-awareness integration.
 reorient_test(sim_tests LIBS reorient::sim ${OpenCV_LIBS} SOURCES sim/renderer_test.cpp)
@@ -74,14 +76,16 @@ endif()
 reorient_test(config_tests LIBS reorient::config SOURCES config/yaml_fields_test.cpp config/robot_config_test.cpp)
 
 # Landmark localization (core) and the map → landmark-map conversion (map wing): the hexagonal arena.
-reorient_test(landmark_tests LIBS reorient::symmetry SOURCES belief/landmark_tests.cpp symmetry/landmark_map_test.cpp)
+reorient_test(landmark_tests LIBS reorient::symmetry reorient::sim_percepts SOURCES
+  belief/landmark_tests.cpp symmetry/landmark_map_test.cpp)
 
 # Arena worlds in the simulator (the map → arena conversion lives in reorient::sim_map).
 target_sources(sim_tests PRIVATE sim/arena_test.cpp)
 target_link_libraries(sim_tests PRIVATE reorient::sim_map)
 
 # ReorientingLocalization on rendered SPL images: the per-frame cycle, its events and the wrong-side start.
-reorient_test(reorienting_localization_tests LIBS reorient::sim reorient::vision ${OpenCV_LIBS} SOURCES behaviour/reorienting_localization_test.cpp)
+reorient_test(reorienting_localization_tests LIBS reorient::sim reorient::sim_percepts reorient::vision ${OpenCV_LIBS}
+  SOURCES behaviour/reorienting_localization_test.cpp)
 
 # The SPL/NAO demo end to end: it exits 0 only when it flipped and ended on the true side.
 add_test(NAME spl_nao_demo COMMAND reorient_spl_nao --out ${CMAKE_BINARY_DIR}/test_spl_nao_demo)

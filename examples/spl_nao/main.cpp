@@ -22,6 +22,7 @@
 #include "reorient/error.hpp"
 #include "reorient/sim/renderer.hpp"
 #include "reorient/sim/room.hpp"
+#include "reorient/sim/spl_percept_simulator.hpp"
 #include "reorient/trials/plots.hpp"
 #include "reorient/vision/opencv_image.hpp"
 #include "spl_nao_localization.hpp"

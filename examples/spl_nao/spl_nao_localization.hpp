@@ -14,11 +14,11 @@
 #include "reorient/behaviour/reorienting_localization.hpp"
 #include "reorient/belief/mcl/monte_carlo_localization.hpp"
 #include "reorient/belief/mcl/odometry_motion_model.hpp"
-#include "reorient/belief/mcl/spl_field.hpp"
 #include "reorient/belief/mcl/spl_percepts.hpp"
 #include "reorient/belief/mcl/spl_sensor_model.hpp"
 #include "reorient/config/robot_config.hpp"
 #include "reorient/features/team_ball.hpp"
+#include "reorient/world/spl_field.hpp"
 
 namespace spl_nao {
 

@@ -1,5 +1,15 @@
 # The simulator wing: a procedurally generated room around the field and a ray-casting renderer of the
-# robot's camera image.
+# robot's camera image, and the percept simulators.
+
+# The percept simulators (simulate_percepts, simulate_landmark_percepts): header-only on the core, so that
+# core-only users (the belief tests) need no OpenCV.
+add_library(reorient_sim_percepts INTERFACE)
+add_library(reorient::sim_percepts ALIAS reorient_sim_percepts)
+target_include_directories(reorient_sim_percepts INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(reorient_sim_percepts INTERFACE reorient::core)
+set_target_properties(reorient_sim_percepts PROPERTIES EXPORT_NAME sim_percepts)
+
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 
 add_library(reorient_sim STATIC room.cpp renderer.cpp)

@@ -8,7 +8,7 @@ add_library(reorient_trials STATIC scenario.cpp trial.cpp world.cpp batch.cpp pl
 add_library(reorient::trials ALIAS reorient_trials)
 target_include_directories(reorient_trials PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(reorient_trials PUBLIC reorient::sim reorient::vision reorient::config reorient::core PRIVATE reorient::sim_map reorient::symmetry Threads::Threads opencv_imgproc opencv_imgcodecs)
+target_link_libraries(reorient_trials PUBLIC reorient::sim reorient::vision reorient::config reorient::core PRIVATE reorient::sim_map reorient::sim_percepts reorient::symmetry Threads::Threads opencv_imgproc opencv_imgcodecs)
 target_compile_options(reorient_trials PRIVATE ${REORIENT_WARNINGS})
 set_target_properties(reorient_trials PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME trials)
 # The hexagonal arena scenario reads the bundled map from the source tree.

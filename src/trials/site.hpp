@@ -11,6 +11,8 @@
 #include "reorient/belief/mcl/odometry_motion_model.hpp"
 #include "reorient/belief/mcl/spl_percepts.hpp"
 #include "reorient/belief/mcl/spl_sensor_model.hpp"
+#include "reorient/sim/landmark_percept_simulator.hpp"
+#include "reorient/sim/spl_percept_simulator.hpp"
 #include "reorient/trials/trial.hpp"
 
 namespace reorient::trials {

@@ -13,10 +13,10 @@
 #include "reorient/behaviour/reorienting_localization.hpp"
 #include "reorient/belief/mcl/monte_carlo_localization.hpp"
 #include "reorient/belief/mcl/odometry_motion_model.hpp"
-#include "reorient/belief/mcl/spl_field.hpp"
 #include "reorient/belief/mcl/spl_percepts.hpp"
 #include "reorient/belief/mcl/spl_sensor_model.hpp"
 #include "reorient/sim/room.hpp"
+#include "reorient/world/spl_field.hpp"
 #include "site.hpp"
 #include "reorient/vision/opencv_image.hpp"
 

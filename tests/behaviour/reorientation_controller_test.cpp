@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "reorient/behaviour/injection_gates.hpp"
 #include "reorient/behaviour/reorientation_controller.hpp"
 #include "reorient/error.hpp"
 #include "reorient/features/symmetry_breaking_feature.hpp"

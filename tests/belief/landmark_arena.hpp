@@ -7,8 +7,8 @@
 #include <cmath>
 #include <vector>
 
-#include "reorient/belief/mcl/landmark_percepts.hpp"
 #include "reorient/symmetry/symmetry_group.hpp"
+#include "reorient/world/landmark_map.hpp"
 
 namespace reorient::testing {
 

@@ -12,6 +12,7 @@
 #include "belief/landmark_arena.hpp"
 #include "belief/mcl_walk.hpp"
 #include "reorient/belief/mcl/landmark_sensor_model.hpp"
+#include "reorient/sim/landmark_percept_simulator.hpp"
 #include "support/generators.hpp"
 
 using namespace reorient;

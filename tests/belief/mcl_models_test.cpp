@@ -9,9 +9,10 @@
 #include <vector>
 
 #include "reorient/belief/mcl/odometry_motion_model.hpp"
-#include "reorient/belief/mcl/spl_field.hpp"
 #include "reorient/belief/mcl/spl_percepts.hpp"
 #include "reorient/belief/mcl/spl_sensor_model.hpp"
+#include "reorient/sim/spl_percept_simulator.hpp"
+#include "reorient/world/spl_field.hpp"
 #include "support/generators.hpp"
 
 using namespace reorient;

@@ -4,5 +4,5 @@ target_link_libraries(reorient_bench PRIVATE reorient::symmetry benchmark::bench
 target_include_directories(reorient_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_SOURCE_DIR}/../symmetry)
 target_compile_options(reorient_bench PRIVATE ${REORIENT_WARNINGS})
 # The arena benchmark renders frames and reads the bundled arena map.
-target_link_libraries(reorient_bench PRIVATE reorient::sim_map reorient::vision)
+target_link_libraries(reorient_bench PRIVATE reorient::sim_map reorient::sim_percepts reorient::vision)
 target_compile_definitions(reorient_bench PRIVATE REORIENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

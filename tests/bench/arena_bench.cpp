@@ -19,6 +19,7 @@
 #include "reorient/belief/mcl/odometry_motion_model.hpp"
 #include "reorient/map/readers.hpp"
 #include "reorient/sim/arena_map.hpp"
+#include "reorient/sim/landmark_percept_simulator.hpp"
 #include "reorient/sim/renderer.hpp"
 
 namespace {

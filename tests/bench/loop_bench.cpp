@@ -16,6 +16,7 @@
 #include "reorient/belief/mcl/spl_percepts.hpp"
 #include "reorient/belief/mcl/spl_sensor_model.hpp"
 #include "reorient/sim/renderer.hpp"
+#include "reorient/sim/spl_percept_simulator.hpp"
 #include "reorient/vision/opencv_image.hpp"
 
 namespace {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "reorient/error.hpp"
+#include "reorient/geometry/angle.hpp"
 #include "reorient/map/landmarks.hpp"
 #include "reorient/map/readers.hpp"
 

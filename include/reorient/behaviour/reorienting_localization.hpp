@@ -16,7 +16,8 @@
 /// the poses the rules allow, e.g. both sideline poses after a penalty — a twin pair). Both mark the
 /// cycle as a localization reset for the controller (training settles, confidences restart).
 ///
-/// Templated on the localization (any MonteCarloLocalization<S, Motion, Sensor>) so that the same wiring
+/// Templated on the localization (any MonteCarloLocalization<S, Motion, Sensor>, or any type meeting the
+/// ReorientableLocalization requirements of reorientable_localization.hpp) so that the same wiring
 /// serves the SPL field and any other map; header-only, Eigen and std only. Deterministic: the MCL
 /// draws from the generator passed to cycle(), the feature from its own seeded generator.
 
@@ -27,6 +28,8 @@
 #include <utility>
 #include <vector>
 
+#include "reorient/behaviour/injection_gates.hpp"
+#include "reorient/behaviour/reorientable_localization.hpp"
 #include "reorient/behaviour/reorientation_controller.hpp"
 #include "reorient/belief/mcl/monte_carlo_localization.hpp"
 #include "reorient/belief/particle_traits.hpp"
@@ -90,6 +93,9 @@ struct LocalizationCycle {
 
 template <class Mcl>
 class ReorientingLocalization {
+  static_assert(check_reorientable_localization<Mcl>(),
+                "ReorientingLocalization<Mcl>: Mcl must meet the ReorientableLocalization requirements");
+
  public:
   using Scalar = scalar_of<typename Mcl::Belief>;
   using Pose = Pose2<Scalar>;
@@ -117,6 +123,8 @@ class ReorientingLocalization {
   template <class Percepts, class Rng, class Extra>
   const LocalizationCycle<Scalar>& cycle(const LocalizationFrame<Scalar>& in, const Percepts& percepts, Rng& rng,
                                          Extra&& extra) {
+    static_assert(check_localization_step<Mcl, Percepts, Rng>(),
+                  "ReorientingLocalization::cycle: Mcl::step must take the odometry, these percepts and Rng");
     REORIENT_CHECK(std::isfinite(in.time), "ReorientingLocalization::cycle: time must be finite, got ", in.time);
     const SymmetryGroup<Scalar>& group = mcl_.symmetry_group();
     if (params_.gate_injection)
@@ -179,6 +187,8 @@ class ReorientingLocalization {
   /// After a fall: the heading is lost, the position roughly kept (§3.3, "reset orientation").
   template <class Rng>
   void reset_orientation(Rng& rng) {
+    static_assert(localization_has_reset_orientation<Mcl, Rng>::value,
+                  "ReorientingLocalization::reset_orientation: needs Mcl::reset_orientation(Rng&)");
     mcl_.reset_orientation(rng);
     localization_reset();
   }
@@ -187,6 +197,9 @@ class ReorientingLocalization {
   /// around `poses` (MonteCarloLocalization::initialize_around), and the next cycle is a reset.
   template <class Rng>
   void reinitialize(const std::vector<Pose>& poses, Scalar sigma_xy, Scalar sigma_theta, Rng& rng) {
+    static_assert(localization_has_initialize_around<Mcl, Rng>::value,
+                  "ReorientingLocalization::reinitialize: needs Mcl::initialize_around(poses, sigma_xy, "
+                  "sigma_theta, Rng&)");
     mcl_.initialize_around(poses, sigma_xy, sigma_theta, rng);
     localization_reset();
   }

@@ -33,6 +33,7 @@
 #include "reorient/error.hpp"
 #include "reorient/geometry/angle.hpp"
 #include "reorient/geometry/pose2.hpp"
+#include "reorient/world/landmark_map.hpp"
 
 namespace reorient {
 

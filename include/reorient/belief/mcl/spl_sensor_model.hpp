@@ -31,11 +31,11 @@
 
 #include <Eigen/Core>
 
-#include "reorient/belief/mcl/spl_field.hpp"
 #include "reorient/belief/mcl/spl_percepts.hpp"
 #include "reorient/error.hpp"
 #include "reorient/geometry/angle.hpp"
 #include "reorient/geometry/pose2.hpp"
+#include "reorient/world/spl_field.hpp"
 
 namespace reorient {
 

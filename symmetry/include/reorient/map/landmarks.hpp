@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "reorient/belief/mcl/landmark_percepts.hpp"
 #include "reorient/map/map.hpp"
+#include "reorient/world/landmark_map.hpp"
 
 namespace reorient {
 

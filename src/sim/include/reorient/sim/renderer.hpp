@@ -32,11 +32,11 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
-#include "reorient/belief/mcl/spl_field.hpp"
-#include "reorient/features/room_awareness/view_particle.hpp"
+#include "reorient/geometry/camera_mount.hpp"
 #include "reorient/geometry/pinhole_camera.hpp"
 #include "reorient/geometry/pose2.hpp"
 #include "reorient/sim/room.hpp"
+#include "reorient/world/spl_field.hpp"
 
 namespace reorient::sim {
 

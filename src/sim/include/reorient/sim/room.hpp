@@ -53,7 +53,7 @@
 
 #include <Eigen/Core>
 
-#include "reorient/belief/mcl/spl_field.hpp"
+#include "reorient/world/spl_field.hpp"
 
 namespace reorient::sim {
 

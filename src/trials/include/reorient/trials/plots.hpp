@@ -11,9 +11,9 @@
 
 #include <opencv2/core.hpp>
 
-#include "reorient/belief/mcl/spl_field.hpp"
 #include "reorient/features/room_awareness/cylinder.hpp"
 #include "reorient/trials/trial.hpp"
+#include "reorient/world/spl_field.hpp"
 
 namespace reorient::trials {
 

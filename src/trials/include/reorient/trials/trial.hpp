@@ -12,7 +12,6 @@
 #include <opencv2/core.hpp>
 
 #include "reorient/behaviour/reorientation_controller.hpp"
-#include "reorient/belief/mcl/landmark_percepts.hpp"
 #include "reorient/belief/particle_traits.hpp"
 #include "reorient/features/room_awareness/cylinder.hpp"
 #include "reorient/features/room_awareness/histogram_extraction.hpp"
@@ -21,6 +20,7 @@
 #include "reorient/features/room_awareness/view_particle.hpp"
 #include "reorient/sim/renderer.hpp"
 #include "reorient/trials/scenario.hpp"
+#include "reorient/world/landmark_map.hpp"
 
 namespace reorient::trials {
 
