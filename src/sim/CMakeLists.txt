@@ -1,5 +1,15 @@
 # The simulator wing: a procedurally generated room around the field and a ray-casting renderer of the
-# robot's camera image.
+# robot's camera image, and the percept simulators.
+
+# The percept simulators (simulate_percepts, simulate_landmark_percepts): header-only on the core, so that
+# core-only users (the belief tests) need no OpenCV.
+add_library(reorient_sim_percepts INTERFACE)
+add_library(reorient::sim_percepts ALIAS reorient_sim_percepts)
+target_include_directories(reorient_sim_percepts INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(reorient_sim_percepts INTERFACE reorient::core)
+set_target_properties(reorient_sim_percepts PROPERTIES EXPORT_NAME sim_percepts)
+
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 
 add_library(reorient_sim STATIC room.cpp renderer.cpp)
@@ -23,7 +33,7 @@ set_target_properties(reorient_sim_map PROPERTIES POSITION_INDEPENDENT_CODE ON E
 # the map libraries, and `sim_map`, which adds the map wing (component `symmetry`). The headers of both
 # are installed with `sim`.
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS reorient_sim EXPORT reorient-sim-targets)
+install(TARGETS reorient_sim reorient_sim_percepts EXPORT reorient-sim-targets)
 install(EXPORT reorient-sim-targets FILE reorient-sim-targets.cmake NAMESPACE reorient::
   DESTINATION ${REORIENT_INSTALL_CMAKEDIR})
 install(TARGETS reorient_sim_map EXPORT reorient-sim_map-targets)
