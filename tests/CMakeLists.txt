@@ -33,6 +33,10 @@ reorient_test(belief_tests LIBS reorient::core SOURCES
   belief/mcl_tracking_test.cpp)
 
 reorient_test(symmetry_tests LIBS reorient::symmetry ${OpenCV_LIBS} SOURCES
+  symmetry/map_model_test.cpp
+  symmetry/wkt_reader_test.cpp
+  symmetry/geojson_reader_test.cpp
+  symmetry/ros_grid_reader_test.cpp
   symmetry/readers_test.cpp
   symmetry/analyze_test.cpp
   symmetry/analyze_properties_test.cpp
