@@ -3,7 +3,6 @@
 #include <catch2/catch.hpp>
 #include <rapidcheck.h>
 
-#include <chrono>
 #include <cmath>
 #include <optional>
 #include <random>
@@ -151,20 +150,17 @@ TEST_CASE("LandmarkSensorModel: MCL tracks a robot walking a circle in the arena
   mcl.set_injection_hook([&](const Pose2d& p) -> std::optional<int> { return group.closest_element(p, estimate); });
   LandmarkPercepts<double> z;
   double worst = 0;
-  double step_seconds = 0;
   for (int k = 0; k < 300; ++k) {
     const Pose2d delta = robot.move();
     simulate_landmark_percepts(mcl.sensor_model().map(), robot.pose, LandmarkNoise<double>(), rng, z,
                                robot.head_yaw());
-    const auto t0 = std::chrono::steady_clock::now();
     mcl.step(noisy_odometry(delta, rng), z, rng);
     estimate = mcl.estimate().pose;
-    step_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (k >= 50) worst = std::max(worst, (estimate.translation() - robot.pose.translation()).norm());
   }
   const double err = (estimate.translation() - robot.pose.translation()).norm();
-  WARN("landmark MCL, 300 particles: " << 1e6 * step_seconds / 300 << " us per step + estimate; final error "
-                                       << err << " m, worst after 5 s " << worst << " m");
+  // The time per step is measured by reorient_bench (BM_LandmarkMclStep, arena_bench.cpp).
+  WARN("landmark MCL, 300 particles: final error " << err << " m, worst after 5 s " << worst << " m");
   CHECK(err < 0.1);
   CHECK(std::abs(angle_diff(estimate.heading(), robot.pose.heading())) < 0.1);
   CHECK(worst < 0.5);

@@ -1,11 +1,11 @@
 // Arena worlds: the hexagonal arena of examples/maps/hexagon_arena.geojson rendered in a hall around its
-// centre — pillars where they project, determinism per seed, the room enclosing the arena, timings.
+// centre — pillars where they project, determinism per seed, the room enclosing the arena. The arena
+// frame's cost against the SPL field's is measured by reorient_bench (BM_RenderArena, arena_bench.cpp).
 #include <catch2/catch.hpp>
 
-#include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <iostream>
 #include <string>
 
 #include <opencv2/core.hpp>
@@ -15,9 +15,11 @@
 #include "reorient/sim/arena_map.hpp"
 #include "reorient/sim/renderer.hpp"
 #include "reorient/sim/room.hpp"
+#include "support/render_fixtures.hpp"
 
 using namespace reorient;
 using Catch::Contains;
+using reorient::testing::clean;
 
 namespace {
 
@@ -30,12 +32,6 @@ const sim::ArenaGeometry& hexagon() {
 sim::World arena_world(std::uint32_t seed) {
   const auto& a = hexagon();
   return sim::World::arena(a, sim::Room::generate(a.half_extent(), a.center(), seed));
-}
-
-sim::RenderParams clean() {
-  sim::RenderParams p;
-  p.noise_sigma = 0;
-  return p;
 }
 
 bool near_colour(const cv::Vec3b& p, const sim::Bgr& c, double tol) {
@@ -148,22 +144,17 @@ TEST_CASE("A room around the arena centre encloses it and one around the origin 
   CHECK_THROWS_WITH(sim::World::arena(bad, room), Contains("floor"));
 }
 
-TEST_CASE("Arena render time is reported against the SPL field", "[sim][arena][timing]") {
+TEST_CASE("Arena frames render at the camera's resolution as SPL field frames do", "[sim][arena]") {
   const SplFieldModel<double> field;
   const sim::World spl(field, sim::Room::generate(field, 7));
   const auto arena = arena_world(7);
   const auto cam = PinholeCamerad::nao_v4(160, 120);
-  const auto time_ms = [&](const sim::World& w, const Pose2d& pose) {
-    double best = 1e9;
+  const auto check_frames = [&](const sim::World& w, const Pose2d& pose) {
     for (int k = 0; k < 20; ++k) {
-      const auto t0 = std::chrono::steady_clock::now();
       const cv::Mat img = sim::render(w, pose, 0.1 * (k % 5), 0.1, cam, CameraMount<double>{}, sim::RenderParams{}, k);
-      best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       CHECK(img.cols == 160);
     }
-    return best;
   };
-  const double s = time_ms(spl, Pose2d(-1.5, -0.5, 0.4)), a = time_ms(arena, Pose2d(2.0, 1.0, 2.0));
-  std::cout << "160x120 render [ms, best of 20]: SPL field " << s << ", arena " << a << ", ratio " << a / s << "\n";
-  CHECK(a < 200);
+  check_frames(spl, Pose2d(-1.5, -0.5, 0.4));
+  check_frames(arena, Pose2d(2.0, 1.0, 2.0));
 }

@@ -2,7 +2,6 @@
 // the integration with the room-awareness feature that the simulator exists for (thesis §4.3).
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <iostream>
@@ -16,24 +15,16 @@
 #include "reorient/sim/renderer.hpp"
 #include "reorient/sim/room.hpp"
 #include "reorient/vision/opencv_image.hpp"
+#include "support/render_fixtures.hpp"
 
 using namespace reorient;
 using Catch::Contains;
+using reorient::testing::clean;
+using reorient::testing::field;
+using reorient::testing::mean_abs_diff;
+using reorient::testing::world;
 
 namespace {
-
-const SplFieldModel<double>& field() {
-  static const SplFieldModel<double> f;
-  return f;
-}
-
-sim::World world(std::uint32_t room_seed) { return sim::World(field(), sim::Room::generate(field(), room_seed)); }
-
-sim::RenderParams clean() {
-  sim::RenderParams p;
-  p.noise_sigma = 0;
-  return p;
-}
 
 cv::Vec3b at(const cv::Mat& img, double u, double v) {
   return img.at<cv::Vec3b>(static_cast<int>(std::floor(v)), static_cast<int>(std::floor(u)));
@@ -41,13 +32,6 @@ cv::Vec3b at(const cv::Mat& img, double u, double v) {
 bool is_white(const cv::Vec3b& p) { return p[0] > 180 && p[1] > 180 && p[2] > 180; }
 bool is_green(const cv::Vec3b& p) { return p[1] > p[0] + 40 && p[1] > p[2] + 40; }
 bool is_yellow(const cv::Vec3b& p) { return p[2] > 140 && p[1] > 140 && p[0] < 90; }
-
-double mean_abs_diff(const cv::Mat& a, const cv::Mat& b) {
-  cv::Mat d;
-  cv::absdiff(a, b, d);
-  const cv::Scalar m = cv::mean(d);
-  return (m[0] + m[1] + m[2]) / 3;
-}
 
 /// A camera 2 m above the robot's ground point looking straight down; image u towards the robot's −y
 /// (right), v towards its −x.
@@ -252,31 +236,19 @@ TEST_CASE("Bad render and room parameters are rejected with the parameter named"
                     Contains("radius"));
 }
 
-namespace {
-
-/// Time per frame [ms] of rendering at a resolution (best of a few, one core).
-double render_ms(int width, int height) {
+// The time per frame at these resolutions is measured by reorient_bench (BM_Render/W, render_bench.cpp).
+TEST_CASE("Frames render at the camera's resolution", "[sim][renderer]") {
   const auto w = world(7);
-  const auto cam = PinholeCamerad::nao_v4(width, height);
-  double best = 1e9;
-  for (int k = 0; k < 5; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const cv::Mat img =
-        sim::render(w, Pose2d(-1.5, -0.5, 0.4), 0.1 * k, 0.1, cam, CameraMount<double>{}, sim::RenderParams{}, k);
-    const auto t1 = std::chrono::steady_clock::now();
-    best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
-    CHECK(img.cols == width);
+  for (const int width : {160, 320, 640}) {
+    const int height = width * 3 / 4;
+    const auto cam = PinholeCamerad::nao_v4(width, height);
+    for (int k = 0; k < 5; ++k) {
+      const cv::Mat img =
+          sim::render(w, Pose2d(-1.5, -0.5, 0.4), 0.1 * k, 0.1, cam, CameraMount<double>{}, sim::RenderParams{}, k);
+      CHECK(img.cols == width);
+      CHECK(img.rows == height);
+    }
   }
-  return best;
-}
-
-}  // namespace
-
-TEST_CASE("Render times are reported", "[sim][renderer][timing]") {
-  const double a = render_ms(160, 120), b = render_ms(320, 240), c = render_ms(640, 480);
-  std::cout << "render times [ms]: 160x120 " << a << ", 320x240 " << b << ", 640x480 " << c << "\n";
-  // Generous bounds: a debug or sanitiser build must still pass; the real figures are in docs/simulator.md.
-  CHECK(b < 500);
 }
 
 namespace {

@@ -13,16 +13,15 @@
 #include "reorient/error.hpp"
 #include "reorient/sim/renderer.hpp"
 #include "reorient/sim/room.hpp"
+#include "support/render_fixtures.hpp"
 
 using namespace reorient;
 using Catch::Contains;
+using reorient::testing::clean;
+using reorient::testing::field;
+using reorient::testing::mean_abs_diff;
 
 namespace {
-
-const SplFieldModel<double>& field() {
-  static const SplFieldModel<double> f;
-  return f;
-}
 
 sim::RoomParams with_similarity(double s) {
   sim::RoomParams p;
@@ -53,13 +52,6 @@ std::uint64_t fingerprint(const reorient::sim::Room& r) {
         f.add(it.z1), f.add(it.colour), f.add(it.accent), f.add(double(it.pattern));
   }
   return f.h;
-}
-
-double mean_abs_diff(const cv::Mat& a, const cv::Mat& b) {
-  cv::Mat d;
-  cv::absdiff(a, b, d);
-  const cv::Scalar m = cv::mean(d);
-  return (m[0] + m[1] + m[2]) / 3;
 }
 
 }  // namespace
@@ -170,8 +162,6 @@ TEST_CASE("Out of domain twin similarities are rejected naming twin_similarity",
 TEST_CASE("With twin similarity 1 a pose and its twin render nearly the same room", "[sim][renderer][twin]") {
   const auto cam = PinholeCamerad::nao_v4(320, 240);
   const auto group = field().symmetry_group();
-  sim::RenderParams clean;
-  clean.noise_sigma = 0;
   const cv::Rect upper(0, 0, 320, 110);
   for (std::uint32_t seed : {8u, 13u}) {
     const sim::World asym(field(), sim::Room::generate(field(), seed));
@@ -179,8 +169,8 @@ TEST_CASE("With twin similarity 1 a pose and its twin render nearly the same roo
     for (const Pose2d& pose : {Pose2d(-1.5, 0.6, 0.4), Pose2d(1.0, -1.2, 2.5), Pose2d(-0.5, 1.5, -1.2)}) {
       const Pose2d twin = group.apply(1, pose);
       const auto diff = [&](const sim::World& w) {
-        const cv::Mat a = sim::render(w, pose, 0, -0.05, cam, CameraMount<double>{}, clean, 1);
-        const cv::Mat b = sim::render(w, twin, 0, -0.05, cam, CameraMount<double>{}, clean, 1);
+        const cv::Mat a = sim::render(w, pose, 0, -0.05, cam, CameraMount<double>{}, clean(), 1);
+        const cv::Mat b = sim::render(w, twin, 0, -0.05, cam, CameraMount<double>{}, clean(), 1);
         return mean_abs_diff(a(upper), b(upper));
       };
       const double d0 = diff(asym), d1 = diff(sym);
