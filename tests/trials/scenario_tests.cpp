@@ -11,45 +11,20 @@
 #include "reorient/error.hpp"
 #include "reorient/trials/scenario.hpp"
 #include "reorient/trials/trial.hpp"
+#include "support/trial_fixtures.hpp"
 
 using namespace reorient;
 using namespace reorient::trials;
 using Catch::Contains;
+using Observed = reorient::testing::ObservedTrial;
 
 namespace {
 
-Scenario shortened(const std::string& name) {
-  Scenario s = builtin_scenario(name);
-  s.training_s = 20.0;
-  s.timeout_s = 40.0;
-  s.observe_after_command_s = 3.0;
-  return s;
-}
+Scenario shortened(const std::string& name) { return testing::shortened_scenario(name, 40.0, 3.0); }
 
-struct Observed {
-  TrialResult result;
-  std::vector<FrameRecord> frames;  // light copies: no particles, no image
-};
-
+/// The trial's frames as light copies (no particles, no image), in the room of `room_seed`.
 Observed observe(const Scenario& s, std::uint64_t seed, std::uint32_t room_seed = 3) {
-  const TrialWorld world = make_world(s, room_seed);
-  Observed o;
-  TrialObserver obs;
-  obs.on_frame = [&](const FrameRecord& r) {
-    FrameRecord light;
-    light.frame = r.frame;
-    light.phase = r.phase;
-    light.time = r.time;
-    light.truth = r.truth;
-    light.estimate = r.estimate;
-    light.fallen = r.fallen;
-    light.penalised = r.penalised;
-    light.decision = r.decision;
-    light.perceived = r.perceived;
-    o.frames.push_back(light);
-  };
-  o.result = run_trial(s, world, seed, obs);
-  return o;
+  return testing::observe_trial(s, make_world(s, room_seed), seed, testing::RecordDetail::light);
 }
 
 std::vector<FrameRecord> trial_frames(const Observed& o) {

@@ -17,6 +17,7 @@
 #include "reorient/trials/plots.hpp"
 #include "reorient/trials/scenario.hpp"
 #include "reorient/trials/trial.hpp"
+#include "support/trial_fixtures.hpp"
 
 using namespace reorient;
 using namespace reorient::trials;
@@ -24,15 +25,7 @@ using Catch::Contains;
 
 namespace {
 
-/// Test-only copy of a built-in scenario with a shorter training phase and timeout, so the whole
-/// executable stays within a few seconds; the batch figures in docs/trials.md use the real values.
-Scenario quick(const std::string& name) {
-  Scenario s = builtin_scenario(name);
-  s.training_s = 20.0;
-  s.timeout_s = 60.0;
-  s.observe_after_command_s = 5.0;
-  return s;
-}
+Scenario quick(const std::string& name) { return testing::shortened_scenario(name, 60.0, 5.0); }
 
 void check_same(const TrialResult& a, const TrialResult& b) {
   CHECK(a.seed == b.seed);
@@ -149,11 +142,7 @@ TEST_CASE("An observer sees every frame and does not change the trial", "[trials
   const Scenario s = quick("wrong-side-head");
   const TrialWorld world = make_world(s, 3);
   const TrialResult plain = run_trial(s, world, 7);
-  std::vector<FrameRecord> records;
-  TrialObserver obs;
-  obs.image_times = {0.0, -1.0};
-  obs.on_frame = [&](const FrameRecord& r) { records.push_back(r); };
-  const TrialResult observed = run_trial(s, world, 7, obs);
+  const auto [observed, records] = testing::observe_trial(s, world, 7, testing::RecordDetail::whole, {0.0, -1.0});
   check_same(plain, observed);
 
   const long training = std::lround(s.training_s * s.frame_rate);
@@ -186,11 +175,8 @@ TEST_CASE("An observer sees every frame and does not change the trial", "[trials
 TEST_CASE("The plots of a recorded trial are readable PNG files", "[trials][plots]") {
   const Scenario s = quick("wrong-side-head");
   const TrialWorld world = make_world(s, 3);
-  std::vector<FrameRecord> records;
-  TrialObserver obs;
-  obs.image_times = {0.5};
-  obs.on_frame = [&](const FrameRecord& r) { records.push_back(r); };
-  run_trial(s, world, 7, obs);
+  const std::vector<FrameRecord> records =
+      testing::observe_trial(s, world, 7, testing::RecordDetail::whole, {0.5}).frames;
   const FrameRecord* snap = nullptr;
   for (const auto& r : records)
     if (!r.image.empty()) snap = &r;
