@@ -23,14 +23,16 @@ endfunction()
 reorient_test(core_tests LIBS reorient::core SOURCES
   core/angle_test.cpp
   core/pose2_test.cpp
-  core/symmetry_group_test.cpp)
+  core/symmetry_group_test.cpp
+  core/two_point_rigid_fit_test.cpp)
 
 reorient_test(belief_tests LIBS reorient::core SOURCES
   belief/reorientation_test.cpp
   belief/foreign_particle_test.cpp
   belief/mcl_models_test.cpp
   belief/mcl_test.cpp
-  belief/mcl_tracking_test.cpp)
+  belief/mcl_tracking_test.cpp
+  belief/outlier_mixture_test.cpp)
 
 reorient_test(symmetry_tests LIBS reorient::symmetry ${OpenCV_LIBS} SOURCES
   symmetry/map_model_test.cpp

@@ -18,7 +18,7 @@
 ///     log p(z | P) = Σ log f + (P on the floor ? 0 : off_floor_log_likelihood).
 ///
 /// ε (outlier_probability) bounds what a false positive costs; the Gaussian part is unnormalised (peak
-/// 1) so that ε is dimensionless, as in SplSensorModel.
+/// 1) so that ε is dimensionless, as in SplSensorModel (both use OutlierMixture, outlier_mixture.hpp).
 
 #include <algorithm>
 #include <cmath>
@@ -30,9 +30,11 @@
 #include <Eigen/Core>
 
 #include "reorient/belief/mcl/landmark_percepts.hpp"
+#include "reorient/belief/mcl/outlier_mixture.hpp"
 #include "reorient/error.hpp"
 #include "reorient/geometry/angle.hpp"
 #include "reorient/geometry/pose2.hpp"
+#include "reorient/geometry/two_point_rigid_fit.hpp"
 
 namespace reorient {
 
@@ -100,12 +102,7 @@ class LandmarkSensorModel {
 
   /// Throws InvalidArgument on an empty or invalid map or bad parameters.
   explicit LandmarkSensorModel(LandmarkMap<Scalar> map, const LandmarkSensorParams<Scalar>& params = {})
-      : map_(std::move(map)), params_(params) {
-    map_.validate();
-    params_.validate();
-    using std::log;
-    log_eps_ = log(params_.outlier_probability);
-  }
+      : map_(validated(std::move(map))), params_(validated(params)), factor_(params_.outlier_probability) {}
 
   const LandmarkMap<Scalar>& map() const { return map_; }
   const LandmarkSensorParams<Scalar>& params() const { return params_; }
@@ -129,7 +126,7 @@ class LandmarkSensorModel {
         const Scalar m2 = eb * eb + er * er;
         if (m2 < best) best = m2;
       }
-      ll += factor(best);
+      ll += factor_(best);
     }
     return ll;
   }
@@ -147,12 +144,11 @@ class LandmarkSensorModel {
   /// min_pair_separation apart, every ordered pair of map landmarks (a, b) with the same classes whose
   /// separation matches (see pair_distance_tolerance) gives the pose that maps the observed pair onto
   /// (a, b): the heading aligns the direction i → j with a → b, the translation the midpoints (the
-  /// least-squares rigid fit of two points). Poses off the floor are dropped; at most max_candidates are
-  /// appended. For a C6-symmetric map every candidate comes with its five twins: the percepts cannot say
-  /// which sector the robot is in, and the filter's injection hook chooses.
+  /// least-squares rigid fit of two points, two_point_rigid_fit). Poses off the floor are dropped; at most
+  /// max_candidates are appended. For a C6-symmetric map every candidate comes with its five twins: the
+  /// percepts cannot say which sector the robot is in, and the filter's injection hook chooses.
   void candidate_poses(const Percepts& z, std::vector<Pose>& out) const {
     using std::abs;
-    using std::atan2;
     using std::max;
     z.validate();
     const auto& lms = map_.landmarks();
@@ -168,20 +164,16 @@ class LandmarkSensorModel {
         if (!(sep >= params_.min_pair_separation) || !(sep > Scalar(0))) continue;
         ++pairs;
         const Scalar tol = params_.pair_distance_tolerance + params_.pair_distance_ratio * max(oi.range, oj.range);
-        const Scalar robot_angle = atan2(dr.y(), dr.x());
-        const Vector2 mid_r = Scalar(0.5) * (pi + pj);
         for (std::size_t a = 0; a < lms.size(); ++a) {
           if (lms[a].label != oi.label) continue;
           for (std::size_t b = 0; b < lms.size(); ++b) {
             if (b == a || lms[b].label != oj.label) continue;
             const Vector2 dw = lms[b].position - lms[a].position;
             if (abs(dw.norm() - sep) > tol) continue;
-            const Scalar heading = wrap_angle(atan2(dw.y(), dw.x()) - robot_angle);
-            const Pose rotation(Vector2::Zero(), heading);
-            const Vector2 t = Scalar(0.5) * (lms[a].position + lms[b].position) - rotation * mid_r;
-            if (!map_.contains(t)) continue;
+            const Pose candidate = two_point_rigid_fit(pi, pj, lms[a].position, lms[b].position);
+            if (!map_.contains(candidate.translation())) continue;
             if (added >= params_.max_candidates) return;
-            out.emplace_back(t, heading);
+            out.push_back(candidate);
             ++added;
           }
         }
@@ -190,20 +182,19 @@ class LandmarkSensorModel {
   }
 
  private:
-  // log(ε + (1 − ε) exp(−½ m²)) = log ε + log1p((1/ε − 1) exp(−½ m²)), accurate when the Gaussian part
-  // is negligible.
-  Scalar factor(Scalar m2) const {
-    using std::exp;
-    using std::isfinite;
-    using std::log1p;
-    if (!isfinite(m2)) return log_eps_;
-    const Scalar eps = params_.outlier_probability;
-    return log_eps_ + log1p((Scalar(1) / eps - Scalar(1)) * exp(Scalar(-0.5) * m2));
+  static LandmarkMap<Scalar> validated(LandmarkMap<Scalar> map) {
+    map.validate();
+    return map;
+  }
+  static const LandmarkSensorParams<Scalar>& validated(const LandmarkSensorParams<Scalar>& params) {
+    params.validate();
+    return params;
   }
 
   LandmarkMap<Scalar> map_;
   LandmarkSensorParams<Scalar> params_;
-  Scalar log_eps_{0};
+  /// log(ε + (1 − ε) exp(−½ m²)) of one observation's squared normalised residual m².
+  OutlierMixture<Scalar> factor_;
 };
 
 }  // namespace reorient

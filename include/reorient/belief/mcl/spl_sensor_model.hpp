@@ -16,9 +16,10 @@
 ///     f = ε + (1 − ε) · exp(−½ m²)
 ///
 /// where m² is its squared normalised residual and ε (outlier_probability) is the floor of a mixture with
-/// a uniform outlier density. Without the floor one false positive can drive every particle's weight to
-/// zero; with it a percept that no landmark explains costs a bounded factor ε. The Gaussian part is left
-/// unnormalised (peak 1) so that ε is dimensionless and the same for every kind of percept.
+/// a uniform outlier density (OutlierMixture, outlier_mixture.hpp). Without the floor one false positive
+/// can drive every particle's weight to zero; with it a percept that no landmark explains costs a bounded
+/// factor ε. The Gaussian part is left unnormalised (peak 1) so that ε is dimensionless and the same for
+/// every kind of percept.
 ///
 /// The model returns log-likelihoods: a frame holds tens of percepts, and a product of factors ≥ ε
 /// underflows single precision within a few dozen of them. The filter normalises in the log domain.
@@ -31,11 +32,13 @@
 
 #include <Eigen/Core>
 
+#include "reorient/belief/mcl/outlier_mixture.hpp"
 #include "reorient/belief/mcl/spl_field.hpp"
 #include "reorient/belief/mcl/spl_percepts.hpp"
 #include "reorient/error.hpp"
 #include "reorient/geometry/angle.hpp"
 #include "reorient/geometry/pose2.hpp"
+#include "reorient/geometry/two_point_rigid_fit.hpp"
 
 namespace reorient {
 
@@ -117,11 +120,7 @@ class SplSensorModel {
   using Percepts = SplPercepts<Scalar>;
 
   explicit SplSensorModel(SplFieldModel<Scalar> field, const SplSensorParams<Scalar>& params = {})
-      : field_(std::move(field)), params_(params) {
-    params_.validate();
-    using std::log;
-    log_eps_ = log(params_.outlier_probability);
-  }
+      : field_(std::move(field)), params_(validated(params)), factor_(params_.outlier_probability) {}
 
   const SplFieldModel<Scalar>& field() const { return field_; }
   const SplSensorParams<Scalar>& params() const { return params_; }
@@ -144,13 +143,13 @@ class SplSensorModel {
             (gp.distance - dp) / (params_.goal_post_distance_sigma + params_.goal_post_distance_ratio * dp);
         best = min_of(best, eb * eb + ed * ed);
       }
-      ll += factor(best);
+      ll += factor_(best);
     }
 
     for (const auto& lp : z.line_points) {
       const Scalar s = params_.line_point_sigma + params_.line_point_ratio * lp.position.norm();
       const Scalar e = field_.distance_to_nearest_line(pose * lp.position) / s;
-      ll += params_.line_point_weight * factor(e * e);
+      ll += params_.line_point_weight * factor_(e * e);
     }
 
     for (const auto& ip : z.intersections) {
@@ -164,13 +163,13 @@ class SplSensorModel {
             intersection_orientation_diff(x.type, heading, x.orientation) / params_.intersection_orientation_sigma;
         best = min_of(best, (w - x.position).squaredNorm() / (s * s) + eo * eo);
       }
-      ll += factor(best);
+      ll += factor_(best);
     }
 
     if (z.center_circle) {
       const Vector2& c = z.center_circle->center;
       const Scalar s = params_.point_sigma + params_.point_ratio * c.norm();
-      ll += factor((pose * c - field_.center_circle().center).squaredNorm() / (s * s));
+      ll += factor_((pose * c - field_.center_circle().center).squaredNorm() / (s * s));
     }
 
     for (const auto& pm : z.penalty_marks) {
@@ -178,7 +177,7 @@ class SplSensorModel {
       const Scalar s = params_.point_sigma + params_.point_ratio * pm.position.norm();
       Scalar best = std::numeric_limits<Scalar>::infinity();
       for (const Vector2& m : field_.penalty_marks()) best = min_of(best, (w - m).squaredNorm() / (s * s));
-      ll += factor(best);
+      ll += factor_(best);
     }
     return ll;
   }
@@ -198,7 +197,6 @@ class SplSensorModel {
   /// which half the robot stands. The filter asks its injection hook (thesis §3.6.2) which twin to use.
   void candidate_poses(const Percepts& z, std::vector<Pose>& out) const {
     using std::abs;
-    using std::atan2;
     using std::cos;
     using std::sin;
     const auto push = [&](const Vector2& world_point, const Vector2& robot_point, Scalar heading) {
@@ -219,10 +217,8 @@ class SplSensorModel {
         const Scalar px = field_.goal_posts().front().x(), py = abs(field_.goal_posts().front().y());
         for (const Scalar s : {Scalar(1), Scalar(-1)}) {
           const Vector2 wl(s * abs(px), s * py), wr(s * abs(px), -s * py);
-          const Vector2 dw = wr - wl, dr = right - left;
-          const Scalar heading = wrap_angle(atan2(dw.y(), dw.x()) - atan2(dr.y(), dr.x()));
-          // Align the midpoints: the least-squares translation for two points.
-          push(Scalar(0.5) * (wl + wr), Scalar(0.5) * (left + right), heading);
+          const Pose candidate = two_point_rigid_fit(left, right, wl, wr);
+          if (field_.on_carpet(candidate.translation())) out.push_back(candidate);
         }
       }
     }
@@ -250,20 +246,15 @@ class SplSensorModel {
  private:
   static Scalar min_of(Scalar a, Scalar b) { return b < a ? b : a; }
 
-  // log(ε + (1 − ε) exp(−½ m²)), evaluated as log ε + log1p((1/ε − 1) exp(−½ m²)) to stay accurate when
-  // the Gaussian part is negligible.
-  Scalar factor(Scalar m2) const {
-    using std::exp;
-    using std::isfinite;
-    using std::log1p;
-    if (!isfinite(m2)) return log_eps_;
-    const Scalar eps = params_.outlier_probability;
-    return log_eps_ + log1p((Scalar(1) / eps - Scalar(1)) * exp(Scalar(-0.5) * m2));
+  static const SplSensorParams<Scalar>& validated(const SplSensorParams<Scalar>& params) {
+    params.validate();
+    return params;
   }
 
   SplFieldModel<Scalar> field_;
   SplSensorParams<Scalar> params_;
-  Scalar log_eps_{0};
+  /// log(ε + (1 − ε) exp(−½ m²)) of one percept's squared normalised residual m².
+  OutlierMixture<Scalar> factor_;
 };
 
 }  // namespace reorient
