@@ -72,9 +72,9 @@ int run() {
   std::vector<int> expected_split;
   for (int i = 0; i < 100; ++i) {
     const int m = i < 60 ? 0 : i < 90 ? 2 : 3;
-    const Expected centre = twin_of(estimate.x(), estimate.y(), estimate.heading(), n, cx, cy, m);
-    belief.push_back({i, centre.x + 0.15 * std::sin(1.7 * i), centre.y + 0.15 * std::cos(2.3 * i),
-                      centre.theta + 0.1 * std::sin(0.9 * i), 1.0 + i % 4, static_cast<std::uint8_t>(i % 3)});
+    const Expected center = twin_of(estimate.x(), estimate.y(), estimate.heading(), n, cx, cy, m);
+    belief.push_back({i, center.x + 0.15 * std::sin(1.7 * i), center.y + 0.15 * std::cos(2.3 * i),
+                      center.theta + 0.1 * std::sin(0.9 * i), 1.0 + i % 4, static_cast<std::uint8_t>(i % 3)});
     expected_split.push_back(m);
   }
   reorient::normalize_weights(belief);
@@ -90,12 +90,12 @@ int run() {
   }
 
   // Which twin of the estimate each hypothesis sits on, and the mass on each twin.
-  const std::vector<int> split = reorient::split_by_reflection(belief, hall, estimate);
-  if (split != expected_split) fail("split_by_reflection: clusters differ from the twins the belief was built on");
-  const std::vector<double> mass = reorient::reflection_weights(belief, split, n);
+  const std::vector<int> split = reorient::split_by_twin(belief, hall, estimate);
+  if (split != expected_split) fail("split_by_twin: clusters differ from the twins the belief was built on");
+  const std::vector<double> mass = reorient::twin_weights(belief, split, n);
   for (int m = 0; m < n; ++m)
     if (std::abs(mass[static_cast<std::size_t>(m)] - expected_mass[static_cast<std::size_t>(m)]) > kWeightTolerance)
-      fail("reflection_weights: twin " + std::to_string(m) + " holds " + std::to_string(mass[static_cast<std::size_t>(m)]) +
+      fail("twin_weights: twin " + std::to_string(m) + " holds " + std::to_string(mass[static_cast<std::size_t>(m)]) +
            ", expected " + std::to_string(expected_mass[static_cast<std::size_t>(m)]));
 
   // flip(1): the estimate's cluster moves by g_1, every other hypothesis and every weight stays bit for bit.

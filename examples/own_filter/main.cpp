@@ -32,8 +32,8 @@ int main() {
   for (int i = 0; i < 10; ++i) samples.push_back({-2.0f + noise(rng), -1.0f + noise(rng), 0.5f - pi_v<float>, 1.0f / 100});
   const Pose2f estimate(2.0f, 1.0f, 0.5f);
 
-  const auto split = split_by_reflection(samples, field, estimate);
-  const auto mass = reflection_weights(samples, split, field.order());
+  const auto split = split_by_twin(samples, field, estimate);
+  const auto mass = twin_weights(samples, split, field.order());
   std::printf("belief on the estimate's side: %.2f, on its twin: %.2f\n", mass[0], mass[1]);
 
   // A symmetry-breaking feature says "you are at your twin": flip, keeping the local shape of the cluster.

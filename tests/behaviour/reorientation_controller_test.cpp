@@ -418,7 +418,7 @@ TEST_CASE("Fallen or penalised robots and unavailable evidence issue no command"
   }
 }
 
-TEST_CASE("n = 6 flips to each reflection m = 1 to 5", "[behaviour]") {
+TEST_CASE("n = 6 flips to each twin m = 1 to 5", "[behaviour]") {
   for (int m = 1; m < 6; ++m) {
     Controller c(6);
     std::vector<double> conf(6, 0.02);
@@ -477,7 +477,7 @@ TEMPLATE_TEST_CASE("The evidence injection gate maps to the winning twin and vet
   CHECK(wrong(near_twin) == std::optional<int>(0));
   REQUIRE(wrong.target());
   CHECK(field.distance_modulo_orbit(*wrong.target(), field.apply(1, estimate)) < S(1e-4));
-  CHECK(injection_reflection(field, ev(S(0.1), S(0.9)), estimate, near_estimate) == std::optional<int>(1));
+  CHECK(injection_twin(field, ev(S(0.1), S(0.9)), estimate, near_estimate) == std::optional<int>(1));
   CHECK_THROWS_AS(injection_gate(SymmetryGroup<S>(3, Eigen::Matrix<S, 2, 1>::Zero()), ev(S(0.1), S(0.9)), estimate),
                   InvalidArgument);
 
@@ -492,7 +492,7 @@ TEMPLATE_TEST_CASE("The evidence injection gate maps to the winning twin and vet
   }
 }
 
-TEMPLATE_TEST_CASE("The goal-region injection gate follows reflection_by_regions", "[behaviour][injection]", float,
+TEMPLATE_TEST_CASE("The goal-region injection gate follows twin_by_regions", "[behaviour][injection]", float,
                    double) {
   using S = TestType;
   const Cylinder<S> cyl{CylinderParams<S>{}};

@@ -23,12 +23,12 @@ struct ClusteredBelief {
 /// for random m; positive weights. Twins are then ≥ 2π/12 rad apart, far beyond the scatter, so the
 /// reflection each particle belongs to is known.
 template <class Scalar>
-rc::Gen<ClusteredBelief<Scalar>> clustered_belief(bool on_centre = false) {
-  return rc::gen::exec([on_centre] {
+rc::Gen<ClusteredBelief<Scalar>> clustered_belief(bool on_center = false) {
+  return rc::gen::exec([on_center] {
     ClusteredBelief<Scalar> b;
     b.group = *group_up_to<Scalar>(12, 5);
     const Pose2<Scalar> base = *pose_in<Scalar>(8);
-    b.estimate = on_centre ? Pose2<Scalar>(b.group.center(), base.heading()) : base;
+    b.estimate = on_center ? Pose2<Scalar>(b.group.center(), base.heading()) : base;
     const int count = *rc::gen::inRange(1, 41);
     for (int i = 0; i < count; ++i) {
       const int m = *rc::gen::inRange(0, b.group.order());

@@ -58,7 +58,7 @@ TEST_CASE("packed Eigen storage works through its own traits", "[belief][foreign
   const SymmetryGroupf hall(4, Eigen::Vector2f(1.0f, -1.0f));
   std::vector<Eigen::Vector4f, Eigen::aligned_allocator<Eigen::Vector4f>> belief{
       Eigen::Vector4f(3.0f, -1.0f, 0.0f, 0.5f), Eigen::Vector4f(1.0f, 1.0f, pi_v<float> / 2, 0.5f)};
-  const auto split = split_by_reflection(belief, hall, Pose2f(3.0f, -1.0f, 0.0f));
+  const auto split = split_by_twin(belief, hall, Pose2f(3.0f, -1.0f, 0.0f));
   CHECK(split == std::vector<int>{0, 1});
   purge(belief, split, 1);
   REQUIRE(belief.size() == 1);

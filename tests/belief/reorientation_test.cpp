@@ -31,12 +31,12 @@ bool same_poses(const std::vector<Particle<Scalar>>& a, const std::vector<Partic
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("split_by_reflection finds the twin every hypothesis was drawn around", "[belief][reorientation]",
+TEMPLATE_TEST_CASE("split_by_twin finds the twin every hypothesis was drawn around", "[belief][reorientation]",
                    float, double) {
   rc::prop("far from and on the centre", [] {
-    const bool on_centre = *rc::gen::arbitrary<bool>();
-    const auto b = *clustered_belief<TestType>(on_centre);
-    RC_ASSERT(split_by_reflection(b.particles, b.group, b.estimate) == b.twin);
+    const bool on_center = *rc::gen::arbitrary<bool>();
+    const auto b = *clustered_belief<TestType>(on_center);
+    RC_ASSERT(split_by_twin(b.particles, b.group, b.estimate) == b.twin);
   });
 }
 
@@ -96,15 +96,15 @@ TEST_CASE("the SPL flip (n = 2 about the origin) is exact twice over in position
   CHECK(std::abs(angle_diff(particles[0].pose.heading(), original[0].pose.heading())) < 1e-6f);
 }
 
-TEMPLATE_TEST_CASE("split_by_reflection is equivariant under the group", "[belief][reorientation]", float, double) {
+TEMPLATE_TEST_CASE("split_by_twin is equivariant under the group", "[belief][reorientation]", float, double) {
   rc::prop("moving the belief by g_k shifts the split by k; moving the estimate along undoes it", [] {
     const auto b = *clustered_belief<TestType>();
     const int k = *rc::gen::inRange(0, b.group.order());
     auto moved = b.particles;
     for (auto& p : moved) p.pose = b.group.apply(k, p.pose);
-    const auto shifted = split_by_reflection(moved, b.group, b.estimate);
+    const auto shifted = split_by_twin(moved, b.group, b.estimate);
     for (std::size_t i = 0; i < shifted.size(); ++i) RC_ASSERT(shifted[i] == b.group.compose(b.twin[i], k));
-    RC_ASSERT(split_by_reflection(moved, b.group, b.group.apply(k, b.estimate)) == b.twin);
+    RC_ASSERT(split_by_twin(moved, b.group, b.group.apply(k, b.estimate)) == b.twin);
   });
 }
 
@@ -117,7 +117,7 @@ TEST_CASE("near the centre the split goes by heading", "[belief][reorientation]"
     particles.push_back({Pose2d(d, -d, 0.1 + d), 1.0});                 // facing +x
     particles.push_back({Pose2d(-d, d, 0.1 + pi_v<double> + d), 1.0});  // same spot, facing -x
   }
-  const auto split = split_by_reflection(particles, field, Pose2d(0.01, 0.0, 0.1));
+  const auto split = split_by_twin(particles, field, Pose2d(0.01, 0.0, 0.1));
   for (std::size_t i = 0; i < split.size(); ++i) CHECK(split[i] == static_cast<int>(i % 2));
   // A line through the centre (the far-field rule of Fig. 3.6a) could not do this: positions interleave.
 }
@@ -169,12 +169,12 @@ TEST_CASE("purge and normalize_weights refuse what would lose information", "[be
   CHECK(lopsided[1].weight == 0.5);
 }
 
-TEST_CASE("reflection_weights tells how much belief sits on each twin", "[belief][reorientation]") {
+TEST_CASE("twin_weights tells how much belief sits on each twin", "[belief][reorientation]") {
   const SymmetryGroupd hexagon(6, Eigen::Vector2d(1, 2));
   std::vector<Particled> particles;
   for (int m : {0, 0, 3, 5}) particles.push_back({hexagon.apply(m, Pose2d(3, 2, 0.4)), 0.25});
-  const auto split = split_by_reflection(particles, hexagon, Pose2d(3, 2, 0.4));
-  const auto w = reflection_weights(particles, split, hexagon.order());
+  const auto split = split_by_twin(particles, hexagon, Pose2d(3, 2, 0.4));
+  const auto w = twin_weights(particles, split, hexagon.order());
   CHECK(w == std::vector<double>{0.5, 0, 0, 0.25, 0, 0.25});
 }
 
@@ -204,7 +204,7 @@ TEST_CASE("Gaussian hypotheses flip with their covariance", "[belief][reorientat
   cov(2, 2) = 0.04;
   cov(0, 2) = cov(2, 0) = 0.03;  // x error correlated with heading error
   std::vector<GaussianHypothesisd> modes{{Pose2d(3, 1, 0), cov, 0.7}, {Pose2d(1, 3, pi_v<double> / 2), cov, 0.3}};
-  const auto split = split_by_reflection(modes, square, Pose2d(3, 1, 0));
+  const auto split = split_by_twin(modes, square, Pose2d(3, 1, 0));
   REQUIRE(split == std::vector<int>{0, 1});
   flip(modes, square, 1, split, 0);
   CHECK(poses_close(modes[0].mean, Pose2d(1, 3, pi_v<double> / 2), 1e-12));

@@ -26,7 +26,7 @@ void BM_SplitByReflection(benchmark::State& state) {
   const SymmetryGroupf field(2, Eigen::Vector2f::Zero());
   const auto b = belief(static_cast<int>(state.range(0)));
   const Pose2f estimate(2.0f, 1.0f, 0.3f);
-  for (auto _ : state) benchmark::DoNotOptimize(split_by_reflection(b, field, estimate));
+  for (auto _ : state) benchmark::DoNotOptimize(split_by_twin(b, field, estimate));
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 /// Floor: for each particle, squared distances to the two twins of the estimate, precomputed, on raw floats.

@@ -194,8 +194,8 @@ struct FilterScene {
       Frame f;
       f.motion = {camera_view(robot, head(k - 1), 0.0f), camera_view(robot, head(k), 0.0f)};
       const auto view = expected_view_point(cylinder, f.motion.current);
-      f.centre_tile = cylinder.tile_at(view->theta, clamp_to_band(cylinder, view->z));
-      const int column = cylinder.column_of(f.centre_tile);
+      f.center_tile = cylinder.tile_at(view->theta, clamp_to_band(cylinder, view->z));
+      const int column = cylinder.column_of(f.center_tile);
       for (int r = 0; r < cylinder.rows(); ++r)
         for (int dc = -kPerceivedColumns / 2; dc <= kPerceivedColumns / 2; ++dc) {
           const int t = cylinder.tile(r, column + dc);
@@ -207,7 +207,7 @@ struct FilterScene {
   }
   struct Frame {
     CameraMotion<float> motion;
-    int centre_tile{0};
+    int center_tile{0};
     PerceivedTiles<float> perceived;
   };
   Cylinder<float> cylinder{};
@@ -231,12 +231,12 @@ void BM_ViewFilterCycle(benchmark::State& state) {
   std::mt19937 rng(20121212);
   for (int k = 0; k < kFrames; ++k) {  // warm: converged particles, buffers sized
     const auto& f = s.frames[static_cast<std::size_t>(k)];
-    filter.update(f.motion, s.model, f.perceived, f.centre_tile, rng, &s.group);
+    filter.update(f.motion, s.model, f.perceived, f.center_tile, rng, &s.group);
   }
   std::size_t k = 0;
   for (auto _ : state) {
     const auto& f = s.frames[k];
-    filter.update(f.motion, s.model, f.perceived, f.centre_tile, rng, &s.group);
+    filter.update(f.motion, s.model, f.perceived, f.center_tile, rng, &s.group);
     benchmark::DoNotOptimize(filter.particles().data());
     k = (k + 1) % s.frames.size();
   }
@@ -253,9 +253,9 @@ void BM_ViewFilterCycle(benchmark::State& state) {
 ///    26 × 10 + 26 × 5 = 390 per cycle.
 /// The motion update, weighting and resampling evaluate no histogram distance.
 std::vector<std::pair<int, int>> evaluated_pairs(const Cylinder<float>& cyl, const BackgroundModel<float>& model,
-                                                 const PerceivedTiles<float>& perceived, int centre, ViewDistanceKind kind) {
+                                                 const PerceivedTiles<float>& perceived, int center, ViewDistanceKind kind) {
   std::vector<std::pair<int, int>> pairs;
-  const int vrow = cyl.row_of(centre), vcol = cyl.column_of(centre);
+  const int vrow = cyl.row_of(center), vcol = cyl.column_of(center);
   const auto add = [&](int drow, int dcol) {
     for (std::size_t i = 0; i < perceived.size(); ++i) {
       const int row = cyl.row_of(perceived[i].first) + drow;
@@ -277,7 +277,7 @@ void BM_ViewFilterCycleBaseline(benchmark::State& state) {
   const FilterScene s;
   const ViewDistanceKind kind = kind_of(state.range(0));
   const auto& f = s.frames.front();
-  const auto pairs = evaluated_pairs(s.cylinder, s.model, f.perceived, f.centre_tile, kind);
+  const auto pairs = evaluated_pairs(s.cylinder, s.model, f.perceived, f.center_tile, kind);
   std::vector<std::array<float, kColourBins>> model(static_cast<std::size_t>(s.cylinder.tiles())), seen(f.perceived.size());
   for (int t = 0; t < s.cylinder.tiles(); ++t)
     for (int b = 0; b < kColourBins; ++b) model[static_cast<std::size_t>(t)][static_cast<std::size_t>(b)] = s.model.mean(t)[b];

@@ -10,7 +10,7 @@ namespace {
 using reorient::Pose2d;
 using reorient::SymmetryGroupd;
 
-/// The m-th reflection of a pose through SymmetryGroup (validated Pose2 construction, wrapped heading).
+/// The m-th twin of a pose through SymmetryGroup (validated Pose2 construction, wrapped heading).
 void BM_Reflection(benchmark::State& state) {
   const SymmetryGroupd g(static_cast<int>(state.range(0)), Eigen::Vector2d(0.3, -0.2));
   Pose2d p(1.0, 2.0, 0.5);

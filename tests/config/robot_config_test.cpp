@@ -57,7 +57,7 @@ RobotConfig random_valid_config() {
   ra.filter.distance.patch_norm = one_of(reorient::HistogramNorm::ssd, reorient::HistogramNorm::chi2);
   ra.filter.distance.unseen = one_of(reorient::UnseenTiles::skip, reorient::UnseenTiles::penalty);
   ra.filter.distance.unseen_penalty = in(0.0, 2.0);
-  ra.filter.motion.model = one_of(reorient::ViewMotionModel::about_camera, reorient::ViewMotionModel::about_centre,
+  ra.filter.motion.model = one_of(reorient::ViewMotionModel::about_camera, reorient::ViewMotionModel::about_center,
                                   reorient::ViewMotionModel::static_noise);
   ra.filter.motion.alpha = in(0.0, 0.2);
   ra.filter.motion.alpha_per_metre = in(0.0, 0.5);
@@ -65,7 +65,7 @@ RobotConfig random_valid_config() {
   ra.filter.injection = *rc::gen::arbitrary<bool>();
   ra.filter.injection_rate = in(0.0, 0.5);
   ra.filter.temperature = in(1e-4, 1.0);
-  ra.filter.initialisation = one_of(reorient::ViewInitialisation::uniform, reorient::ViewInitialisation::given);
+  ra.filter.initialization = one_of(reorient::ViewInitialization::uniform, reorient::ViewInitialization::given);
   ra.filter.initial_theta = in(-kPi, kPi);
   ra.confidence.window = in(0.01, 1.0);
   ra.confidence.average_cycles = in(1, 100);
@@ -299,7 +299,7 @@ TEST_CASE("A value of the wrong type is named with the offending text", "[config
 TEST_CASE("An unknown enum value lists the allowed names", "[config][robot_config][errors]") {
   CHECK_THAT(error_of("room_awareness:\n  filter:\n    motion:\n      model: F_R\n"),
              Contains("robot.yaml:4:14: room_awareness.filter.motion.model: unknown value (allowed: about_camera, "
-                      "about_centre, static_noise), got 'F_R'"));
+                      "about_center, static_noise), got 'F_R'"));
   CHECK_THAT(error_of("room_awareness:\n  filter:\n    distance:\n      kind: SSD\n"),
              Contains("(allowed: ssd, chi2, patch), got 'SSD'"));
 }

@@ -25,8 +25,8 @@ TEMPLATE_TEST_CASE("SymmetryGroup satisfies the group laws", "[core][symmetry_gr
   });
   rc::prop("the orbit of a pose standing on the centre still has n distinct elements", [tol] {
     const auto g = *group_up_to<Scalar>(16, 10);
-    const Pose2<Scalar> at_centre(g.center(), *scalar_in<Scalar>(-4, 4));
-    const auto orbit = g.orbit(at_centre);
+    const Pose2<Scalar> at_center(g.center(), *scalar_in<Scalar>(-4, 4));
+    const auto orbit = g.orbit(at_center);
     RC_ASSERT(static_cast<int>(orbit.size()) == g.order());
     for (int a = 0; a < g.order(); ++a) {
       RC_ASSERT((orbit[a].translation() - g.center()).norm() <= tol);

@@ -254,12 +254,12 @@ TEMPLATE_TEST_CASE("Goal confidences name the goal in view and the reflection of
   // A hypothesis from a goal sighting at (2, 0) facing −x would look at goal B; the particles say goal A
   // is in view, so the hypothesis belongs to its twin (−2, 0) facing +x.
   const auto facing_b = camera_view(Pose2<Scalar>(2, 0, pi_v<Scalar>), Scalar(0), Scalar(0));
-  CHECK(reflection_by_regions(cyl, field, facing_b, goals, f, Scalar(0.5)) == std::optional<int>(1));
+  CHECK(twin_by_regions(cyl, field, facing_b, goals, f, Scalar(0.5)) == std::optional<int>(1));
   const auto facing_a = camera_view(Pose2<Scalar>(-2, 0, 0), Scalar(0), Scalar(0));
-  CHECK(reflection_by_regions(cyl, field, facing_a, goals, f, Scalar(0.5)) == std::optional<int>(0));
-  CHECK_FALSE(reflection_by_regions(cyl, field, facing_a, goals, f, Scalar(0.95)));
+  CHECK(twin_by_regions(cyl, field, facing_a, goals, f, Scalar(0.5)) == std::optional<int>(0));
+  CHECK_FALSE(twin_by_regions(cyl, field, facing_a, goals, f, Scalar(0.95)));
   const std::vector<Scalar> even{Scalar(0.5), Scalar(0.5)};
-  CHECK_FALSE(reflection_by_regions(cyl, field, facing_a, goals, even, Scalar(0.3)));  // no winner
+  CHECK_FALSE(twin_by_regions(cyl, field, facing_a, goals, even, Scalar(0.3)));  // no winner
 
   // RoomAwareness reports the goal it is looking at as the landmark.
   RoomAwareness<Scalar> feature(field, {}, goals);
@@ -343,8 +343,8 @@ TEMPLATE_TEST_CASE("The team-ball feature prefers the right twin", "[features][t
   feature.update(own, {ball, V2(Scalar(-20), Scalar(15))});
   CHECK(feature.evidence(field, truth).confidence[0] > Scalar(0.95));
   // A ball at the centre cannot tell the twins apart.
-  const V2 centre(Scalar(0.02), Scalar(0.0));
-  feature.update(truth.inverse() * centre, {centre});
+  const V2 center(Scalar(0.02), Scalar(0.0));
+  feature.update(truth.inverse() * center, {center});
   CHECK(feature.evidence(field, truth).confidence[0] == Approx(0.5).margin(0.01));
   // No evidence without the own ball or without a teammate.
   feature.update(std::nullopt, {ball});

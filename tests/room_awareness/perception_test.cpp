@@ -286,7 +286,7 @@ TEMPLATE_TEST_CASE("CameraExtrinsics agrees with the view filter's camera_view",
     const auto ext = CameraExtrinsics<Scalar>::nao_top_camera(yaw, pitch);
     const CameraView<Scalar> theirs = camera_view(pose, yaw, pitch);
     const CameraView<Scalar> ours = camera_view_from_axis(ext.center_in_world(pose), ext.optical_axis_in_world(pose));
-    RC_ASSERT((ours.centre - theirs.centre).norm() <= tol);
+    RC_ASSERT((ours.center - theirs.center).norm() <= tol);
     RC_ASSERT(std::abs(angle_diff(ours.yaw, theirs.yaw)) <= tol);
     RC_ASSERT(std::abs(ours.elevation - theirs.elevation) <= tol);
   });

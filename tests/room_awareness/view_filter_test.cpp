@@ -46,7 +46,7 @@ ViewMotionParams<Scalar> noiseless(ViewMotionModel model) {
 template <class Scalar>
 CameraView<Scalar> view_at(Scalar x, Scalar y, Scalar z, Scalar yaw, Scalar elevation) {
   CameraView<Scalar> v;
-  v.centre << x, y, z;
+  v.center << x, y, z;
   v.yaw = yaw;
   v.elevation = elevation;
   return v;
@@ -232,7 +232,7 @@ TEMPLATE_TEST_CASE("F^R takes the ray from the old camera centre and intersects 
   CHECK(moved.z == Approx(1).epsilon(1e-5));
   // F^W turns about the centre by the yaw change only.
   const CameraMotion<Scalar> turn{view_at<Scalar>(1, 0, 1, 0, 0), view_at<Scalar>(1, 0, 1, Scalar(0.5), 0)};
-  CHECK(rotate_about_centre(cyl, p, turn, Scalar(0), Scalar(0)).theta == Approx(pi / 2 + Scalar(0.5)).epsilon(1e-5));
+  CHECK(rotate_about_center(cyl, p, turn, Scalar(0), Scalar(0)).theta == Approx(pi / 2 + Scalar(0.5)).epsilon(1e-5));
   // F^S ignores the motion.
   CHECK(static_noise(cyl, p, Scalar(0), Scalar(0)).theta == Approx(pi / 2).epsilon(1e-6));
   // A camera outside the cylinder falls back to F^W.
@@ -297,7 +297,7 @@ TEMPLATE_TEST_CASE("With the ideal measurement the thesis configuration tracks a
   fp.temperature = Scalar(0.002);  // the ideal table's values differ by ~pdf(0)/tiles
   const Pose2<Scalar> robot(Scalar(1.2), Scalar(-0.8), Scalar(0.4));
   auto camera = [&](int k) { return camera_view(robot, Scalar(1.5) * std::sin(Scalar(k) * Scalar(0.1)), Scalar(0)); };
-  fp.initialisation = ViewInitialisation::given;
+  fp.initialization = ViewInitialization::given;
   const auto start = expected_view_point(cyl, camera(0));
   REQUIRE(start);
   fp.initial_theta = start->theta;
@@ -481,14 +481,14 @@ TEST_CASE("Bad filter input throws InvalidArgument naming the problem", "[filter
   CHECK_THROWS_WITH(filter.measure(model, off, 0), Contains("tile id 52 outside [0, 52)"));
   PerceivedTiles<double> nan{{3, ColourHistogram<double>::Constant(std::numeric_limits<double>::quiet_NaN())}};
   CHECK_THROWS_WITH(filter.measure(model, nan, 0), Contains("finite and non-negative"));
-  CHECK_THROWS_WITH(filter.measure(model, seen, 99), Contains("view_centre_tile 99"));
+  CHECK_THROWS_WITH(filter.measure(model, seen, 99), Contains("view_center_tile 99"));
 
   // NaN poses and camera views.
   const double qnan = std::numeric_limits<double>::quiet_NaN();
   CHECK_THROWS_AS(camera_view(Pose2d(qnan, 0, 0), 0.0, 0.0), InvalidArgument);
   CHECK_THROWS_WITH(camera_view(Pose2d(0, 0, 0), qnan, 0.0), Contains("head_yaw must be finite"));
   auto v = view_at<double>(0, 0, 0.5, 0, 0);
-  v.centre.x() = qnan;
+  v.center.x() = qnan;
   std::mt19937 rng(1);
   CHECK_THROWS_WITH(filter.predict(CameraMotion<double>::stationary(v), rng), Contains("centre must be finite"));
   ViewMotionParams<double> noise;

@@ -5,7 +5,7 @@
 ///
 /// Two gates: EvidenceInjectionGate from the fused evidence (SymmetryEvidence, thresholds from
 /// ReorientationControllerParams), RegionInjectionGate from the room-awareness' goal confidences
-/// (reflection_by_regions on cylinder view regions). Both are small value types convertible to
+/// (twin_by_regions on cylinder view regions). Both are small value types convertible to
 /// MonteCarloLocalization::InjectionHook, std::function<std::optional<int>(const Pose2<S>&)>; they capture
 /// this cycle's evidence, so build a new one per cycle (injection_gate()) and pass it to
 /// set_injection_hook before the filter's update. Header-only, Eigen and std only.
@@ -52,18 +52,18 @@ std::optional<int> winning_twin(const SymmetryEvidence<Scalar>& evidence,
 /// g_m·hypothesis nearest to it (under `metric`); nullopt (veto) when the evidence is unavailable or
 /// ambiguous.
 template <class Scalar>
-std::optional<int> injection_reflection(const SymmetryGroup<Scalar>& group, const SymmetryEvidence<Scalar>& evidence,
+std::optional<int> injection_twin(const SymmetryGroup<Scalar>& group, const SymmetryEvidence<Scalar>& evidence,
                                         const Pose2<Scalar>& estimate, const Pose2<Scalar>& hypothesis,
                                         const ReorientationControllerParams<Scalar>& params = {},
                                         const PoseMetric<Scalar>& metric = {}) {
-  REORIENT_CHECK(evidence.order() == group.order(), "injection_reflection: evidence has ", evidence.order(),
+  REORIENT_CHECK(evidence.order() == group.order(), "injection_twin: evidence has ", evidence.order(),
                  " confidences, the group has order ", group.order());
   const std::optional<int> k = winning_twin(evidence, params);
   if (!k) return std::nullopt;
   return group.closest_element(hypothesis, group.apply(*k, estimate), metric);
 }
 
-/// The gate of injection_reflection() as a function object (evidence and estimate of one cycle).
+/// The gate of injection_twin() as a function object (evidence and estimate of one cycle).
 template <class Scalar>
 class EvidenceInjectionGate {
  public:
@@ -94,7 +94,7 @@ class EvidenceInjectionGate {
   std::optional<Pose2<Scalar>> target_;
 };
 
-/// The gate of reflection_by_regions() (goal confidences, §3.6.2) as a function object: the camera of
+/// The gate of twin_by_regions() (goal confidences, §3.6.2) as a function object: the camera of
 /// each hypothesis H is camera_view(H, head_yaw, head_pitch, mount); `fractions` are this cycle's
 /// region_fractions for `regions`.
 template <class Scalar>
@@ -122,7 +122,7 @@ class RegionInjectionGate {
   }
 
   std::optional<int> operator()(const Pose2<Scalar>& hypothesis) const {
-    return reflection_by_regions(cylinder_, group_, camera_view(hypothesis, head_yaw_, head_pitch_, mount_), regions_,
+    return twin_by_regions(cylinder_, group_, camera_view(hypothesis, head_yaw_, head_pitch_, mount_), regions_,
                                  fractions_, min_fraction_);
   }
 

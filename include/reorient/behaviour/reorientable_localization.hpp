@@ -18,7 +18,7 @@
 ///   cl.estimate()                    convertible to ParticleCluster<S>: the pose estimate (its .pose,
 ///                                    .weight, .covariance feed the controller's localization quality)
 ///   cl.particles()                   convertible to const L::Belief&: the belief, split by twin for the
-///                                    controller's twin weight (split_by_reflection, reflection_weights)
+///                                    controller's twin weight (split_by_twin, twin_weights)
 ///   l.step(delta, z, g)              one filter cycle on odometry `delta` and percepts `z`; the result
 ///                                    is ignored. Checked per Percepts and Rng by cycle()
 ///   l.set_injection_hook(gate)       every hypothesis the filter injects is shown to the gate, which

@@ -48,7 +48,7 @@ struct ReorientationControllerParams {
   /// ≈ 0.92); this streak restores the window-long hysteresis of §3.6.1 on the fused side.
   int min_cycles{10};
   /// — [0, 1): purge only while more than this fraction of the belief's weight sits off the estimate's
-  /// own reflection cluster (otherwise there is nothing to purge).
+  /// own twin cluster (otherwise there is nothing to purge).
   Scalar purge_min_twin_weight{Scalar(0.05)};
   /// s, ≥ 0: after any command, no further command for this long.
   Scalar cooldown_s{Scalar(3)};
@@ -109,7 +109,7 @@ struct ReorientationInput {
   Scalar cluster_weight{Scalar(1)};
   /// m, ≥ 0: spread of the estimate's cluster (e.g. RMS distance of its hypotheses to the estimate).
   Scalar cluster_spread{Scalar(0)};
-  /// — [0, 1]: weight fraction off the estimate's reflection cluster, 1 − reflection_weights(…)[0].
+  /// — [0, 1]: weight fraction off the estimate's twin cluster, 1 − twin_weights(…)[0].
   Scalar twin_weight{Scalar(0)};
   /// s, non-decreasing from cycle to cycle.
   Scalar time{Scalar(0)};

@@ -160,7 +160,7 @@ class ReorientingLocalization {
       c.reset = reset_pending_;
       c.cluster_weight = std::clamp(out_.estimate.weight, Scalar(0), Scalar(1));
       c.cluster_spread = std::sqrt(std::max(Scalar(0), out_.estimate.covariance(0, 0) + out_.estimate.covariance(1, 1)));
-      const auto w = reflection_weights(mcl_.particles(), split_by_reflection(mcl_.particles(), group, est),
+      const auto w = twin_weights(mcl_.particles(), split_by_twin(mcl_.particles(), group, est),
                                         group.order());
       c.twin_weight = std::clamp(Scalar(1) - w[0], Scalar(0), Scalar(1));
       c.time = in.time;

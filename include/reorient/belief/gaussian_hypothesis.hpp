@@ -3,7 +3,7 @@
 /// GaussianHypothesis: one mode of a multi-hypothesis Kalman belief (mean pose, 3×3 covariance over
 /// (x, y, θ), weight), usable with every reorientation command.
 ///
-/// A reflection g_m maps (x, y, θ) ↦ (R(α_m)(p − c) + c, θ + α_m); its Jacobian is J = diag(R(α_m), 1),
+/// A twin rotation g_m maps (x, y, θ) ↦ (R(α_m)(p − c) + c, θ + α_m); its Jacobian is J = diag(R(α_m), 1),
 /// so the covariance becomes J Σ Jᵀ: the uncertainty ellipse turns with the mean, and its size and the
 /// position–heading correlations are kept.
 
@@ -32,7 +32,7 @@ struct ParticleTraits<GaussianHypothesis<ScalarT>> {
   static void set_pose(H& h, const Pose2<Scalar>& p) { h.mean = p; }
   static Scalar weight(const H& h) { return h.weight; }
   static void set_weight(H& h, Scalar w) { h.weight = w; }
-  static void reflect(H& h, const SymmetryGroup<Scalar>& g, int m) {
+  static void apply_twin(H& h, const SymmetryGroup<Scalar>& g, int m) {
     Eigen::Matrix<Scalar, 3, 3> j = Eigen::Matrix<Scalar, 3, 3>::Identity();
     j.template block<2, 2>(0, 0) = g.rotation(m);
     h.mean = g.apply(m, h.mean);

@@ -6,7 +6,7 @@
 ///   using Scalar = ...;
 ///   static Pose2<Scalar> pose(const P&);          static void set_pose(P&, const Pose2<Scalar>&);
 ///   static Scalar weight(const P&);               static void set_weight(P&, Scalar);
-/// and, optionally, `static void reflect(P&, const SymmetryGroup<Scalar>&, int m)` for hypotheses that
+/// and, optionally, `static void apply_twin(P&, const SymmetryGroup<Scalar>&, int m)` for hypotheses that
 /// carry more than a pose (a Gaussian's covariance must turn with its mean; see gaussian_hypothesis.hpp).
 ///
 /// Three ways to get one:

@@ -1,11 +1,11 @@
 #pragma once
 /// @file
-/// The reorientation commands of a belief in an n-fold symmetric map: flip to the m-th reflection, purge
-/// the other reflections, reset orientation (thesis §3.3, Fig. 3.5–3.6, generalised from n = 2 to any n).
+/// The reorientation commands of a belief in an n-fold symmetric map: flip to the m-th twin, purge
+/// the other twins, reset orientation (thesis §3.3, Fig. 3.5–3.6, generalised from n = 2 to any n).
 ///
 /// A belief is any random-access container of hypotheses with ParticleTraits (particles, or Gaussian
 /// hypotheses of a multi-hypothesis Kalman locator). Which hypotheses belong to which twin of the current
-/// estimate P̂ is decided by split_by_reflection: hypothesis h belongs to reflection m when g_m·P̂ is the
+/// estimate P̂ is decided by split_by_twin: hypothesis h belongs to twin m when g_m·P̂ is the
 /// orbit element nearest to h under the PoseMetric d² = |Δxy|² + λ²·angle_diff(Δθ)². This one rule covers
 /// the thesis' two cases: far from the centre twins differ in position (the line L_d of Fig. 3.6a is
 /// where two orbit elements are equally near), near the centre they share a position and the heading
@@ -15,8 +15,8 @@
 ///  - flip(a) ∘ flip(b) = flip(a + b mod n);  flip(m) ∘ flip(n − m) = id (up to rounding);
 ///  - a flip moves every selected hypothesis by the same g_m: relative poses inside the cluster are kept,
 ///    hypotheses outside it are untouched, weights are untouched;
-///  - split_by_reflection(g_k·B, P̂) = split_by_reflection(B, P̂) + k (mod n), and moving the estimate
-///    along, split_by_reflection(g_k·B, g_k·P̂) = split_by_reflection(B, P̂) (equivariance);
+///  - split_by_twin(g_k·B, P̂) = split_by_twin(B, P̂) + k (mod n), and moving the estimate
+///    along, split_by_twin(g_k·B, g_k·P̂) = split_by_twin(B, P̂) (equivariance);
 ///  - purge is idempotent and leaves normalised weights.
 
 #include <algorithm>
@@ -38,17 +38,17 @@ namespace reorient {
 namespace detail {
 
 template <class Traits, class P, class S, class = void>
-struct has_reflect : std::false_type {};
+struct has_twin_hook : std::false_type {};
 template <class Traits, class P, class S>
-struct has_reflect<Traits, P, S,
-                   std::void_t<decltype(Traits::reflect(std::declval<P&>(), std::declval<const SymmetryGroup<S>&>(), 0))>>
+struct has_twin_hook<Traits, P, S,
+                   std::void_t<decltype(Traits::apply_twin(std::declval<P&>(), std::declval<const SymmetryGroup<S>&>(), 0))>>
     : std::true_type {};
 
-/// Applies g_m to one hypothesis: its own reflect() if its traits have one (a covariance to turn), else its pose.
+/// Applies g_m to one hypothesis: its own apply_twin() if its traits have one (a covariance to turn), else its pose.
 template <class P, class S>
-void reflect_hypothesis(P& p, const SymmetryGroup<S>& g, int m) {
+void apply_twin(P& p, const SymmetryGroup<S>& g, int m) {
   using Traits = ParticleTraits<P>;
-  if constexpr (has_reflect<Traits, P, S>::value) Traits::reflect(p, g, m);
+  if constexpr (has_twin_hook<Traits, P, S>::value) Traits::apply_twin(p, g, m);
   else Traits::set_pose(p, g.apply(m, Traits::pose(p)));
 }
 
@@ -82,25 +82,25 @@ void normalize_weights(Belief& belief) {
 
 /// For every hypothesis, the m whose twin g_m·estimate is nearest to it (see the file comment).
 template <class Belief, class S>
-std::vector<int> split_by_reflection(const Belief& belief, const SymmetryGroup<S>& g, const Pose2<S>& estimate,
+std::vector<int> split_by_twin(const Belief& belief, const SymmetryGroup<S>& g, const Pose2<S>& estimate,
                                      const PoseMetric<S>& metric = {}) {
   using Traits = traits_of<Belief>;
-  static_assert(std::is_same<S, scalar_of<Belief>>::value, "split_by_reflection: group and belief scalar differ");
+  static_assert(std::is_same<S, scalar_of<Belief>>::value, "split_by_twin: group and belief scalar differ");
   std::vector<int> split;
   split.reserve(static_cast<std::size_t>(std::distance(std::begin(belief), std::end(belief))));
   for (const auto& p : belief) split.push_back(g.closest_element(estimate, Traits::pose(p), metric));
   return split;
 }
 
-/// Total weight on each reflection m = 0 … n−1 of a split: how much of the belief sits on each twin.
+/// Total weight on each twin m = 0 … n−1 of a split: how much of the belief sits on each twin.
 template <class Belief>
-std::vector<scalar_of<Belief>> reflection_weights(const Belief& belief, const std::vector<int>& split, int n) {
+std::vector<scalar_of<Belief>> twin_weights(const Belief& belief, const std::vector<int>& split, int n) {
   using Traits = traits_of<Belief>;
-  REORIENT_CHECK(n >= 1, "reflection_weights: n must be >= 1, got ", n);
+  REORIENT_CHECK(n >= 1, "twin_weights: n must be >= 1, got ", n);
   std::vector<scalar_of<Belief>> w(static_cast<std::size_t>(n), scalar_of<Belief>(0));
   std::size_t i = 0;
   for (const auto& p : belief) {
-    REORIENT_CHECK(i < split.size() && split[i] >= 0 && split[i] < n, "reflection_weights: split entry ", i,
+    REORIENT_CHECK(i < split.size() && split[i] >= 0 && split[i] < n, "twin_weights: split entry ", i,
                    " missing or outside [0, ", n, ")");
     w[static_cast<std::size_t>(split[i])] += Traits::weight(p);
     ++i;
@@ -108,24 +108,24 @@ std::vector<scalar_of<Belief>> reflection_weights(const Belief& belief, const st
   return w;
 }
 
-/// Moves every hypothesis of reflection cluster `cluster` (per `split`) by g_m; all others stay as they are.
+/// Moves every hypothesis of twin cluster `cluster` (per `split`) by g_m; all others stay as they are.
 template <class Belief, class S>
 void flip(Belief& belief, const SymmetryGroup<S>& g, int m, const std::vector<int>& split, int cluster = 0) {
   const auto size = static_cast<std::size_t>(std::distance(std::begin(belief), std::end(belief)));
   REORIENT_CHECK(split.size() == size, "flip: split has ", split.size(), " entries for ", size, " hypotheses");
   std::size_t i = 0;
   for (auto& p : belief) {
-    if (split[i] == g.index(cluster)) detail::reflect_hypothesis(p, g, m);
+    if (split[i] == g.index(cluster)) detail::apply_twin(p, g, m);
     ++i;
   }
 }
 
 /// flip(m) of the current estimate's cluster (thesis §3.3 "flip pose": the robot believes it is really at
-/// its m-th reflection). Returns the estimate moved along, g_m·estimate.
+/// its m-th twin). Returns the estimate moved along, g_m·estimate.
 template <class Belief, class S>
 Pose2<S> flip(Belief& belief, const SymmetryGroup<S>& g, int m, const Pose2<S>& estimate,
               const PoseMetric<S>& metric = {}) {
-  flip(belief, g, m, split_by_reflection(belief, g, estimate, metric), 0);
+  flip(belief, g, m, split_by_twin(belief, g, estimate, metric), 0);
   return g.apply(m, estimate);
 }
 
@@ -144,7 +144,7 @@ void purge(Belief& belief, const std::vector<int>& split, int keep = 0) {
   REORIENT_CHECK(split.size() == size, "purge: split has ", split.size(), " entries for ", size, " hypotheses");
   detail::check_weights(belief, "purge");
   const auto kept = static_cast<std::size_t>(std::count(split.begin(), split.end(), keep));
-  REORIENT_CHECK(kept > 0, "purge: reflection cluster ", keep, " is empty; purging would remove every hypothesis");
+  REORIENT_CHECK(kept > 0, "purge: twin cluster ", keep, " is empty; purging would remove every hypothesis");
   // Stable compaction by index (remove_if does not promise the order of predicate calls).
   auto out = std::begin(belief);
   std::size_t i = 0;
@@ -159,11 +159,11 @@ void purge(Belief& belief, const std::vector<int>& split, int keep = 0) {
   for (auto& p : belief) Traits::set_weight(p, total > S(0) ? Traits::weight(p) / total : S(1) / S(kept));
 }
 
-/// Keeps only the reflection cluster `keep` (default: the estimate's own) of the current estimate.
+/// Keeps only the twin cluster `keep` (default: the estimate's own) of the current estimate.
 template <class Belief, class S>
 void purge(Belief& belief, const SymmetryGroup<S>& g, const Pose2<S>& estimate, const PoseMetric<S>& metric = {},
            int keep = 0) {
-  purge(belief, split_by_reflection(belief, g, estimate, metric), g.index(keep));
+  purge(belief, split_by_twin(belief, g, estimate, metric), g.index(keep));
 }
 
 /// Keeps every hypothesis' position and draws its heading uniformly from [−π, π) (thesis §3.3 "reset

@@ -2,7 +2,7 @@
 /// @file
 /// SymmetryGroup: the proper symmetry group C_n of a map about its rotation centre c.
 ///
-/// Elements g_m, m = 0 … n−1, are the rotations by α_m = 2πm/n about c. The m-th reflection of a pose
+/// Elements g_m, m = 0 … n−1, are the rotations by α_m = 2πm/n about c. The m-th twin of a pose
 /// P is g_m ∘ P (thesis eq. 3.14; eq. 3.15 is the instance n = 2, c = 0). "Reflection" is the thesis'
 /// word for a twin pose; it is a rotation, not a mirror image. Mirror axes found in the map are
 /// carried along for reporting only (see mirror_axis.hpp).
@@ -52,7 +52,7 @@ class SymmetryGroup {
     REORIENT_CHECK(n >= 1, "SymmetryGroup: rotation order n must be >= 1, got ", n);
     REORIENT_CHECK(center.allFinite(), "SymmetryGroup: centre must be finite, got (", center.x(), ", ",
                    center.y(), ")");
-    // The per-call paths (reflection of a particle, orbit-nearest assignment) use tabulated rotations.
+    // The per-call paths (twin of a particle, orbit-nearest assignment) use tabulated rotations.
     angles_.reserve(static_cast<std::size_t>(n));
     rotations_.reserve(static_cast<std::size_t>(n));
     for (int m = 0; m < n; ++m) {
@@ -85,7 +85,7 @@ class SymmetryGroup {
   /// g_m applied to a point.
   Vector2 apply(int m, const Vector2& p) const { return rotation(m) * (p - center_) + center_; }
 
-  /// The m-th reflection of a pose, P_m = g_m ∘ P (thesis eq. 3.14).
+  /// The m-th twin of a pose, P_m = g_m ∘ P (thesis eq. 3.14).
   Pose apply(int m, const Pose& p) const { return Pose(apply(m, p.translation()), p.heading() + angle(m)); }
 
   /// Index of g_a ∘ g_b.

@@ -8,7 +8,7 @@
 /// of the textbook filter it has the two channels a symmetry-breaking feature needs:
 ///
 ///  - the injection hook (thesis §3.6.2): every injected hypothesis is shown to a callable that returns
-///    which reflection m it should be moved to (g_m·pose), or nullopt to veto it. Percept-derived
+///    which twin m it should be moved to (g_m·pose), or nullopt to veto it. Percept-derived
 ///    hypotheses of a symmetric field come in twin sets, so without a hook half of them land on the wrong
 ///    half; the thesis gates injection on its goal confidence for exactly this reason;
 ///  - the reorientation commands (thesis §3.3) flip(m), purge() and reset_orientation(), forwarded to
@@ -473,7 +473,7 @@ class MonteCarloLocalization {
   /// The pose estimate: the heaviest cluster (its weighted mean pose, total weight, covariance).
   ParticleCluster<Scalar> estimate() const { return clusters().front(); }
 
-  /// Reorientation command "flip pose" (thesis §3.3): moves the estimate's reflection cluster by g_m.
+  /// Reorientation command "flip pose" (thesis §3.3): moves the estimate's twin cluster by g_m.
   /// Returns g_m·estimate.
   Pose flip(int m) {
     REORIENT_CHECK(m >= 0 && m < group_.order(), "MonteCarloLocalization::flip: m must be in [0, ", group_.order(),
@@ -483,7 +483,7 @@ class MonteCarloLocalization {
   }
 
   /// Reorientation command "purge reflection" (thesis §3.3): keeps only the particles nearest to the
-  /// estimate's reflection `keep` (0 = the estimate itself) and renormalises. The particle count drops
+  /// estimate's twin `keep` (0 = the estimate itself) and renormalises. The particle count drops
   /// until the next resampling restores it.
   void purge(int keep = 0) {
     REORIENT_CHECK(keep >= 0 && keep < group_.order(), "MonteCarloLocalization::purge: keep must be in [0, ",

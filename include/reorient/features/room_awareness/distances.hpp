@@ -198,18 +198,18 @@ inline HistogramNorm norm_of(ViewDistanceKind kind, HistogramNorm patch_norm) {
 /// d_t for one candidate view tile t (see the file comment for the aggregation).
 template <class Scalar>
 Scalar view_distance_at(const Cylinder<Scalar>& cylinder, const BackgroundModel<Scalar>& model,
-                        const PerceivedTiles<Scalar>& perceived, int view_centre_tile, int candidate_tile,
+                        const PerceivedTiles<Scalar>& perceived, int view_center_tile, int candidate_tile,
                         const ViewDistanceParams<Scalar>& params = {}) {
   params.validate();
   check_model(cylinder, model);
   check_perceived(cylinder, perceived);
-  REORIENT_CHECK(view_centre_tile >= 0 && view_centre_tile < cylinder.tiles(), "view_distance_at: view_centre_tile ",
-                 view_centre_tile, " outside [0, ", cylinder.tiles(), ")");
+  REORIENT_CHECK(view_center_tile >= 0 && view_center_tile < cylinder.tiles(), "view_distance_at: view_center_tile ",
+                 view_center_tile, " outside [0, ", cylinder.tiles(), ")");
   REORIENT_CHECK(candidate_tile >= 0 && candidate_tile < cylinder.tiles(), "view_distance_at: candidate_tile ",
                  candidate_tile, " outside [0, ", cylinder.tiles(), ")");
   const bool rows_shift = params.kind == ViewDistanceKind::patch;
-  const int drow = rows_shift ? cylinder.row_of(candidate_tile) - cylinder.row_of(view_centre_tile) : 0;
-  const int dcol = cylinder.column_of(candidate_tile) - cylinder.column_of(view_centre_tile);
+  const int drow = rows_shift ? cylinder.row_of(candidate_tile) - cylinder.row_of(view_center_tile) : 0;
+  const int dcol = cylinder.column_of(candidate_tile) - cylinder.column_of(view_center_tile);
   return detail::shifted_patch_distance(cylinder, model, perceived, detail::norm_of(params.kind, params.patch_norm),
                                         drow, dcol, params);
 }
@@ -219,16 +219,16 @@ Scalar view_distance_at(const Cylinder<Scalar>& cylinder, const BackgroundModel<
 /// columns × perceived for the column-only kinds (both rows of a column share the value).
 template <class Scalar>
 void view_distances(const Cylinder<Scalar>& cylinder, const BackgroundModel<Scalar>& model,
-                    const PerceivedTiles<Scalar>& perceived, int view_centre_tile,
+                    const PerceivedTiles<Scalar>& perceived, int view_center_tile,
                     const ViewDistanceParams<Scalar>& params, std::vector<Scalar>& out) {
   params.validate();
   check_model(cylinder, model);
   check_perceived(cylinder, perceived);
-  REORIENT_CHECK(view_centre_tile >= 0 && view_centre_tile < cylinder.tiles(), "view_distances: view_centre_tile ",
-                 view_centre_tile, " outside [0, ", cylinder.tiles(), ")");
+  REORIENT_CHECK(view_center_tile >= 0 && view_center_tile < cylinder.tiles(), "view_distances: view_center_tile ",
+                 view_center_tile, " outside [0, ", cylinder.tiles(), ")");
   out.resize(static_cast<std::size_t>(cylinder.tiles()));
   const HistogramNorm norm = detail::norm_of(params.kind, params.patch_norm);
-  const int vrow = cylinder.row_of(view_centre_tile), vcol = cylinder.column_of(view_centre_tile);
+  const int vrow = cylinder.row_of(view_center_tile), vcol = cylinder.column_of(view_center_tile);
   if (params.kind == ViewDistanceKind::patch) {
     for (int t = 0; t < cylinder.tiles(); ++t)
       out[static_cast<std::size_t>(t)] = detail::shifted_patch_distance(
@@ -274,10 +274,10 @@ void ideal_distances(const Cylinder<Scalar>& cylinder, const WallPoint<Scalar>& 
   const Scalar norm = Scalar(1) / (sigma * sqrt(Scalar(2) * pi_v<Scalar>));
   Scalar total(0);
   for (int t = 0; t < cylinder.tiles(); ++t) {
-    const WallPoint<Scalar> centre{
+    const WallPoint<Scalar> center{
         cylinder.column_angle(cylinder.column_of(t)),
         cylinder.params().z_min + (Scalar(cylinder.row_of(t)) + Scalar(0.5)) * cylinder.row_height()};
-    const Scalar d = wall_distance(cylinder, true_view, centre);
+    const Scalar d = wall_distance(cylinder, true_view, center);
     const Scalar v = Scalar(1) - norm * exp(-d * d / (Scalar(2) * sigma * sigma));
     out[static_cast<std::size_t>(t)] = v;
     total += v;

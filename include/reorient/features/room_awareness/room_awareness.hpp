@@ -130,8 +130,8 @@ class RoomAwareness {
     const SymmetryGroup<Scalar>* twins = params_.twin_aware_motion ? &group_ : nullptr;  // twin_aware_motion.hpp
     const auto view = expected_view_point(cylinder_, camera.current);
     if (view) {
-      const int centre_tile = cylinder_.tile_at(view->theta, clamp_to_band(cylinder_, view->z));
-      filter_.update(camera, model_, perceived, centre_tile, rng_, twins);
+      const int center_tile = cylinder_.tile_at(view->theta, clamp_to_band(cylinder_, view->z));
+      filter_.update(camera, model_, perceived, center_tile, rng_, twins);
       confidence_.update(filter_.particles(), view->theta);
     } else {
       filter_.predict(camera, rng_, twins);

@@ -62,9 +62,9 @@ class TwinCameras {
  private:
   static CameraView<Scalar> twin_view(const SymmetryGroup<Scalar>& group, int m, const CameraView<Scalar>& v) {
     CameraView<Scalar> t = v;
-    const Eigen::Matrix<Scalar, 2, 1> xy = group.apply(m, Eigen::Matrix<Scalar, 2, 1>(v.centre.template head<2>()));
-    t.centre.x() = xy.x();
-    t.centre.y() = xy.y();
+    const Eigen::Matrix<Scalar, 2, 1> xy = group.apply(m, Eigen::Matrix<Scalar, 2, 1>(v.center.template head<2>()));
+    t.center.x() = xy.x();
+    t.center.y() = xy.y();
     t.yaw = wrap_angle(v.yaw + group.angle(m));
     return t;
   }

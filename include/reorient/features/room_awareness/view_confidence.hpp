@@ -197,10 +197,10 @@ void region_fractions(const Cylinder<Scalar>& cylinder, const std::vector<ViewPa
 /// `min_fraction` and strictly larger than the fraction any other twin looks into; nullopt otherwise
 /// (then the hypothesis should not be injected). `camera` is the camera view of H itself.
 template <class Scalar>
-std::optional<int> reflection_by_regions(const Cylinder<Scalar>& cylinder, const SymmetryGroup<Scalar>& group,
+std::optional<int> twin_by_regions(const Cylinder<Scalar>& cylinder, const SymmetryGroup<Scalar>& group,
                                          const CameraView<Scalar>& camera, const std::vector<ViewRegion>& regions,
                                          const std::vector<Scalar>& fractions, Scalar min_fraction) {
-  REORIENT_CHECK(fractions.size() == regions.size(), "reflection_by_regions: ", fractions.size(), " fractions for ",
+  REORIENT_CHECK(fractions.size() == regions.size(), "twin_by_regions: ", fractions.size(), " fractions for ",
                  regions.size(), " regions");
   const auto view = expected_view_point(cylinder, camera);
   if (!view) return std::nullopt;

@@ -51,15 +51,15 @@
 namespace reorient {
 
 /// How the particles start (and restart on reset()).
-enum class ViewInitialisation {
+enum class ViewInitialization {
   uniform,  ///< spread evenly over the whole wall (stratified: deterministic, no RNG needed)
   given,    ///< all at (initial_theta, initial_z); the motion noise spreads them from the first cycle
 };
 template <>
-struct EnumNames<ViewInitialisation> {
-  static constexpr std::array<std::pair<const char*, ViewInitialisation>, 2> values{{
-    {"uniform", ViewInitialisation::uniform},
-    {"given", ViewInitialisation::given},
+struct EnumNames<ViewInitialization> {
+  static constexpr std::array<std::pair<const char*, ViewInitialization>, 2> values{{
+    {"uniform", ViewInitialization::uniform},
+    {"given", ViewInitialization::given},
   }};
 };
 
@@ -75,7 +75,7 @@ struct ViewFilterParams {
   /// τ, in the units of the distance (per-tile SSD for the default). 0.02: a tile 0.1 worse than the
   /// best — about the SSD between unrelated room histograms — weighs e^{−5} ≈ 0.7 % of the best.
   Scalar temperature{0.02};
-  ViewInitialisation initialisation{ViewInitialisation::uniform};
+  ViewInitialization initialization{ViewInitialization::uniform};
   Scalar initial_theta{0};  ///< rad, start polar angle for initialisation = given
   Scalar initial_z{1};      ///< m, start height for initialisation = given (clamped onto the band)
 
@@ -136,7 +136,7 @@ class ViewDirectionFilter {
 
   /// Restarts as the params' initialisation says.
   void reset() {
-    if (params_.initialisation == ViewInitialisation::given)
+    if (params_.initialization == ViewInitialization::given)
       reset_at(params_.initial_theta, params_.initial_z);
     else
       reset_uniform();
@@ -196,12 +196,12 @@ class ViewDirectionFilter {
   }
 
   /// Step 2 from perception: computes the distance table (view_distances) and weights the particles.
-  void measure(const BackgroundModel<Scalar>& model, const PerceivedTiles<Scalar>& perceived, int view_centre_tile) {
+  void measure(const BackgroundModel<Scalar>& model, const PerceivedTiles<Scalar>& perceived, int view_center_tile) {
     if (perceived.empty()) {
       clear_measurement();
       return;
     }
-    view_distances(cylinder_, model, perceived, view_centre_tile, params_.distance, distances_);
+    view_distances(cylinder_, model, perceived, view_center_tile, params_.distance, distances_);
     weigh();
   }
 
@@ -286,10 +286,10 @@ class ViewDirectionFilter {
 
   /// One full cycle: predict, then measure and resample when there is perception.
   void update(const CameraMotion<Scalar>& motion, const BackgroundModel<Scalar>& model,
-              const PerceivedTiles<Scalar>& perceived, int view_centre_tile, std::mt19937& rng,
+              const PerceivedTiles<Scalar>& perceived, int view_center_tile, std::mt19937& rng,
               const SymmetryGroup<Scalar>* twins = nullptr) {
     predict(motion, rng, twins);
-    measure(model, perceived, view_centre_tile);
+    measure(model, perceived, view_center_tile);
     resample(rng);
   }
 

@@ -45,14 +45,14 @@ namespace reorient {
 /// Which motion model moves the view particles.
 enum class ViewMotionModel {
   about_camera,  ///< F^R (eq. 3.26–3.31), the thesis' final choice (§4.3)
-  about_centre,  ///< F^W (eq. 3.32)
+  about_center,  ///< F^W (eq. 3.32)
   static_noise,  ///< F^S (eq. 3.33)
 };
 template <>
 struct EnumNames<ViewMotionModel> {
   static constexpr std::array<std::pair<const char*, ViewMotionModel>, 3> values{{
     {"about_camera", ViewMotionModel::about_camera},
-    {"about_centre", ViewMotionModel::about_centre},
+    {"about_center", ViewMotionModel::about_center},
     {"static_noise", ViewMotionModel::static_noise},
   }};
 };
@@ -125,11 +125,11 @@ ViewMotionNoise<Scalar> view_motion_noise(const ViewMotionParams<Scalar>& params
 /// rotation to first order about a horizontal ray; the rotation itself stays exact for a camera on the
 /// centre at any elevation.
 template <class Scalar>
-ViewParticle<Scalar> rotate_about_centre(const Cylinder<Scalar>& cylinder, const ViewParticle<Scalar>& p,
+ViewParticle<Scalar> rotate_about_center(const Cylinder<Scalar>& cylinder, const ViewParticle<Scalar>& p,
                                          const CameraMotion<Scalar>& motion, Scalar yaw_noise, Scalar elevation_noise) {
   using std::atan2;
   using std::tan;
-  const Scalar r = cylinder.radius(), cz = motion.current.centre.z();
+  const Scalar r = cylinder.radius(), cz = motion.current.center.z();
   const Scalar e = detail::clamp_elevation(atan2(p.z - cz, r) + motion.elevation_change() + elevation_noise);
   return place_view_particle(cylinder, p.theta + motion.yaw_change() + yaw_noise, cz + r * tan(e), p.weight);
 }
@@ -160,12 +160,12 @@ ViewParticle<Scalar> rotate_about_camera(const Cylinder<Scalar>& cylinder, const
                                          const CameraMotion<Scalar>& motion, Scalar yaw_noise, Scalar elevation_noise) {
   using std::atan2;
   using std::hypot;
-  const Eigen::Matrix<Scalar, 3, 1> v = view_vector(cylinder, p, motion.previous.centre);
+  const Eigen::Matrix<Scalar, 3, 1> v = view_vector(cylinder, p, motion.previous.center);
   const Scalar heading = atan2(v.y(), v.x()) + motion.yaw_change() + yaw_noise;
   const Scalar elevation =
       detail::clamp_elevation(atan2(v.z(), hypot(v.x(), v.y())) + motion.elevation_change() + elevation_noise);
-  const auto hit = wall_point_of_ray(cylinder, motion.current.centre, heading, elevation);
-  if (!hit) return rotate_about_centre(cylinder, p, motion, yaw_noise, elevation_noise);
+  const auto hit = wall_point_of_ray(cylinder, motion.current.center, heading, elevation);
+  if (!hit) return rotate_about_center(cylinder, p, motion, yaw_noise, elevation_noise);
   return place_view_particle(cylinder, hit->theta, hit->z, p.weight);
 }
 
@@ -196,8 +196,8 @@ class ViewMotion {
         case ViewMotionModel::about_camera:
           p = rotate_about_camera(cylinder_, p, use_twins ? twins_.motion_for(p.theta) : motion, nh, nv);
           break;
-        case ViewMotionModel::about_centre:
-          p = rotate_about_centre(cylinder_, p, motion, nh, nv);
+        case ViewMotionModel::about_center:
+          p = rotate_about_center(cylinder_, p, motion, nh, nv);
           break;
         case ViewMotionModel::static_noise:
           p = static_noise(cylinder_, p, nh, nv);

@@ -74,8 +74,8 @@ Eigen::Matrix<Scalar, 3, 1> wall_point(const Cylinder<Scalar>& cylinder, const V
 /// The view vector v_s = p_s − p_c from the camera centre to the particle (thesis eq. 3.19).
 template <class Scalar>
 Eigen::Matrix<Scalar, 3, 1> view_vector(const Cylinder<Scalar>& cylinder, const ViewParticle<Scalar>& p,
-                                        const Eigen::Matrix<Scalar, 3, 1>& camera_centre) {
-  return wall_point(cylinder, p) - camera_centre;
+                                        const Eigen::Matrix<Scalar, 3, 1>& camera_center) {
+  return wall_point(cylinder, p) - camera_center;
 }
 
 /// Where a camera is and where its optical axis points, in the world frame.
@@ -85,7 +85,7 @@ Eigen::Matrix<Scalar, 3, 1> view_vector(const Cylinder<Scalar>& cylinder, const 
 /// camera_view_from_axis (any 3-D centre and axis, e.g. from CameraExtrinsics).
 template <class Scalar>
 struct CameraView {
-  Eigen::Matrix<Scalar, 3, 1> centre{Eigen::Matrix<Scalar, 3, 1>::Zero()};  ///< m, optical centre, world
+  Eigen::Matrix<Scalar, 3, 1> center{Eigen::Matrix<Scalar, 3, 1>::Zero()};  ///< m, optical centre, world
   Scalar yaw{0};        ///< rad, world heading of the optical axis (about z, from x)
   Scalar elevation{0};  ///< rad, angle of the optical axis above the horizontal (up positive)
 
@@ -93,8 +93,8 @@ struct CameraView {
   void validate() const {
     using std::abs;
     using std::isfinite;
-    REORIENT_CHECK(centre.allFinite(), "CameraView: centre must be finite, got (", centre.x(), ", ", centre.y(), ", ",
-                   centre.z(), ")");
+    REORIENT_CHECK(center.allFinite(), "CameraView: centre must be finite, got (", center.x(), ", ", center.y(), ", ",
+                   center.z(), ")");
     REORIENT_CHECK(isfinite(yaw), "CameraView: yaw must be finite, got ", yaw);
     REORIENT_CHECK(isfinite(elevation) && abs(elevation) < pi_v<Scalar> / Scalar(2),
                    "CameraView: elevation must be in (-pi/2, pi/2) rad, got ", elevation);
@@ -112,7 +112,7 @@ struct CameraMotion {
 
   Scalar yaw_change() const { return angle_diff(current.yaw, previous.yaw); }
   Scalar elevation_change() const { return current.elevation - previous.elevation; }
-  Scalar translation() const { return (current.centre - previous.centre).template head<2>().norm(); }
+  Scalar translation() const { return (current.center - previous.center).template head<2>().norm(); }
 
   void validate() const {
     previous.validate();
@@ -137,7 +137,7 @@ CameraView<Scalar> camera_view(const Pose2<Scalar>& robot, Scalar head_yaw, Scal
   const Scalar yaw = robot.heading() + head_yaw;
   CameraView<Scalar> v;
   const Eigen::Matrix<Scalar, 2, 1> xy = robot.translation() + ahead * Eigen::Matrix<Scalar, 2, 1>(cos(yaw), sin(yaw));
-  v.centre << xy.x(), xy.y(), mount.neck_height + above;
+  v.center << xy.x(), xy.y(), mount.neck_height + above;
   v.yaw = wrap_angle(yaw);
   v.elevation = -(head_pitch + mount.camera_pitch);
   v.validate();
@@ -146,7 +146,7 @@ CameraView<Scalar> camera_view(const Pose2<Scalar>& robot, Scalar head_yaw, Scal
 
 /// The camera view of an optical centre and an axis direction, both in the world frame.
 template <class Scalar>
-CameraView<Scalar> camera_view_from_axis(const Eigen::Matrix<Scalar, 3, 1>& centre,
+CameraView<Scalar> camera_view_from_axis(const Eigen::Matrix<Scalar, 3, 1>& center,
                                          const Eigen::Matrix<Scalar, 3, 1>& axis) {
   using std::atan2;
   using std::hypot;
@@ -154,7 +154,7 @@ CameraView<Scalar> camera_view_from_axis(const Eigen::Matrix<Scalar, 3, 1>& cent
                  "camera_view_from_axis: the axis must be finite and not vertical, got (", axis.x(), ", ", axis.y(),
                  ", ", axis.z(), ")");
   CameraView<Scalar> v;
-  v.centre = centre;
+  v.center = center;
   v.yaw = atan2(axis.y(), axis.x());
   v.elevation = atan2(axis.z(), hypot(axis.x(), axis.y()));
   v.validate();
@@ -196,25 +196,25 @@ std::optional<Scalar> intersect_wall(const Cylinder<Scalar>& cylinder, const Eig
 /// band), or nullopt when the centre is not inside the cylinder.
 template <class Scalar>
 std::optional<WallPoint<Scalar>> wall_point_of_ray(const Cylinder<Scalar>& cylinder,
-                                                   const Eigen::Matrix<Scalar, 3, 1>& centre, Scalar heading,
+                                                   const Eigen::Matrix<Scalar, 3, 1>& center, Scalar heading,
                                                    Scalar elevation) {
   using std::atan2;
   using std::cos;
   using std::sin;
   using std::tan;
-  const Eigen::Matrix<Scalar, 2, 1> origin = centre.template head<2>();
+  const Eigen::Matrix<Scalar, 2, 1> origin = center.template head<2>();
   const auto t = intersect_wall(cylinder, origin, heading);
   if (!t) return std::nullopt;
   const Eigen::Matrix<Scalar, 2, 1> hit =
       origin + *t * Eigen::Matrix<Scalar, 2, 1>(cos(heading), sin(heading)) - cylinder.center();
-  return WallPoint<Scalar>{atan2(hit.y(), hit.x()), centre.z() + *t * tan(elevation)};
+  return WallPoint<Scalar>{atan2(hit.y(), hit.x()), center.z() + *t * tan(elevation)};
 }
 
 /// The expected view point of a camera: where its optical axis meets the wall (nullopt when the camera
 /// is not inside the cylinder). This is what the pose estimate says the robot looks at (§3.6).
 template <class Scalar>
 std::optional<WallPoint<Scalar>> expected_view_point(const Cylinder<Scalar>& cylinder, const CameraView<Scalar>& view) {
-  return wall_point_of_ray(cylinder, view.centre, view.yaw, view.elevation);
+  return wall_point_of_ray(cylinder, view.center, view.yaw, view.elevation);
 }
 
 }  // namespace reorient

@@ -66,7 +66,7 @@ void filter_fields(V& v, P&... p) {
   v.field("injection", p.injection...);
   v.field("injection_rate", p.injection_rate...);
   v.field("temperature", p.temperature...);
-  v.choice("initialisation", p.initialisation...);
+  v.choice("initialization", p.initialization...);
   v.field("initial_theta", p.initial_theta...);
   v.field("initial_z", p.initial_z...);
 }
