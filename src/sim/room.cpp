@@ -79,21 +79,6 @@ Bgr clothing(std::uint32_t h) {
 
 }  // namespace
 
-const char* to_string(WallItemKind kind) {
-  switch (kind) {
-    case WallItemKind::Furniture:
-      return "furniture";
-    case WallItemKind::Door:
-      return "door";
-    case WallItemKind::Window:
-      return "window";
-    case WallItemKind::Poster:
-      return "poster";
-    case WallItemKind::Spectators:
-      return "spectators";
-  }
-  return "?";
-}
 
 void RoomParams::validate() const {
   using std::isfinite;
@@ -199,7 +184,7 @@ Room Room::generate(const Eigen::Vector2d& carpet, std::uint32_t seed, const Roo
       room.items_.push_back(it);
     }
   };
-  add(WallItemKind::Furniture, params.furniture, [&](WallItem& it) {
+  add(WallItemKind::furniture, params.furniture, [&](WallItem& it) {
     // Benches, cabinets, tables: low, wide, brownish or grey.
     place(it, uniform(g, 1.0, 3.0));
     it.z0 = 0;
@@ -208,7 +193,7 @@ Room Room::generate(const Eigen::Vector2d& carpet, std::uint32_t seed, const Roo
                                        : hsv(uniform(g, 0, 1), uniform(g, 0, 0.15), uniform(g, 0.3, 0.7));
     it.accent = scale(it.colour, 0.6);
   });
-  add(WallItemKind::Door, params.doors, [&](WallItem& it) {
+  add(WallItemKind::door, params.doors, [&](WallItem& it) {
     // Dark doors, floor to 2 m, with a lighter frame.
     place(it, uniform(g, 0.9, 1.3));
     it.z0 = 0;
@@ -216,7 +201,7 @@ Room Room::generate(const Eigen::Vector2d& carpet, std::uint32_t seed, const Roo
     it.colour = hsv(uniform(g, 0, 1), uniform(g, 0.1, 0.5), uniform(g, 0.12, 0.3));
     it.accent = hsv(0, 0, uniform(g, 0.5, 0.8));
   });
-  add(WallItemKind::Window, params.windows, [&](WallItem& it) {
+  add(WallItemKind::window, params.windows, [&](WallItem& it) {
     // Bright panes (daylight, overexposed) with dark mullions.
     place(it, uniform(g, 1.0, 2.5));
     it.z0 = uniform(g, 0.9, 1.3);
@@ -224,7 +209,7 @@ Room Room::generate(const Eigen::Vector2d& carpet, std::uint32_t seed, const Roo
     it.colour = hsv(uniform(g, 0.5, 0.62), uniform(g, 0.05, 0.2), uniform(g, 0.9, 1.0));
     it.accent = hsv(0, 0, uniform(g, 0.2, 0.4));
   });
-  add(WallItemKind::Poster, params.posters, [&](WallItem& it) {
+  add(WallItemKind::poster, params.posters, [&](WallItem& it) {
     // Saturated posters and banners with a stripe of a second colour.
     place(it, uniform(g, 0.6, 1.6));
     it.z0 = uniform(g, 0.5, 1.3);
@@ -232,7 +217,7 @@ Room Room::generate(const Eigen::Vector2d& carpet, std::uint32_t seed, const Roo
     it.colour = saturated(g);
     it.accent = saturated(g);
   });
-  add(WallItemKind::Spectators, params.spectator_bands, [&](WallItem& it) {
+  add(WallItemKind::spectators, params.spectator_bands, [&](WallItem& it) {
     // A low band of standing people: cells of clothing colours with heads on top.
     place(it, uniform(g, 2.0, 6.0));
     it.z0 = 0;
@@ -244,11 +229,11 @@ Room Room::generate(const Eigen::Vector2d& carpet, std::uint32_t seed, const Roo
   // what stands in front of it (furniture, spectators). Generation order stays fixed (it fixes the draws).
   const auto rank = [](WallItemKind k) {
     switch (k) {
-      case WallItemKind::Poster: return 0;
-      case WallItemKind::Window: return 1;
-      case WallItemKind::Door: return 2;
-      case WallItemKind::Furniture: return 3;
-      case WallItemKind::Spectators: return 4;
+      case WallItemKind::poster: return 0;
+      case WallItemKind::window: return 1;
+      case WallItemKind::door: return 2;
+      case WallItemKind::furniture: return 3;
+      case WallItemKind::spectators: return 4;
     }
     return 5;
   };
@@ -318,21 +303,21 @@ Bgr Room::wall_colour(int wall, double s, double z) const {
     if (s < it.s0 || s >= it.s1 || z < it.z0 || z >= it.z1) continue;
     const double u = s - it.s0, v = z - it.z0, w = it.s1 - it.s0, hgt = it.z1 - it.z0;
     switch (it.kind) {
-      case WallItemKind::Furniture: {
+      case WallItemKind::furniture: {
         // A top edge and vertical panel seams every ~0.5 m.
         const bool seam = std::fmod(u, 0.5) < 0.03 || hgt - v < 0.05;
         c = seam ? it.accent : it.colour;
         lit = true;
         break;
       }
-      case WallItemKind::Door: {
+      case WallItemKind::door: {
         const bool frame = u < 0.06 || w - u < 0.06 || hgt - v < 0.06;
         const bool handle = std::abs(u - (w - 0.15)) < 0.04 && std::abs(z - 1.0) < 0.03;
         c = (frame || handle) ? it.accent : it.colour;
         lit = true;
         break;
       }
-      case WallItemKind::Window: {
+      case WallItemKind::window: {
         // Frame and one mullion each way.
         const bool bar = u < 0.07 || w - u < 0.07 || v < 0.07 || hgt - v < 0.07 || std::abs(u - w / 2) < 0.035 ||
                          std::abs(v - hgt / 2) < 0.035;
@@ -340,13 +325,13 @@ Bgr Room::wall_colour(int wall, double s, double z) const {
         lit = bar;
         break;
       }
-      case WallItemKind::Poster: {
+      case WallItemKind::poster: {
         const bool stripe = std::abs(v - 0.35 * hgt) < 0.12 * hgt;
         c = stripe ? it.accent : it.colour;
         lit = true;
         break;
       }
-      case WallItemKind::Spectators: {
+      case WallItemKind::spectators: {
         // Columns of people ~0.45 m wide; body cells 0.3 m high; a head on top of each, heights varying.
         const int col = static_cast<int>(std::floor(u / 0.45));
         const std::uint32_t person = hash3(it.pattern, col, 0);

@@ -77,7 +77,7 @@ void draw(cv::Mat& bgr, const std::vector<ProjectedTile<Scalar>>& visible,
 ImageView view_of(const cv::Mat& image, PixelFormat format) {
   REORIENT_CHECK(!image.empty(), "view_of: image is empty");
   REORIENT_CHECK(image.dims == 2, "view_of: image must be 2-D, got ", image.dims, " dimensions");
-  const int expected = format == PixelFormat::YCbCr444 ? CV_8UC3 : CV_8UC2;
+  const int expected = format == PixelFormat::ycbcr444 ? CV_8UC3 : CV_8UC2;
   REORIENT_CHECK(image.type() == expected, "view_of: ", to_string(format), " needs a ", cv::typeToString(expected),
                  " image, got ", type_name(image));
   // Pixels of one row are contiguous in every 2-D Mat; rows may be padded or belong to a larger Mat.

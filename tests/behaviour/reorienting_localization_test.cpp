@@ -60,7 +60,7 @@ struct Rig {
     const cv::Mat bgr = sim::render(world, truth, f.head_yaw, f.head_pitch, camera, loc.params().mount,
                                     sim::RenderParams{}, 7919u + static_cast<std::uint32_t>(k));
     yuyv = sim::to_yuyv(bgr);
-    f.image = view_of(yuyv, PixelFormat::YUYV);
+    f.image = view_of(yuyv, PixelFormat::yuyv);
     return f;
   }
 

@@ -156,29 +156,29 @@ TEST_CASE("SPL field intersections have the expected types and orientations", "[
     return c;
   };
   const SplFieldModel<double> old_field(SplFieldDimensions::spl_2012()), field(SplFieldDimensions::spl_current());
-  CHECK(count(old_field, IntersectionType::L) == 8);  // 4 corners, 4 box corners
-  CHECK(count(old_field, IntersectionType::T) == 6);  // 2 on the halfway line, 4 at the boxes
-  CHECK(count(old_field, IntersectionType::X) == 2);  // circle on the halfway line
-  CHECK(count(field, IntersectionType::L) == 12);
-  CHECK(count(field, IntersectionType::T) == 10);
-  CHECK(count(field, IntersectionType::X) == 2);
+  CHECK(count(old_field, IntersectionType::l) == 8);  // 4 corners, 4 box corners
+  CHECK(count(old_field, IntersectionType::t) == 6);  // 2 on the halfway line, 4 at the boxes
+  CHECK(count(old_field, IntersectionType::x) == 2);  // circle on the halfway line
+  CHECK(count(field, IntersectionType::l) == 12);
+  CHECK(count(field, IntersectionType::t) == 10);
+  CHECK(count(field, IntersectionType::x) == 2);
 
   for (const auto& x : old_field.intersections()) {
     if (x.position == Eigen::Vector2d(3, 2)) {
-      CHECK(x.type == IntersectionType::L);
+      CHECK(x.type == IntersectionType::l);
       CHECK(x.orientation == Approx(-3 * pi_v<double> / 4));  // into the field
     }
     if (x.position == Eigen::Vector2d(0, -2)) {
-      CHECK(x.type == IntersectionType::T);
+      CHECK(x.type == IntersectionType::t);
       CHECK(x.orientation == Approx(pi_v<double> / 2));  // stem along the halfway line, into the field
     }
     if (x.position == Eigen::Vector2d(-3, 1.1)) {
-      CHECK(x.type == IntersectionType::T);
+      CHECK(x.type == IntersectionType::t);
       CHECK(x.orientation == Approx(0));
     }
   }
-  CHECK(intersection_orientation_diff(IntersectionType::X, 0.1, pi_v<double> / 2) == Approx(0.1));
-  CHECK(intersection_orientation_diff(IntersectionType::L, 0.1, pi_v<double> / 2) == Approx(0.1 - pi_v<double> / 2));
+  CHECK(intersection_orientation_diff(IntersectionType::x, 0.1, pi_v<double> / 2) == Approx(0.1));
+  CHECK(intersection_orientation_diff(IntersectionType::l, 0.1, pi_v<double> / 2) == Approx(0.1 - pi_v<double> / 2));
 }
 
 TEST_CASE("SPL field is exactly symmetric under the half turn", "[belief][mcl][field]") {

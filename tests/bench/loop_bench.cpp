@@ -80,7 +80,7 @@ void BM_LocalizationCycle(benchmark::State& state) {
   for (int k = 0; k < 200; ++k) {
     LocalizationFrame<double> in;
     const std::size_t i = static_cast<std::size_t>(k) % f.yuyv.size();
-    in.image = view_of(f.yuyv[i], PixelFormat::YUYV);
+    in.image = view_of(f.yuyv[i], PixelFormat::yuyv);
     in.head_yaw = f.yaw[i];
     in.time = 0.1 * k;
     in.pose_trusted = true;
@@ -90,7 +90,7 @@ void BM_LocalizationCycle(benchmark::State& state) {
   for (auto _ : state) {
     LocalizationFrame<double> in;
     const std::size_t i = k % f.yuyv.size();
-    in.image = view_of(f.yuyv[i], PixelFormat::YUYV);
+    in.image = view_of(f.yuyv[i], PixelFormat::yuyv);
     in.head_yaw = f.yaw[i];
     in.time = 0.1 * static_cast<double>(k);
     benchmark::DoNotOptimize(robot.cycle(in, f.percepts[i], rng).decision);

@@ -64,7 +64,7 @@ struct Scene {
       : height(width * 3 / 4),
         camera(PinholeCamera<float>::nao_v4(width, height)),
         frame(yuyv_room(width, height)),
-        image(frame.data(), width, height, 2 * static_cast<std::ptrdiff_t>(width), PixelFormat::YUYV) {}
+        image(frame.data(), width, height, 2 * static_cast<std::ptrdiff_t>(width), PixelFormat::yuyv) {}
   int height;
   Cylinder<float> cylinder{};
   PinholeCamera<float> camera;

@@ -223,13 +223,17 @@ TEST_CASE("replay reruns the stream simulate recorded bit for bit and reads othe
   CHECK_THAT(human.out, Catch::Contains("bit-identical: yes") && Catch::Contains("e_mθ trial phase") &&
                             Catch::Contains("300 training"));
 
-  // The thesis' configuration turns F^R about the estimated camera only: other confidences.
+  // The recording ran the default configuration, which thesis.yaml writes out: the same confidences.
   const Run thesis = run("replay '" + stream + "' --config examples/spl_nao/config/thesis.yaml --json", false);
   REQUIRE(thesis.status == 0);
-  const auto t = nlohmann::json::parse(thesis.out);
+  CHECK(nlohmann::json::parse(thesis.out).at("bit_identical") == true);
+  // Our configuration turns F^R about the twin cameras and adds the contrast evidence: other confidences.
+  const Run ours = run("replay '" + stream + "' --config examples/spl_nao/config/ours.yaml --json", false);
+  REQUIRE(ours.status == 0);
+  const auto t = nlohmann::json::parse(ours.out);
   CHECK(t.at("bit_identical") == false);
   CHECK(t.at("differing_frames").get<int>() > 0);
-  CHECK(t.at("config") == "examples/spl_nao/config/thesis.yaml");
+  CHECK(t.at("config") == "examples/spl_nao/config/ours.yaml");
 
   // Another cylinder, a missing or damaged stream: exit 2 with the reason.
   const fs::path wide = dir / "wide.yaml";

@@ -102,7 +102,7 @@ class Image444 {
     const std::uint8_t* p = &data_[std::size_t(y) * std::size_t(stride_) + 3 * std::size_t(x)];
     return {p[0], p[1], p[2]};
   }
-  ImageView view() const { return ImageView(data_.data(), width_, height_, stride_, PixelFormat::YCbCr444); }
+  ImageView view() const { return ImageView(data_.data(), width_, height_, stride_, PixelFormat::ycbcr444); }
 
   /// The same scene in YUYV: Y per pixel, each pair's chroma averaged (what a 4:2:2 sensor reports).
   std::vector<std::uint8_t> yuyv() const {
@@ -329,7 +329,7 @@ TEMPLATE_TEST_CASE("From the centre the tiles ahead are visible and every tile i
       seen[std::size_t(t.tile)] = true;
     }
   for (const auto& t : out.visible) {
-    CHECK(t.exclusion == TileExclusion::None);
+    CHECK(t.exclusion == TileExclusion::none);
     CHECK(t.has_corners);
     for (const auto& c : t.corners) CHECK(s.camera.contains(c));
     CHECK(t.distance == Approx(4).margin(0.1));
@@ -348,52 +348,52 @@ TEMPLATE_TEST_CASE("Each exclusion reason comes from a constructed pose", "[room
   TileProjection<Scalar> out;
   SECTION("behind the camera: the wall behind a robot on the centre") {
     project_tiles(s.cylinder, Pose2<Scalar>(), s.extrinsics, s.camera, params, out);
-    CHECK(reason_of(out, 13) == TileExclusion::BehindCamera);
+    CHECK(reason_of(out, 13) == TileExclusion::behind_camera);
     CHECK_FALSE(find_tile(out, 13)->has_corners);
-    CHECK(reason_of(out, 6) == TileExclusion::BehindCamera);  // 83…97°: straddles the camera plane
+    CHECK(reason_of(out, 6) == TileExclusion::behind_camera);  // 83…97°: straddles the camera plane
   }
   SECTION("out of view and partly outside the image: columns beside the field of view") {
     project_tiles(s.cylinder, Pose2<Scalar>(), s.extrinsics, s.camera, params, out);
-    CHECK(reason_of(out, 2) == TileExclusion::PartlyOutsideImage);  // 27.7…41.5°, the edge at 30.5°
-    CHECK(reason_of(out, 23) == TileExclusion::PartlyOutsideImage);
-    CHECK(reason_of(out, 3) == TileExclusion::OutOfView);  // 41.5…55.4°, in front but beside the image
+    CHECK(reason_of(out, 2) == TileExclusion::partly_outside_image);  // 27.7…41.5°, the edge at 30.5°
+    CHECK(reason_of(out, 23) == TileExclusion::partly_outside_image);
+    CHECK(reason_of(out, 3) == TileExclusion::out_of_view);  // 41.5…55.4°, in front but beside the image
   }
   SECTION("a margin turns visible tiles near the border into partly outside") {
     TileProjectionParams<Scalar> wide = params;
     wide.image_margin = 200;
     project_tiles(s.cylinder, Pose2<Scalar>(), s.extrinsics, s.camera, wide, out);
-    CHECK(reason_of(out, 1) == TileExclusion::PartlyOutsideImage);
+    CHECK(reason_of(out, 1) == TileExclusion::partly_outside_image);
   }
   SECTION("too close: 0.8 m from the wall") {
     project_tiles(s.cylinder, Pose2<Scalar>(Scalar(3.2), 0, 0), s.extrinsics, s.camera, params, out);
-    CHECK(reason_of(out, 0) == TileExclusion::TooClose);
-    CHECK(reason_of(out, 25) == TileExclusion::TooClose);
+    CHECK(reason_of(out, 0) == TileExclusion::too_close);
+    CHECK(reason_of(out, 25) == TileExclusion::too_close);
     CHECK(find_tile(out, 0)->distance < params.min_distance);
   }
   SECTION("too steep: looking along the wall") {
     project_tiles(s.cylinder, Pose2<Scalar>(0, Scalar(3.5), 0), s.extrinsics, s.camera, params, out);
-    CHECK(reason_of(out, 4) == TileExclusion::TooSteep);
+    CHECK(reason_of(out, 4) == TileExclusion::too_steep);
     CHECK(find_tile(out, 4)->incidence > params.max_incidence);
     CHECK(find_tile(out, 4)->distance > params.min_distance);
-    CHECK(reason_of(out, 3) == TileExclusion::None);  // 59.6°, just below the limit
+    CHECK(reason_of(out, 3) == TileExclusion::none);  // 59.6°, just below the limit
   }
   SECTION("occluded: a robot 1 m ahead") {
     const std::vector<ObstacleDisc<Scalar>> tall{{Vector2(1, 0), Scalar(0.2)}};
     project_tiles(s.cylinder, Pose2<Scalar>(), s.extrinsics, s.camera, params, tall, out);
-    for (int t : {0, 25, 26, 51}) CHECK(reason_of(out, t) == TileExclusion::Occluded);
-    for (int t : {1, 24, 27, 50}) CHECK(reason_of(out, t) == TileExclusion::None);  // beyond its ±12°
+    for (int t : {0, 25, 26, 51}) CHECK(reason_of(out, t) == TileExclusion::occluded);
+    for (int t : {1, 24, 27, 50}) CHECK(reason_of(out, t) == TileExclusion::none);  // beyond its ±12°
     // A NAO-sized obstacle (0.55 m) hides the lower row only; a 10 cm one nothing.
     const std::vector<ObstacleDisc<Scalar>> nao{{Vector2(1, 0), Scalar(0.2), Scalar(0.55)}};
     project_tiles(s.cylinder, Pose2<Scalar>(), s.extrinsics, s.camera, params, nao, out);
-    for (int t : {0, 25}) CHECK(reason_of(out, t) == TileExclusion::Occluded);
-    for (int t : {26, 51}) CHECK(reason_of(out, t) == TileExclusion::None);
+    for (int t : {0, 25}) CHECK(reason_of(out, t) == TileExclusion::occluded);
+    for (int t : {26, 51}) CHECK(reason_of(out, t) == TileExclusion::none);
     const std::vector<ObstacleDisc<Scalar>> low{{Vector2(1, 0), Scalar(0.2), Scalar(0.1)}};
     project_tiles(s.cylinder, Pose2<Scalar>(), s.extrinsics, s.camera, params, low, out);
     CHECK(out.visible.size() == 8u);
     // Obstacles are in the robot frame: they turn with the robot.
     project_tiles(s.cylinder, Pose2<Scalar>(0, 0, pi_v<Scalar>), s.extrinsics, s.camera, params, tall, out);
-    CHECK(reason_of(out, 12) == TileExclusion::Occluded);
-    CHECK(reason_of(out, 0) == TileExclusion::BehindCamera);
+    CHECK(reason_of(out, 12) == TileExclusion::occluded);
+    CHECK(reason_of(out, 0) == TileExclusion::behind_camera);
     // An obstacle beyond the wall hides nothing.
     const std::vector<ObstacleDisc<Scalar>> outside{{Vector2(6, 0), Scalar(0.5)}};
     project_tiles(s.cylinder, Pose2<Scalar>(), s.extrinsics, s.camera, params, outside, out);
@@ -459,7 +459,7 @@ TEMPLATE_TEST_CASE("Projection is equivariant under the map's rotation group", "
           RC_ASSERT(margin(t) < border_tol);
           continue;
         }
-        if (t.exclusion != TileExclusion::None) continue;
+        if (t.exclusion != TileExclusion::none) continue;
         for (std::size_t k = 0; k < 4; ++k) RC_ASSERT((t.corners[k] - u->corners[k]).norm() <= corner_tol);
       }
   });
@@ -492,13 +492,13 @@ TEST_CASE("ImageView reads Y Cb Cr from both layouts with padded rows", "[room_a
   // 4 × 2 pixels, 2 bytes of row padding.
   const std::vector<std::uint8_t> ycc{10, 11, 12, 20, 21, 22, 30, 31, 32, 40, 41, 42, 0, 0,
                                       50, 51, 52, 60, 61, 62, 70, 71, 72, 80, 81, 82, 0, 0};
-  const ImageView a(ycc.data(), 4, 2, 14, PixelFormat::YCbCr444);
+  const ImageView a(ycc.data(), 4, 2, 14, PixelFormat::ycbcr444);
   CHECK(a.at(3, 1).y == 80);
   CHECK(a.at(3, 1).cb == 81);
   CHECK(a.at(3, 1).cr == 82);
   CHECK(a.pixel(1, 0).y == 20);
   const std::vector<std::uint8_t> yuyv{1, 100, 2, 200, 3, 101, 4, 201, 9, 9, 5, 102, 6, 202, 7, 103, 8, 203, 9, 9};
-  const ImageView b(yuyv.data(), 4, 2, 10, PixelFormat::YUYV);
+  const ImageView b(yuyv.data(), 4, 2, 10, PixelFormat::yuyv);
   CHECK(b.at(2, 0).y == 3);
   CHECK(b.at(3, 0).y == 4);
   CHECK(b.at(3, 0).cb == 101);
@@ -510,13 +510,13 @@ TEST_CASE("ImageView reads Y Cb Cr from both layouts with padded rows", "[room_a
 
 TEST_CASE("ImageView rejects bad buffers naming the problem", "[room_awareness][image]") {
   const std::vector<std::uint8_t> buf(std::size_t(64) * 3 * 8);
-  CHECK_THROWS_WITH(ImageView(nullptr, 64, 8, 192, PixelFormat::YCbCr444), Catch::Contains("null"));
-  CHECK_THROWS_WITH(ImageView(buf.data(), 0, 8, 192, PixelFormat::YCbCr444), Catch::Contains("width and height"));
-  CHECK_THROWS_WITH(ImageView(buf.data(), 64, -1, 192, PixelFormat::YCbCr444), Catch::Contains("width and height"));
-  CHECK_THROWS_WITH(ImageView(buf.data(), 64, 8, 191, PixelFormat::YCbCr444), Catch::Contains("stride 191"));
-  CHECK_THROWS_WITH(ImageView(buf.data(), 64, 8, 127, PixelFormat::YUYV), Catch::Contains("stride 127"));
-  CHECK_THROWS_WITH(ImageView(buf.data(), 63, 8, 192, PixelFormat::YUYV), Catch::Contains("even width"));
-  CHECK_NOTHROW(ImageView(buf.data(), 64, 8, 128, PixelFormat::YUYV));
+  CHECK_THROWS_WITH(ImageView(nullptr, 64, 8, 192, PixelFormat::ycbcr444), Catch::Contains("null"));
+  CHECK_THROWS_WITH(ImageView(buf.data(), 0, 8, 192, PixelFormat::ycbcr444), Catch::Contains("width and height"));
+  CHECK_THROWS_WITH(ImageView(buf.data(), 64, -1, 192, PixelFormat::ycbcr444), Catch::Contains("width and height"));
+  CHECK_THROWS_WITH(ImageView(buf.data(), 64, 8, 191, PixelFormat::ycbcr444), Catch::Contains("stride 191"));
+  CHECK_THROWS_WITH(ImageView(buf.data(), 64, 8, 127, PixelFormat::yuyv), Catch::Contains("stride 127"));
+  CHECK_THROWS_WITH(ImageView(buf.data(), 63, 8, 192, PixelFormat::yuyv), Catch::Contains("even width"));
+  CHECK_NOTHROW(ImageView(buf.data(), 64, 8, 128, PixelFormat::yuyv));
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -540,7 +540,7 @@ TEMPLATE_TEST_CASE("A tile filled with one colour has histogram 1 in that colour
   const auto colours = bin_colours();
   const PerceptionParams<Scalar> params{};
   perceive(img.view(), s.cylinder, pose, s.extrinsics, s.camera, params, out);
-  REQUIRE(find_tile(out.projection, 1)->exclusion == TileExclusion::None);
+  REQUIRE(find_tile(out.projection, 1)->exclusion == TileExclusion::none);
   const Quad<Scalar> quad = find_tile(out.projection, 1)->corners;
   for (int b = 0; b < kColourBins; ++b) {
     CAPTURE(b);
@@ -603,7 +603,7 @@ TEMPLATE_TEST_CASE("YUYV and YCbCr 4:4:4 images of the same scene give the same 
   REQUIRE(a.projection.visible.size() >= 6u);
   for (const auto& t : a.projection.visible) img.paint(t.corners, colours[std::size_t(t.tile % kColourBins)]);
   const auto yuyv = img.yuyv();
-  const ImageView v422(yuyv.data(), 640, 480, 1280, PixelFormat::YUYV);
+  const ImageView v422(yuyv.data(), 640, 480, 1280, PixelFormat::yuyv);
   for (int step : {1, 2, 3}) {
     CAPTURE(step);
     PerceptionParams<Scalar> params;

@@ -38,29 +38,29 @@ std::vector<cv::Point> integer_quad(const ProjectedTile<double>& t) {
 TEST_CASE("view_of wraps cv::Mat images without copying and checks their type", "[vision]") {
   cv::Mat ycc(6, 8, CV_8UC3, cv::Scalar(10, 20, 30));
   ycc.at<cv::Vec3b>(2, 5) = cv::Vec3b(1, 2, 3);
-  const ImageView v = view_of(ycc, PixelFormat::YCbCr444);
+  const ImageView v = view_of(ycc, PixelFormat::ycbcr444);
   CHECK(v.width() == 8);
   CHECK(v.height() == 6);
   CHECK(v.data() == ycc.data);
   CHECK(v.at(5, 2).cb == 2);
   // A sub-matrix keeps its parent's row stride.
   const cv::Mat roi = ycc(cv::Rect(4, 1, 2, 3));
-  const ImageView r = view_of(roi, PixelFormat::YCbCr444);
+  const ImageView r = view_of(roi, PixelFormat::ycbcr444);
   CHECK(r.stride() == 24);
   CHECK(r.at(1, 1).cr == 3);
 
   cv::Mat yuyv(4, 6, CV_8UC2, cv::Scalar(0, 0));
   yuyv.at<cv::Vec2b>(0, 3) = cv::Vec2b(77, 99);  // second pixel of pair 1: Y1 and V
-  const ImageView y = view_of(yuyv, PixelFormat::YUYV);
+  const ImageView y = view_of(yuyv, PixelFormat::yuyv);
   CHECK(y.at(3, 0).y == 77);
   CHECK(y.at(2, 0).cr == 99);
 
-  CHECK_THROWS_WITH(view_of(yuyv, PixelFormat::YCbCr444), Catch::Contains("CV_8UC3") && Catch::Contains("CV_8UC2"));
-  CHECK_THROWS_WITH(view_of(cv::Mat(4, 4, CV_16UC3), PixelFormat::YCbCr444), Catch::Contains("CV_16UC3"));
-  CHECK_THROWS_WITH(view_of(cv::Mat(), PixelFormat::YUYV), Catch::Contains("empty"));
-  CHECK_THROWS_WITH(view_of(cv::Mat(4, 5, CV_8UC2), PixelFormat::YUYV), Catch::Contains("even width"));
+  CHECK_THROWS_WITH(view_of(yuyv, PixelFormat::ycbcr444), Catch::Contains("CV_8UC3") && Catch::Contains("CV_8UC2"));
+  CHECK_THROWS_WITH(view_of(cv::Mat(4, 4, CV_16UC3), PixelFormat::ycbcr444), Catch::Contains("CV_16UC3"));
+  CHECK_THROWS_WITH(view_of(cv::Mat(), PixelFormat::yuyv), Catch::Contains("empty"));
+  CHECK_THROWS_WITH(view_of(cv::Mat(4, 5, CV_8UC2), PixelFormat::yuyv), Catch::Contains("even width"));
   const int sizes[] = {2, 2, 2};
-  CHECK_THROWS_WITH(view_of(cv::Mat(3, sizes, CV_8UC3), PixelFormat::YCbCr444), Catch::Contains("2-D"));
+  CHECK_THROWS_WITH(view_of(cv::Mat(3, sizes, CV_8UC3), PixelFormat::ycbcr444), Catch::Contains("2-D"));
 }
 
 TEST_CASE("BGR to YCbCr 4:4:4 puts Cb before Cr", "[vision]") {
@@ -131,8 +131,8 @@ TEST_CASE("A rendered BGR scene gives the same histograms through YCbCr 4:4:4 an
   }
   const cv::Mat ycc = bgr_to_ycbcr444(scene), yuyv = bgr_to_yuyv(scene);
   const PerceptionParams<double> params{};
-  perceive(view_of(ycc, PixelFormat::YCbCr444), cylinder, pose, extrinsics, camera, params, a);
-  perceive(view_of(yuyv, PixelFormat::YUYV), cylinder, pose, extrinsics, camera, params, b);
+  perceive(view_of(ycc, PixelFormat::ycbcr444), cylinder, pose, extrinsics, camera, params, a);
+  perceive(view_of(yuyv, PixelFormat::yuyv), cylinder, pose, extrinsics, camera, params, b);
   REQUIRE(a.tiles.size() == b.tiles.size());
   for (std::size_t i = 0; i < a.tiles.size(); ++i) {
     const int tile = a.tiles[i].first;
@@ -174,7 +174,7 @@ TEST_CASE("draw_tiles outlines visible and excluded tiles in their colours", "[v
   for (const auto& t : p.excluded)
     if (t.tile == 2) partly = &t;
   REQUIRE(partly != nullptr);
-  REQUIRE(partly->exclusion == TileExclusion::PartlyOutsideImage);
+  REQUIRE(partly->exclusion == TileExclusion::partly_outside_image);
   // Its bottom edge starts inside the image (at the a0 corner) and leaves it; no other tile shares it.
   const Eigen::Vector2d a = partly->corners[0], b = a + 0.05 * (partly->corners[1] - a);
   REQUIRE(camera.contains(b));

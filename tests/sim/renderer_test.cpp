@@ -76,8 +76,8 @@ TEST_CASE("Rooms are deterministic per seed and differ between seeds", "[sim][ro
     CHECK((r.wall_base_colour(0).b != r.wall_base_colour(2).b || r.wall_base_colour(0).r != r.wall_base_colour(2).r));
   }
   // Every kind of item occurs.
-  for (auto kind : {sim::WallItemKind::Furniture, sim::WallItemKind::Door, sim::WallItemKind::Window,
-                    sim::WallItemKind::Poster, sim::WallItemKind::Spectators}) {
+  for (auto kind : {sim::WallItemKind::furniture, sim::WallItemKind::door, sim::WallItemKind::window,
+                    sim::WallItemKind::poster, sim::WallItemKind::spectators}) {
     int n = 0;
     for (const auto& it : a.items()) n += it.kind == kind ? 1 : 0;
     CHECK(n >= 1);
@@ -201,8 +201,8 @@ TEST_CASE("YCbCr and YUYV helpers give images the perception can view", "[sim][r
   const cv::Mat ycc = sim::to_ycbcr444(bgr), yuyv = sim::to_yuyv(bgr);
   CHECK(ycc.type() == CV_8UC3);
   CHECK(yuyv.type() == CV_8UC2);
-  CHECK(view_of(ycc, PixelFormat::YCbCr444).width() == 160);
-  CHECK(view_of(yuyv, PixelFormat::YUYV).height() == 120);
+  CHECK(view_of(ycc, PixelFormat::ycbcr444).width() == 160);
+  CHECK(view_of(yuyv, PixelFormat::yuyv).height() == 120);
 }
 
 TEST_CASE("Bad render and room parameters are rejected with the parameter named", "[sim][renderer]") {
@@ -271,7 +271,7 @@ struct Rig {
     p.gain = 1.0 + 0.04 * std::sin(0.7 * frame);  // slow exposure drift
     const cv::Mat bgr = sim::render(world, truth, yaw, 0.0, camera, mount, p, ++frame);
     const cv::Mat yuyv = sim::to_yuyv(bgr);
-    perceive(view_of(yuyv, PixelFormat::YUYV), feature.cylinder(), estimate, sim::head_extrinsics(mount, yaw, 0.0),
+    perceive(view_of(yuyv, PixelFormat::yuyv), feature.cylinder(), estimate, sim::head_extrinsics(mount, yaw, 0.0),
              camera, perception, seen);
     const CameraMotion<double> motion{camera_view(estimate_prev, yaw_prev, 0.0, mount),
                                       camera_view(estimate, yaw, 0.0, mount)};

@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "reorient/enum_names.hpp"
 #include "reorient/error.hpp"
 #include "reorient/geometry/angle.hpp"
 #include "reorient/symmetry/symmetry_group.hpp"
@@ -105,25 +106,22 @@ struct SplFieldDimensions {
 };
 
 /// Kind of a line intersection, named by its shape.
-enum class IntersectionType { L, T, X };
+enum class IntersectionType { l, t, x };
 
-inline const char* to_string(IntersectionType t) {
-  switch (t) {
-    case IntersectionType::L:
-      return "L";
-    case IntersectionType::T:
-      return "T";
-    case IntersectionType::X:
-      return "X";
-  }
-  return "?";
-}
+template <>
+struct EnumNames<IntersectionType> {
+  static constexpr std::array<std::pair<const char*, IntersectionType>, 3> values{{
+    {"L", IntersectionType::l},
+    {"T", IntersectionType::t},
+    {"X", IntersectionType::x},
+  }};
+};
 
 /// The angular period of an intersection's orientation: an L or a T looks the same only after a full
 /// turn, an X after a quarter turn.
 template <class Scalar>
 Scalar intersection_period(IntersectionType t) {
-  return t == IntersectionType::X ? pi_v<Scalar> / Scalar(2) : Scalar(2) * pi_v<Scalar>;
+  return t == IntersectionType::x ? pi_v<Scalar> / Scalar(2) : Scalar(2) * pi_v<Scalar>;
 }
 
 /// Difference a − b of two intersection orientations modulo the type's period, in [−period/2, period/2).
@@ -131,7 +129,7 @@ template <class Scalar>
 Scalar intersection_orientation_diff(IntersectionType t, Scalar a, Scalar b) {
   using std::floor;
   const Scalar period = intersection_period<Scalar>(t);
-  if (t != IntersectionType::X) return angle_diff(a, b);
+  if (t != IntersectionType::x) return angle_diff(a, b);
   const Scalar d = a - b;
   return d - period * floor(d / period + Scalar(0.5));
 }
@@ -243,12 +241,12 @@ class SplFieldModel {
     add_line(-hl, hw, -hl, -hw);
     add_line(0, -hw, 0, hw);
     // Corners: L, pointing into the field.
-    add_intersection_pair(IntersectionType::L, hl, hw, -1, -1);
-    add_intersection_pair(IntersectionType::L, hl, -hw, -1, 1);
+    add_intersection_pair(IntersectionType::l, hl, hw, -1, -1);
+    add_intersection_pair(IntersectionType::l, hl, -hw, -1, 1);
     // Halfway line on the side lines: T, stem into the field.
-    add_intersection_pair(IntersectionType::T, 0, hw, 0, -1);
+    add_intersection_pair(IntersectionType::t, 0, hw, 0, -1);
     // Centre circle crossing the halfway line: X (arms along the line and the circle's tangent).
-    add_intersection_pair(IntersectionType::X, 0, dims_.center_circle_radius, 1, 0);
+    add_intersection_pair(IntersectionType::x, 0, dims_.center_circle_radius, 1, 0);
     // The boxes against both goal lines.
     std::vector<SplBoxDimensions> boxes{dims_.penalty_area};
     if (dims_.goal_area) boxes.push_back(*dims_.goal_area);
@@ -260,11 +258,11 @@ class SplFieldModel {
         add_line(s * fx, -s * by, s * hl, -s * by);
       }
       // Where the box meets the goal line: T, stem into the field (−x at the +x goal).
-      add_intersection_pair(IntersectionType::T, hl, by, -1, 0);
-      add_intersection_pair(IntersectionType::T, hl, -by, -1, 0);
+      add_intersection_pair(IntersectionType::t, hl, by, -1, 0);
+      add_intersection_pair(IntersectionType::t, hl, -by, -1, 0);
       // Front corners of the box: L, arms towards the goal line and towards y = 0.
-      add_intersection_pair(IntersectionType::L, fx, by, 1, -1);
-      add_intersection_pair(IntersectionType::L, fx, -by, 1, 1);
+      add_intersection_pair(IntersectionType::l, fx, by, 1, -1);
+      add_intersection_pair(IntersectionType::l, fx, -by, 1, 1);
     }
     circle_ = Circle<Scalar>{Vector2::Zero(), Scalar(dims_.center_circle_radius)};
     marks_.emplace_back(Scalar(dims_.penalty_mark_x), Scalar(0));

@@ -46,7 +46,7 @@ struct LinePointPercept {
 template <class Scalar>
 struct IntersectionPercept {
   Eigen::Matrix<Scalar, 2, 1> position{Eigen::Matrix<Scalar, 2, 1>::Zero()};
-  IntersectionType type{IntersectionType::L};
+  IntersectionType type{IntersectionType::l};
   Scalar orientation{0};
 };
 

@@ -226,7 +226,7 @@ class SplSensorModel {
     std::size_t used = 0;
     for (const auto& ip : z.intersections) {
       if (used++ >= params_.max_candidate_intersections) break;
-      const int turns = ip.type == IntersectionType::X ? 4 : 1;
+      const int turns = ip.type == IntersectionType::x ? 4 : 1;
       for (const auto& x : field_.intersections()) {
         if (x.type != ip.type) continue;
         for (int k = 0; k < turns; ++k)

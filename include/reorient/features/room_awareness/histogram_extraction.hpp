@@ -120,7 +120,7 @@ inline void count_yuyv_pairs(const std::uint8_t* row, int x0, int x1, const Colo
 template <PixelFormat F>
 void count_span(const std::uint8_t* row, int x0, int x1, int step, const ColourBinThresholds& t,
                 std::array<int, kColourBins>& counts) {
-  if constexpr (F == PixelFormat::YUYV) {
+  if constexpr (F == PixelFormat::yuyv) {
     if (step == 1) {
       count_yuyv_pairs(row, x0, x1, t, counts);
       return;
@@ -128,7 +128,7 @@ void count_span(const std::uint8_t* row, int x0, int x1, int step, const ColourB
   }
   for (int x = x0; x < x1; x += step) {
     int y, cb, cr;
-    if constexpr (F == PixelFormat::YCbCr444) {
+    if constexpr (F == PixelFormat::ycbcr444) {
       const std::uint8_t* p = row + 3 * static_cast<std::ptrdiff_t>(x);
       y = p[0], cb = p[1], cr = p[2];
     } else {
@@ -190,10 +190,10 @@ int tile_histogram(const ImageView& image, const std::array<Eigen::Matrix<Scalar
     const int c1 = static_cast<int>(min(cols, max(Scalar(0), ceil(xr - Scalar(0.5)))));
     const int start = detail::align_up(c0, step);
     if (start >= c1) continue;
-    if (image.format() == PixelFormat::YCbCr444)
-      detail::count_span<PixelFormat::YCbCr444>(image.row(r), start, c1, step, params.thresholds, counts);
+    if (image.format() == PixelFormat::ycbcr444)
+      detail::count_span<PixelFormat::ycbcr444>(image.row(r), start, c1, step, params.thresholds, counts);
     else
-      detail::count_span<PixelFormat::YUYV>(image.row(r), start, c1, step, params.thresholds, counts);
+      detail::count_span<PixelFormat::yuyv>(image.row(r), start, c1, step, params.thresholds, counts);
   }
 
   int total = 0;

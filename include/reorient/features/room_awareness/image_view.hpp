@@ -12,21 +12,20 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "reorient/enum_names.hpp"
 #include "reorient/error.hpp"
 
 namespace reorient {
 
-enum class PixelFormat { YCbCr444, YUYV };
+enum class PixelFormat { ycbcr444, yuyv };
 
-inline const char* to_string(PixelFormat f) {
-  switch (f) {
-    case PixelFormat::YCbCr444:
-      return "YCbCr444";
-    case PixelFormat::YUYV:
-      return "YUYV";
-  }
-  return "?";
-}
+template <>
+struct EnumNames<PixelFormat> {
+  static constexpr std::array<std::pair<const char*, PixelFormat>, 2> values{{
+    {"YCbCr444", PixelFormat::ycbcr444},
+    {"YUYV", PixelFormat::yuyv},
+  }};
+};
 
 /// One pixel, each channel 0…255 as stored (not centred).
 struct YCbCr {
@@ -41,7 +40,7 @@ class ImageView {
       : data_(data), width_(width), height_(height), stride_(stride), format_(format) {
     REORIENT_CHECK(data != nullptr, "ImageView: data is null");
     REORIENT_CHECK(width > 0 && height > 0, "ImageView: width and height must be > 0, got ", width, " x ", height);
-    REORIENT_CHECK(format != PixelFormat::YUYV || width % 2 == 0,
+    REORIENT_CHECK(format != PixelFormat::yuyv || width % 2 == 0,
                    "ImageView: YUYV needs an even width (pixel pairs share chroma), got width ", width);
     const std::ptrdiff_t packed = row_bytes(format, width);
     REORIENT_CHECK(stride >= packed, "ImageView: stride ", stride, " bytes is smaller than a ", to_string(format),
@@ -50,7 +49,7 @@ class ImageView {
 
   /// Bytes of one packed row.
   static std::ptrdiff_t row_bytes(PixelFormat format, int width) {
-    return static_cast<std::ptrdiff_t>(width) * (format == PixelFormat::YCbCr444 ? 3 : 2);
+    return static_cast<std::ptrdiff_t>(width) * (format == PixelFormat::ycbcr444 ? 3 : 2);
   }
 
   const std::uint8_t* data() const { return data_; }
@@ -64,7 +63,7 @@ class ImageView {
   /// Pixel (x, y) without bounds check (the per-pixel path of the histograms).
   YCbCr pixel(int x, int y) const {
     const std::uint8_t* r = row(y);
-    if (format_ == PixelFormat::YCbCr444) {
+    if (format_ == PixelFormat::ycbcr444) {
       const std::uint8_t* p = r + 3 * static_cast<std::ptrdiff_t>(x);
       return {p[0], p[1], p[2]};
     }

@@ -36,6 +36,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "reorient/enum_names.hpp"
 #include "reorient/error.hpp"
 #include "reorient/features/room_awareness/cylinder.hpp"
 #include "reorient/geometry/angle.hpp"
@@ -45,34 +46,28 @@
 namespace reorient {
 
 enum class TileExclusion : std::uint8_t {
-  None,
-  BehindCamera,
-  OutOfView,
-  TooClose,
-  TooSteep,
-  PartlyOutsideImage,
-  Occluded
+  none,
+  behind_camera,
+  out_of_view,
+  too_close,
+  too_steep,
+  partly_outside_image,
+  occluded
 };
 
-inline const char* to_string(TileExclusion e) {
-  switch (e) {
-    case TileExclusion::None:
-      return "none";
-    case TileExclusion::BehindCamera:
-      return "behind camera";
-    case TileExclusion::OutOfView:
-      return "out of view";
-    case TileExclusion::TooClose:
-      return "too close";
-    case TileExclusion::TooSteep:
-      return "too steep";
-    case TileExclusion::PartlyOutsideImage:
-      return "partly outside image";
-    case TileExclusion::Occluded:
-      return "occluded";
-  }
-  return "?";
-}
+/// Spelt as drawn on the camera plots and named in messages.
+template <>
+struct EnumNames<TileExclusion> {
+  static constexpr std::array<std::pair<const char*, TileExclusion>, 7> values{{
+    {"none", TileExclusion::none},
+    {"behind camera", TileExclusion::behind_camera},
+    {"out of view", TileExclusion::out_of_view},
+    {"too close", TileExclusion::too_close},
+    {"too steep", TileExclusion::too_steep},
+    {"partly outside image", TileExclusion::partly_outside_image},
+    {"occluded", TileExclusion::occluded},
+  }};
+};
 
 template <class Scalar>
 struct TileProjectionParams {
@@ -116,7 +111,7 @@ template <class Scalar>
 struct ProjectedTile {
   using Vector2 = Eigen::Matrix<Scalar, 2, 1>;
   int tile{-1};
-  TileExclusion exclusion{TileExclusion::None};
+  TileExclusion exclusion{TileExclusion::none};
   /// False only for BehindCamera, where some corner has no image.
   bool has_corners{false};
   /// Image points of Cylinder::tile_corners(tile), in that order: (a0, z0), (a1, z0), (a1, z1), (a0, z1)
@@ -240,7 +235,7 @@ void project_tiles(const Cylinder<Scalar>& cylinder, const Pose2<Scalar>& robot_
       pt.corners[static_cast<std::size_t>(k)] = *uv;
     }
     if (!all_projected) {
-      pt.exclusion = TileExclusion::BehindCamera;
+      pt.exclusion = TileExclusion::behind_camera;
       pt.corners.fill(Vector2::Zero());
       out.excluded.push_back(pt);
       continue;
@@ -258,25 +253,25 @@ void project_tiles(const Cylinder<Scalar>& cylinder, const Pose2<Scalar>& robot_
     }
 
     if (u1 < Scalar(0) || u0 > width || v1 < Scalar(0) || v0 > height) {
-      pt.exclusion = TileExclusion::OutOfView;
+      pt.exclusion = TileExclusion::out_of_view;
     } else if (pt.distance < params.min_distance) {
-      pt.exclusion = TileExclusion::TooClose;
+      pt.exclusion = TileExclusion::too_close;
     } else if (pt.incidence > params.max_incidence) {
-      pt.exclusion = TileExclusion::TooSteep;
+      pt.exclusion = TileExclusion::too_steep;
     } else if (!inside) {
-      pt.exclusion = TileExclusion::PartlyOutsideImage;
+      pt.exclusion = TileExclusion::partly_outside_image;
     } else if (!obstacles.empty()) {
       std::array<Vector3, 4> corners_robot;
       for (std::size_t k = 0; k < 4; ++k) corners_robot[k] = world_to_robot * corners[k];
       const Vector3 center_robot = world_to_robot * center;
       for (const auto& o : obstacles) {
         if (detail::occludes(o, cam_robot, corners_robot, center_robot)) {
-          pt.exclusion = TileExclusion::Occluded;
+          pt.exclusion = TileExclusion::occluded;
           break;
         }
       }
     }
-    (pt.exclusion == TileExclusion::None ? out.visible : out.excluded).push_back(pt);
+    (pt.exclusion == TileExclusion::none ? out.visible : out.excluded).push_back(pt);
   }
 }
 

@@ -154,7 +154,7 @@ CameraExtrinsics<double> head_extrinsics(const CameraMount<double>& mount, doubl
 
 /// A rendered BGR image as the robot's camera would deliver it: YCbCr 4:4:4 (CV_8UC3, channels Y Cb Cr)
 /// or YUYV (CV_8UC2, even width), through reorient::vision's full-range BT.601 conversions. View them with
-/// reorient::view_of(image, PixelFormat::YCbCr444 / PixelFormat::YUYV).
+/// reorient::view_of(image, PixelFormat::ycbcr444 / PixelFormat::yuyv).
 cv::Mat to_ycbcr444(const cv::Mat& bgr);
 cv::Mat to_yuyv(const cv::Mat& bgr);
 

@@ -53,6 +53,7 @@
 
 #include <Eigen/Core>
 
+#include "reorient/enum_names.hpp"
 #include "reorient/world/spl_field.hpp"
 
 namespace reorient::sim {
@@ -62,13 +63,22 @@ struct Bgr {
   double b{0}, g{0}, r{0};
 };
 
-enum class WallItemKind { Furniture, Door, Window, Poster, Spectators };
+enum class WallItemKind { furniture, door, window, poster, spectators };
 
-const char* to_string(WallItemKind kind);
+template <>
+struct EnumNames<WallItemKind> {
+  static constexpr std::array<std::pair<const char*, WallItemKind>, 5> values{{
+    {"furniture", WallItemKind::furniture},
+    {"door", WallItemKind::door},
+    {"window", WallItemKind::window},
+    {"poster", WallItemKind::poster},
+    {"spectators", WallItemKind::spectators},
+  }};
+};
 
 /// An axis-aligned rectangle on one wall, in wall coordinates.
 struct WallItem {
-  WallItemKind kind{WallItemKind::Poster};
+  WallItemKind kind{WallItemKind::poster};
   int wall{0};       ///< 0…3, see the file comment
   double s0{0}, s1{0};  ///< m, horizontal extent along the wall, s0 < s1
   double z0{0}, z1{0};  ///< m, vertical extent, z0 < z1
