@@ -65,16 +65,22 @@ struct Bgr {
 
 enum class WallItemKind { furniture, door, window, poster, spectators };
 
+}  // namespace reorient::sim
+
+namespace reorient {
 template <>
-struct EnumNames<WallItemKind> {
-  static constexpr std::array<std::pair<const char*, WallItemKind>, 5> values{{
-    {"furniture", WallItemKind::furniture},
-    {"door", WallItemKind::door},
-    {"window", WallItemKind::window},
-    {"poster", WallItemKind::poster},
-    {"spectators", WallItemKind::spectators},
+struct EnumNames<sim::WallItemKind> {
+  static constexpr std::array<std::pair<const char*, sim::WallItemKind>, 5> values{{
+    {"furniture", sim::WallItemKind::furniture},
+    {"door", sim::WallItemKind::door},
+    {"window", sim::WallItemKind::window},
+    {"poster", sim::WallItemKind::poster},
+    {"spectators", sim::WallItemKind::spectators},
   }};
 };
+}  // namespace reorient
+
+namespace reorient::sim {
 
 /// An axis-aligned rectangle on one wall, in wall coordinates.
 struct WallItem {
