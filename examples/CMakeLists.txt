@@ -17,10 +17,10 @@ target_link_libraries(reorient_example_render_frame PRIVATE reorient::sim reorie
 target_compile_options(reorient_example_render_frame PRIVATE ${REORIENT_WARNINGS})
 
 # The SPL/NAO reference instantiation: spl_nao_localization.hpp is the robot side a team copies; main.cpp
-# drives it from the simulator and writes the plots (the README's main command).
+# drives it from the simulator and writes the plots (the README's main command). Its default configuration
+# is the bundled spl_nao/config/ours.yaml (reorient::data_path; installed by src/data/CMakeLists.txt).
 find_package(CLI11 REQUIRED)
 add_executable(reorient_spl_nao spl_nao/main.cpp)
-target_link_libraries(reorient_spl_nao PRIVATE reorient::trials reorient::config reorient::sim reorient::vision
-  CLI11::CLI11 ${OpenCV_LIBS})
-target_compile_definitions(reorient_spl_nao PRIVATE REORIENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(reorient_spl_nao PRIVATE reorient::plots reorient::config reorient::sim reorient::vision
+  reorient::data CLI11::CLI11 ${OpenCV_LIBS})
 target_compile_options(reorient_spl_nao PRIVATE ${REORIENT_WARNINGS})

@@ -61,6 +61,9 @@ reorient_test(sim_tests LIBS reorient::sim ${OpenCV_LIBS} SOURCES sim/renderer_t
 # The trials wing: closed-loop reorientation trials and their batches.
 reorient_test(trials_tests LIBS reorient::trials SOURCES trials/trials_test.cpp trials/stream_tests.cpp trials/scenario_tests.cpp)
 
+# Finding the bundled data (source tree, installed share directory, REORIENT_DATA_DIR).
+reorient_test(data_tests LIBS reorient::data SOURCES data/data_path_test.cpp)
+
 # The command-line tool, end to end.
 reorient_test(cli_tests LIBS nlohmann_json::nlohmann_json SOURCES cli/cli_test.cpp)
 target_compile_definitions(cli_tests PRIVATE REORIENT_CLI="$<TARGET_FILE:reorient>")

@@ -8,7 +8,6 @@
 // The robot side is spl_nao_localization.hpp; everything below it in this file stands in for the
 // robot's body, camera, perception and teammates.
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <random>
 #include <string>
@@ -19,10 +18,13 @@
 
 #include "reorient/belief/mcl/spl_percepts.hpp"
 #include "reorient/config/robot_config.hpp"
+#include "reorient/data_path.hpp"
 #include "reorient/error.hpp"
+#include "reorient/plots/frame.hpp"
+#include "reorient/plots/output.hpp"
+#include "reorient/plots/plots.hpp"
 #include "reorient/sim/renderer.hpp"
 #include "reorient/sim/room.hpp"
-#include "reorient/trials/plots.hpp"
 #include "reorient/vision/opencv_image.hpp"
 #include "spl_nao_localization.hpp"
 
@@ -31,7 +33,7 @@ namespace {
 using namespace reorient;
 
 struct Options {
-  std::string config{REORIENT_SOURCE_DIR "/examples/spl_nao/config/ours.yaml"};
+  std::string config;  ///< empty: the bundled spl_nao/config/ours.yaml
   std::string out{"build/spl_nao_demo"};
   std::uint32_t seed{1};
   std::uint32_t room_seed{1};
@@ -60,7 +62,8 @@ struct Ball {
 };
 
 int run(const Options& opt) {
-  const RobotConfig config = load_robot_config(opt.config);
+  const RobotConfig config =
+      load_robot_config(opt.config.empty() ? data_path("spl_nao/config/ours.yaml").string() : opt.config);
   const SplFieldModel<double> field(SplFieldDimensions::spl_2012());
   const sim::World world(field, sim::Room::generate(field, opt.room_seed));
   const PinholeCamerad camera = PinholeCamerad::nao_v4(320, 240);
@@ -73,8 +76,8 @@ int run(const Options& opt) {
   const Ball ball;
   const PerceptNoise<double> noise{};
 
-  std::filesystem::create_directories(opt.out);
-  std::vector<trials::FrameRecord> history;
+  plots::prepare_output_dir(opt.out, "reorient_spl_nao");
+  std::vector<plots::Frame> history;
   const long training = std::lround(kTraining * kRate), total = training + std::lround(kTrial * kRate);
   std::optional<double> first_flip;
   for (long k = 0; k < total; ++k) {
@@ -107,44 +110,34 @@ int run(const Options& opt) {
     const LocalizationCycle<double>& c = robot.cycle(f, mcl_rng);
 
     if (c.decision.command != ReorientationCommand::none) {
-      std::cout << "t = " << t << " s: " << trials::to_string(c.decision.command);
+      std::cout << "t = " << t << " s: " << plots::command_name(c.decision.command);
       if (c.decision.command == ReorientationCommand::flip) std::cout << "(" << c.decision.m << ")";
       std::cout << "  (c_0 = " << c.fused.confidence[0] << ", c_1 = " << c.fused.confidence[1] << ")\n";
       if (c.decision.command == ReorientationCommand::flip && !first_flip) first_flip = t;
     }
-    trials::FrameRecord r;
+    plots::Frame r;
     r.frame = static_cast<int>(k);
-    r.phase = k < training ? trials::TrialPhase::training : trials::TrialPhase::trial;
+    r.phase = k < training ? plots::RunPhase::training : plots::RunPhase::trial;
     r.time = t;
     r.head_yaw = f.head_yaw;
     r.truth = truth;
-    r.estimate = c.estimate.pose;
-    r.confidence = c.fused.confidence;
-    r.evidence_available = c.fused.available;
-    r.decision = c.decision;
-    r.decision.train_background = c.trained;
+    plots::record_cycle(r, c);
     const bool snapshot = k == training || k == total - 1;
     if (snapshot) {
       const auto& feature = robot.core().feature();
-      trials::record_views(r, feature, robot.core().perception(), mount, f.head_pitch);
+      plots::record_views(r, feature, robot.core().perception(), mount, f.head_pitch);
       r.mcl_particles.assign(robot.core().localization().particles().begin(),
                              robot.core().localization().particles().end());
       r.image = bgr.clone();
       r.projection = robot.core().perception().projection;
-      const std::string tag = k == training ? "start" : "end";
-      trials::write_png(opt.out + "/field_" + tag + ".png", trials::plot_field(field, r));
-      trials::write_png(opt.out + "/camera_" + tag + ".png", trials::plot_camera(r));
-      trials::write_png(opt.out + "/cylinder_" + tag + ".png", trials::plot_cylinder(feature.cylinder(), r));
-      r.view_particles.clear();
-      r.perceived.clear();
-      r.mcl_particles.clear();
-      r.image.release();
+      plots::write_frame_plots(opt.out, k == training ? "start" : "end", plots::plot_field(field, r),
+                               feature.cylinder(), r);
     }
-    history.push_back(std::move(r));
+    history.push_back(plots::history_entry(r));
     if (k % 50 == 49 || k == total - 1) std::cerr << "\rframe " << k + 1 << "/" << total << std::flush;
   }
   std::cerr << "\n";
-  trials::write_png(opt.out + "/confidence.png", trials::plot_confidence_history(history, "SPL/NAO demo"));
+  plots::write_png(opt.out + "/confidence.png", plots::plot_confidence_history(history, "SPL/NAO demo"));
   const Pose2d est = robot.core().localization().estimate().pose;
   const bool right = group.closest_element(truth, est) == 0;
   std::cout << "final estimate: (" << est.x() << ", " << est.y() << ", " << est.heading() << "), "
@@ -160,7 +153,8 @@ int run(const Options& opt) {
 int main(int argc, char** argv) {
   Options opt;
   CLI::App app{"SPL/NAO demo: a wrong-side start corrected by room-awareness and the teammates' ball"};
-  app.add_option("--config", opt.config, "Robot configuration YAML (docs/configuration.md)")->capture_default_str();
+  app.add_option("--config", opt.config,
+                 "Robot configuration YAML (docs/configuration.md); default: the bundled spl_nao/config/ours.yaml");
   app.add_option("--out", opt.out, "Directory for the PNG plots")->capture_default_str();
   app.add_option("--seed", opt.seed, "Seed of the localization, percepts and ball")->capture_default_str();
   app.add_option("--room-seed", opt.room_seed, "Seed of the generated hall")->capture_default_str();

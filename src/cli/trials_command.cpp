@@ -13,6 +13,7 @@
 #include "reorient/error.hpp"
 #include "reorient/trials/batch.hpp"
 #include "reorient/trials/scenario.hpp"
+#include "reorient/trials/scenario_file.hpp"
 
 namespace reorient::cli {
 

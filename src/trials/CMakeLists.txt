@@ -1,15 +1,15 @@
-# The trials wing: closed-loop experiments — scenarios, one trial through the simulator,
-# MCL, room-awareness and the reorientation controller, and multi-threaded batches of trials.
+# The trials wing: closed-loop experiments, one file pair per job — the scenario and its file format, the
+# worlds, the simulated body and its events, the frame record, one trial through the simulator, MCL,
+# room-awareness and the reorientation controller, multi-threaded batches, the plots of a trial (drawn by
+# reorient::plots), `reorient simulate`'s orchestration, recorded streams and replay.
 find_package(Threads REQUIRED)
-# plots.cpp draws (imgproc) and writes PNG files (imgcodecs) for `reorient simulate`.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
-add_library(reorient_trials STATIC scenario.cpp trial.cpp world.cpp batch.cpp plots.cpp stream.cpp replay.cpp)
+add_library(reorient_trials STATIC scenario.cpp scenario_file.cpp world.cpp body.cpp frame_record.cpp trial.cpp
+  batch.cpp plots.cpp simulate.cpp stream.cpp replay.cpp)
 add_library(reorient::trials ALIAS reorient_trials)
 target_include_directories(reorient_trials PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(reorient_trials PUBLIC reorient::sim reorient::vision reorient::config reorient::core PRIVATE reorient::sim_map reorient::symmetry Threads::Threads opencv_imgproc opencv_imgcodecs)
+target_link_libraries(reorient_trials PUBLIC reorient::plots reorient::sim reorient::vision reorient::config reorient::core
+  PRIVATE reorient::data reorient::sim_map reorient::symmetry Threads::Threads)
 target_compile_options(reorient_trials PRIVATE ${REORIENT_WARNINGS})
 set_target_properties(reorient_trials PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME trials)
-# The hexagonal arena scenario reads the bundled map from the source tree.
-target_compile_definitions(reorient_trials PRIVATE REORIENT_MAPS_DIR="${PROJECT_SOURCE_DIR}/examples/maps")

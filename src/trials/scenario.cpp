@@ -1,13 +1,8 @@
 #include "reorient/trials/scenario.hpp"
 
 #include <cmath>
-#include <cstring>
-#include <array>
 #include <sstream>
 
-#include <yaml-cpp/yaml.h>
-
-#include "reorient/config/yaml_fields.hpp"
 #include "reorient/error.hpp"
 
 namespace reorient::trials {
@@ -128,79 +123,6 @@ Scenario builtin_scenario(const std::string& name) {
   std::ostringstream known;
   for (const auto& n : list_scenarios()) known << (known.tellp() > 0 ? ", " : "") << n;
   throw InvalidArgument("unknown scenario '" + name + "'; known scenarios: " + known.str());
-}
-
-Scenario parse_scenario(const std::string& yaml_text, const std::string& source) {
-  const YAML::Node root = parse_yaml_document(yaml_text, source);
-  YamlFields f(root, source);
-  std::string base = "wrong-side-head";
-  f.get("base", base);
-  Scenario s;
-  try {
-    s = builtin_scenario(base);
-  } catch (const InvalidArgument& e) {
-    throw InputError(source + ": base: " + e.what());
-  }
-  s.name = source;
-  f.get("name", s.name).get("world", s.world).get("room_twin_similarity", s.room_twin_similarity);
-  std::array<double, 3> start{s.start.x(), s.start.y(), s.start.heading()};
-  f.get("start", start);
-  s.start = Pose2d(start[0], start[1], start[2]);
-  f.get_enum("event", s.event,
-             {{"none", TrialEvent::none},
-              {"twin_belief", TrialEvent::twin_belief},
-              {"kidnap_twin", TrialEvent::kidnap_twin},
-              {"fall", TrialEvent::fall},
-              {"penalty", TrialEvent::penalty}});
-  f.get_enum("motion", s.motion, {{"stand", TrialMotion::stand}, {"walk", TrialMotion::walk}});
-  std::array<double, 2> from{s.walk_from.x(), s.walk_from.y()}, to{s.walk_to.x(), s.walk_to.y()};
-  f.get("walk_from", from).get("walk_to", to);
-  s.walk_from = Eigen::Vector2d(from[0], from[1]);
-  s.walk_to = Eigen::Vector2d(to[0], to[1]);
-  f.get("walk_speed", s.walk_speed)
-      .get("turn_speed", s.turn_speed)
-      .get("odometry_noise_trans", s.odometry_noise_trans)
-      .get("odometry_noise_rot", s.odometry_noise_rot)
-      .get("fall_s", s.fall_s)
-      .get("fall_position_sigma", s.fall_position_sigma)
-      .get("penalty_s", s.penalty_s)
-      .get("head_amplitude", s.head_amplitude)
-      .get("head_period_s", s.head_period_s)
-      .get("head_pitch", s.head_pitch)
-      .get("training_s", s.training_s)
-      .get("timeout_s", s.timeout_s)
-      .get("observe_after_command_s", s.observe_after_command_s)
-      .get("goal_known", s.goal_known)
-      .get("width", s.width)
-      .get("height", s.height)
-      .get("frame_rate", s.frame_rate);
-  if (f.has("robot")) {
-    RobotConfig robot;
-    YamlFields r = f.sub("robot");
-    read_robot_config(r, robot);
-    s.robot = robot;
-  }
-  f.finish();
-  if (s.robot) validate_robot_config(*s.robot, source + ": robot");
-  try {
-    s.validate();
-  } catch (const InvalidArgument& e) {
-    throw InputError(source + ": " + e.what());
-  }
-  return s;
-}
-
-Scenario load_scenario(const std::string& path) {
-  return parse_scenario(read_text_file(path, "scenario file"), path);
-}
-
-Scenario resolve_scenario(const std::string& name_or_file) {
-  const auto ends_with = [&](const char* suffix) {
-    const std::size_t n = std::strlen(suffix);
-    return name_or_file.size() >= n && name_or_file.compare(name_or_file.size() - n, n, suffix) == 0;
-  };
-  if (ends_with(".yaml") || ends_with(".yml")) return load_scenario(name_or_file);
-  return builtin_scenario(name_or_file);
 }
 
 }  // namespace reorient::trials

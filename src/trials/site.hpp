@@ -11,7 +11,8 @@
 #include "reorient/belief/mcl/odometry_motion_model.hpp"
 #include "reorient/belief/mcl/spl_percepts.hpp"
 #include "reorient/belief/mcl/spl_sensor_model.hpp"
-#include "reorient/trials/trial.hpp"
+#include "reorient/config/robot_config.hpp"
+#include "reorient/trials/world.hpp"
 
 namespace reorient::trials {
 
@@ -62,8 +63,5 @@ class ArenaSite {
   const TrialWorld& w_;
   LandmarkNoise<double> noise_{};
 };
-
-/// Throws InvalidArgument when the scenario's start is not where the world's robot can stand.
-void check_start(const Scenario& s, const TrialWorld& w);
 
 }  // namespace reorient::trials

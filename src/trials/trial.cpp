@@ -1,6 +1,5 @@
-// One closed-loop trial: the simulated robot (motion, falls, penalties, kidnapping) → rendered image and
-// simulated percepts → ReorientingLocalization (MCL + room-awareness + controller) → commands back into
-// the MCL (thesis §4.3).
+// One closed-loop trial: the simulated body (body.hpp) → rendered image and simulated percepts →
+// ReorientingLocalization (MCL + room-awareness + controller) → commands back into the MCL (thesis §4.3).
 #include "reorient/trials/trial.hpp"
 
 #include <algorithm>
@@ -11,14 +10,10 @@
 #include <opencv2/core.hpp>
 
 #include "reorient/behaviour/reorienting_localization.hpp"
-#include "reorient/belief/mcl/monte_carlo_localization.hpp"
-#include "reorient/belief/mcl/odometry_motion_model.hpp"
-#include "reorient/belief/mcl/spl_field.hpp"
-#include "reorient/belief/mcl/spl_percepts.hpp"
-#include "reorient/belief/mcl/spl_sensor_model.hpp"
-#include "reorient/sim/room.hpp"
-#include "site.hpp"
+#include "reorient/plots/frame.hpp"
+#include "reorient/trials/body.hpp"
 #include "reorient/vision/opencv_image.hpp"
+#include "site.hpp"
 
 namespace reorient::trials {
 
@@ -37,57 +32,6 @@ bool same_cylinder(const CylinderParams<double>& a, const CylinderParams<double>
   return a.radius == b.radius && a.rows == b.rows && a.columns == b.columns && a.z_min == b.z_min &&
          a.z_max == b.z_max && a.first_column_angle == b.first_column_angle && a.center == b.center;
 }
-
-/// Uniform in [0, 1) from the raw 32-bit output (the std distributions are implementation-defined).
-double unit(std::mt19937& rng) { return static_cast<double>(rng()) / 4294967296.0; }
-/// Standard normal by Box–Muller from two raw draws, for the same reason.
-double normal(std::mt19937& rng) {
-  const double u1 = 1.0 - unit(rng), u2 = unit(rng);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * pi_v<double> * u2);
-}
-
-/// The simulated robot's body: where it truly is and what its legs report. Scripted by the scenario, not
-/// by the robot's belief, so that every trial walks the same path whatever the localization thinks.
-class Body {
- public:
-  Body(const Scenario& s, std::uint32_t seed)
-      : s_(s), truth_(s.start), rng_(seed), target_(s.walk_to) {
-    OdometryNoise<double> n = OdometryNoise<double>::none();
-    n.trans_from_trans = s.odometry_noise_trans;
-    n.rot_from_rot = s.odometry_noise_rot;
-    n.rot_from_trans = s.odometry_noise_rot;
-    n.trans_from_rot = 0.2 * s.odometry_noise_trans;
-    true_motion_ = OdometryMotionModel<double>(n);
-  }
-
-  /// One frame of dt seconds: the commanded step (returned: the odometry) and the true step (applied).
-  Pose2d step(double dt) {
-    if (s_.motion != TrialMotion::walk) return Pose2d();
-    const Eigen::Vector2d to = target_ - truth_.translation();
-    if (to.norm() < 0.05) {
-      target_ = (target_ - s_.walk_to).norm() < 1e-9 ? s_.walk_from : s_.walk_to;
-      return Pose2d();
-    }
-    const double bearing = angle_diff(std::atan2(to.y(), to.x()), truth_.heading());
-    const double turn = std::clamp(bearing, -s_.turn_speed * dt, s_.turn_speed * dt);
-    // Walk only when roughly facing the target; otherwise turn on the spot.
-    const double forward = std::abs(bearing) < 0.3 ? std::min(s_.walk_speed * dt, to.norm()) : 0.0;
-    const Pose2d commanded(forward, 0.0, turn);
-    truth_ = true_motion_.sample(truth_, commanded, rng_);
-    return commanded;
-  }
-
-  const Pose2d& truth() const { return truth_; }
-  void place(const Pose2d& p) { truth_ = p; }
-  std::mt19937& rng() { return rng_; }
-
- private:
-  const Scenario& s_;
-  Pose2d truth_;
-  std::mt19937 rng_;
-  Eigen::Vector2d target_;
-  OdometryMotionModel<double> true_motion_;
-};
 
 template <class Site>
 class Run {
@@ -130,8 +74,6 @@ class Run {
     return p;
   }
 
-  double head_yaw(double t) const { return s_.head_amplitude * std::sin(2 * pi_v<double> * t / s_.head_period_s); }
-
   /// The training phase (§4.3): the localization starts at the truth and the background is trained
   /// with the pose trusted; the controller is not consulted (nothing is wrong yet).
   void train() {
@@ -150,26 +92,19 @@ class Run {
         robot_.restart_feature(stream_seed(frame_seed_, 5));
         feature_fresh_ = true;
         if (s_.event == TrialEvent::twin_belief) {
-          const int n = g.order();
-          start_twin_ = n == 2 ? 1 : 1 + static_cast<int>(body_.rng()() % static_cast<std::uint32_t>(n - 1));
+          start_twin_ = body_.draw_twin(g.order());
           auto twin = robot_.localization().particles();
           for (auto& p : twin) p.pose = g.apply(start_twin_, p.pose);
           robot_.localization().set_particles(std::move(twin));
         }
         break;
       }
-      case TrialEvent::kidnap_twin: body_.place(g.apply(1, body_.truth())); break;
-      case TrialEvent::fall: {
-        const Pose2d t = body_.truth();
-        const double turn = pi_v<double> * (2 * unit(body_.rng()) - 1);
-        const double dx = s_.fall_position_sigma * normal(body_.rng());
-        const double dy = s_.fall_position_sigma * normal(body_.rng());
-        body_.place(Pose2d(t.x() + dx, t.y() + dy, t.heading() + turn));
+      case TrialEvent::kidnap_twin: body_.kidnap(g); break;
+      case TrialEvent::fall:
+        body_.fall();
         robot_.reset_orientation(mcl_rng_);
-        unavailable_until_ = s_.fall_s;
         break;
-      }
-      case TrialEvent::penalty: unavailable_until_ = s_.penalty_s; break;
+      case TrialEvent::penalty: body_.penalise(); break;
     }
   }
 
@@ -183,11 +118,14 @@ class Run {
   Step frame(std::optional<double> trial_time) {
     const double dt = 1.0 / s_.frame_rate;
     const double t = static_cast<double>(frame_) * dt;
-    const double yaw = head_yaw(t), pitch = s_.head_pitch;
-    const bool away = trial_time && *trial_time < unavailable_until_;
+    const double yaw = body_.head_yaw(t), pitch = s_.head_pitch;
+    const bool away = body_.away(trial_time);
     const bool fallen = away && s_.event == TrialEvent::fall;
     const bool penalised = away && s_.event == TrialEvent::penalty;
-    if (trial_time && unavailable_until_ > 0 && !away) come_back();
+    // The end of a fall (standing again where it fell) or a penalty (the referee's re-entry, with the
+    // localization restarted on both sideline poses).
+    if (body_.comes_back(trial_time) && s_.event == TrialEvent::penalty)
+      robot_.reinitialize(body_.reenter(site_.sideline_y(), world_.group), 0.1, 0.05, mcl_rng_);
 
     LocalizationFrame<double> in;
     in.odometry = away ? Pose2d() : body_.step(dt);
@@ -228,18 +166,6 @@ class Run {
     return out;
   }
 
-  /// The end of a fall (standing again where it fell) or a penalty (the re-entry).
-  void come_back() {
-    unavailable_until_ = 0;
-    if (s_.event != TrialEvent::penalty) return;
-    // SPL re-entry: on the centre line at a sideline, facing the field; the side is the referee's.
-    const double y = site_.sideline_y();
-    const Pose2d a(0.0, -y, pi_v<double> / 2);
-    const Pose2d b = world_.group.apply(1, a);
-    body_.place(body_.rng()() % 2 ? b : a);
-    robot_.reinitialize({a, b}, 0.1, 0.05, mcl_rng_);
-  }
-
   /// Hands the observer a copy of what this frame did; reads state only, draws no random numbers.
   void record(const LocalizationCycle<double>& c, const LocalizationFrame<double>& in,
               std::shared_ptr<const RoomAwarenessd> feature_start, const cv::Mat& bgr) {
@@ -249,13 +175,9 @@ class Run {
     r.time = in.time;
     r.head_yaw = in.head_yaw;
     r.truth = body_.truth();
-    r.estimate = c.estimate.pose;
+    plots::record_cycle(r, c);
     r.fallen = in.fallen;
     r.penalised = in.penalised;
-    r.confidence = c.fused.confidence;
-    r.evidence_available = c.fused.available;
-    r.decision = c.decision;
-    r.decision.train_background = c.trained;  // what this frame trained with
     const Perception<double>& seen = robot_.perception();
     record_views(r, robot_.feature(), seen, robot_.params().mount, in.head_pitch);
     r.motion = c.motion;
@@ -287,7 +209,6 @@ class Run {
   std::vector<long> image_frames_;  ///< global frame indices whose record carries the image
   long frame_{0};
   bool feature_fresh_{true};  ///< the feature has not seen a frame yet (the observer gets a copy of it)
-  double unavailable_until_{0};  ///< trial time until which the robot lies or is off the field
   int start_twin_{0};
 };
 
@@ -333,30 +254,7 @@ TrialResult run_with(const Scenario& scenario, const TrialWorld& world, std::uin
 
 }  // namespace
 
-void record_views(FrameRecord& r, const RoomAwarenessd& feature, const Perception<double>& seen,
-                  const CameraMount<double>& mount, double head_pitch) {
-  const SymmetryGroupd& g = feature.group();
-  const Cylinder<double>& cyl = feature.cylinder();
-  r.view_particles = feature.filter().particles();
-  r.expected_views.clear();
-  if (const auto v = expected_view_point(cyl, camera_view(r.estimate, r.head_yaw, head_pitch, mount)))
-    for (int m = 0; m < g.order(); ++m)
-      r.expected_views.push_back(WallPoint<double>{wrap_angle(v->theta + g.angle(m)), v->z});
-  r.true_camera = camera_view(r.truth, r.head_yaw, head_pitch, mount);
-  r.true_view = expected_view_point(cyl, r.true_camera);
-  r.confidence_window = std::min(feature.params().confidence.window, pi_v<double> / g.order());
-  r.perceived_tiles.clear();
-  for (const auto& t : seen.tiles) r.perceived_tiles.push_back(t.first);
-  r.perceived = seen.tiles;
-}
-
-const char* to_string(ReorientationCommand c) {
-  switch (c) {
-    case ReorientationCommand::flip: return "flip";
-    case ReorientationCommand::purge: return "purge";
-    default: return "none";
-  }
-}
+const char* to_string(ReorientationCommand c) { return plots::command_name(c); }
 
 TrialResult run_trial(const Scenario& scenario, std::uint64_t trial_seed, std::uint32_t room_seed) {
   scenario.validate();

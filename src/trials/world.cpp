@@ -1,6 +1,9 @@
 // The worlds a trial can run in.
+#include "reorient/trials/world.hpp"
+
 #include <string>
 
+#include "reorient/data_path.hpp"
 #include "reorient/error.hpp"
 #include "reorient/features/room_awareness/room_awareness.hpp"
 #include "reorient/map/analyze.hpp"
@@ -8,7 +11,6 @@
 #include "reorient/map/readers.hpp"
 #include "reorient/sim/arena_map.hpp"
 #include "reorient/sim/room.hpp"
-#include "site.hpp"
 
 namespace reorient::trials {
 
@@ -24,7 +26,7 @@ TrialWorld make_world(const Scenario& scenario, std::uint32_t room_seed) {
   }
   // hexagon_arena (Scenario::validate admits no other): map → symmetry group → landmarks and rendering,
   // the whole chain a robot on another map would run.
-  const Map map = read_geojson_file(std::string(REORIENT_MAPS_DIR) + "/hexagon_arena.geojson");
+  const Map map = read_geojson_file(data_path("maps/hexagon_arena.geojson").string());
   const MapSymmetry sym = analyze(map);
   REORIENT_CHECK(sym.group.order() == 6, "make_world: hexagon_arena analysed as n = ", sym.group.order(),
                  ", expected 6");

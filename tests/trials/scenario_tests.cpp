@@ -10,6 +10,7 @@
 
 #include "reorient/error.hpp"
 #include "reorient/trials/scenario.hpp"
+#include "reorient/trials/scenario_file.hpp"
 #include "reorient/trials/trial.hpp"
 
 using namespace reorient;

@@ -1,9 +1,7 @@
 #pragma once
 /// @file
-/// Plots of one recorded trial for `reorient simulate` (docs/trials.md), drawn with OpenCV
-/// only: the confidence history with its command marks (thesis Fig. 3.23), the field with the MCL
-/// particles, the unrolled cylinder with the view particles (Fig. 3.22a) and the camera image with the
-/// projected tiles (Fig. 3.8 / 3.22b); plus the per-frame history as CSV.
+/// The plots of a recorded trial (`reorient simulate`, docs/trials.md): the plotting wing's functions
+/// (reorient::plots) on FrameRecords, and the field plot of a trial's world.
 
 #include <ostream>
 #include <string>
@@ -11,38 +9,27 @@
 
 #include <opencv2/core.hpp>
 
-#include "reorient/belief/mcl/spl_field.hpp"
-#include "reorient/features/room_awareness/cylinder.hpp"
-#include "reorient/trials/trial.hpp"
+#include "reorient/plots/output.hpp"
+#include "reorient/plots/plots.hpp"
+#include "reorient/trials/frame_record.hpp"
+#include "reorient/trials/world.hpp"
 
 namespace reorient::trials {
 
-/// c_m over time for every m, with the training/trial boundary and every command marked and labelled.
-/// `records` in frame order (the particle and image fields are not used). InvalidArgument when empty.
+// A FrameRecord is a plots::Frame: the plots of one frame and write_png apply as they are.
+using plots::plot_camera;
+using plots::plot_cylinder;
+using plots::plot_field;
+using plots::write_png;
+
+/// plots::plot_confidence_history of the records (in frame order). InvalidArgument when empty.
 cv::Mat plot_confidence_history(const std::vector<FrameRecord>& records, const std::string& title);
 
-/// Top view of the field lines, goal posts and penalty marks, the MCL particles as short arrows (darker =
-/// heavier), the true pose and the estimate as large arrows, with a legend.
-cv::Mat plot_field(const SplFieldModel<double>& field, const FrameRecord& record);
-
-/// The same for the world of a trial: the SPL field, or an arena (floor, walls, pillars, the landmarks
-/// of its localization, the symmetry centre as a cross).
+/// The field plot of the trial's world: plots::plot_field for the SPL field, plots::plot_arena (with the
+/// landmarks of its localization and the symmetry centre) for an arena.
 cv::Mat plot_field(const TrialWorld& world, const FrameRecord& record);
 
-/// The cylinder wall unrolled (polar angle left to right, height bottom to top, the columns × rows tile
-/// grid), perceived tiles shaded, view particles as dots (area ∝ weight), the expected view points of the
-/// estimate and its twins with their confidence windows, and the true camera's view point.
-cv::Mat plot_cylinder(const Cylinder<double>& cylinder, const FrameRecord& record);
-
-/// The record's camera image enlarged to a readable size with its projected tiles (visible red, excluded
-/// amber) and a caption. InvalidArgument when the record carries no image.
-cv::Mat plot_camera(const FrameRecord& record);
-
-/// history.csv: header `frame,time_s,phase,true_x,true_y,true_theta,est_x,est_y,est_theta,c_0…,
-/// evidence_available,command,m,train_background`, then one line per record.
+/// plots::write_history_csv of the records.
 void write_history_csv(const std::vector<FrameRecord>& records, std::ostream& out);
-
-/// cv::imwrite as PNG; InputError naming the path when it cannot be written.
-void write_png(const std::string& path, const cv::Mat& image);
 
 }  // namespace reorient::trials

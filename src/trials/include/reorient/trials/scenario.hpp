@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Scenario: what one closed-loop reorientation trial does. The built-in scenarios follow
+/// Scenario: what one closed-loop reorientation trial does (its file format: scenario_file.hpp). The
+/// built-in scenarios follow
 /// the thesis' head-only experiment (§4.3, Table 4.1): a NAO standing beside the SPL 2012 field sweeps
 /// its head between −π/2 and +π/2 (§4.2); its self-localization is first run with the correct pose while
 /// the background is trained, and then — for the wrong-side scenarios — replaced by the twin belief.
@@ -115,14 +116,5 @@ Scenario builtin_scenario(const std::string& name);
 
 /// Names of the built-in scenarios, in a fixed order.
 std::vector<std::string> list_scenarios();
-
-/// A scenario from a YAML file: `base:` names a built-in scenario to start from (default
-/// wrong-side-head), every other key overrides the field of that name (docs/trials.md lists them).
-/// InputError naming the file, line and key for unknown keys, bad types and bad values.
-Scenario load_scenario(const std::string& path);
-Scenario parse_scenario(const std::string& yaml_text, const std::string& source);
-
-/// A built-in name or, when `name_or_file` ends in .yaml / .yml, the file.
-Scenario resolve_scenario(const std::string& name_or_file);
 
 }  // namespace reorient::trials

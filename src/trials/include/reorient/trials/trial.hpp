@@ -4,23 +4,18 @@
 
 #include <cstdint>
 #include <functional>
-#include <memory>
 #include <optional>
-#include <string>
 #include <vector>
 
-#include <opencv2/core.hpp>
-
 #include "reorient/behaviour/reorientation_controller.hpp"
+// Before the room-awareness headers (frame_record.hpp), as trial.cpp always saw it: reorient::detail has
+// two standard_normal overloads (spl_percepts.hpp: std::normal_distribution, view_motion_models.hpp:
+// Box–Muller) and simulate_percepts() draws its noise with those declared before it, so the order
+// decides the trials' percept noise.
 #include "reorient/belief/mcl/landmark_percepts.hpp"
-#include "reorient/belief/particle_traits.hpp"
-#include "reorient/features/room_awareness/cylinder.hpp"
-#include "reorient/features/room_awareness/histogram_extraction.hpp"
-#include "reorient/features/room_awareness/room_awareness.hpp"
-#include "reorient/features/room_awareness/tile_projection.hpp"
-#include "reorient/features/room_awareness/view_particle.hpp"
-#include "reorient/sim/renderer.hpp"
+#include "reorient/trials/frame_record.hpp"
 #include "reorient/trials/scenario.hpp"
+#include "reorient/trials/world.hpp"
 
 namespace reorient::trials {
 
@@ -54,53 +49,6 @@ struct TrialResult {
   int frames{0};
 };
 
-enum class TrialPhase { training, trial };
-
-/// Everything one frame of a trial did, for plots and logs (`reorient simulate`). Filled after the
-/// controller spoke and before its command is applied, so the estimate, the particles and the
-/// confidences are those the decision was taken on.
-struct FrameRecord {
-  int frame{0};  ///< 0-based over the whole run, training frames first
-  TrialPhase phase{TrialPhase::training};
-  /// Seconds from the start of the trial phase (negative during training), the time axis of Fig. 3.23.
-  double time{0};
-  double head_yaw{0};
-  Pose2d truth;
-  Pose2d estimate;  ///< MCL estimate (largest cluster) the decision was taken on
-  bool fallen{false};
-  bool penalised{false};
-  /// Fused evidence c_0 … c_{n−1} about the estimate's twins (m = 0: the estimate itself).
-  std::vector<double> confidence;
-  bool evidence_available{false};
-  /// The controller's decision (training phase: none, train_background true — the pose is trusted).
-  ReorientationDecision decision;
-  /// View filter particles (polar angle, height, tile, weight) after this frame's update (Fig. 3.22a).
-  std::vector<ViewParticle<double>> view_particles;
-  /// Expected view point θ_m of each twin of the estimate (m = 0: the estimate), empty when the camera
-  /// is outside the cylinder; and the true camera's view point.
-  std::vector<WallPoint<double>> expected_views;
-  std::optional<WallPoint<double>> true_view;
-  /// Half-width of the view-confidence window about each θ_m [rad].
-  double confidence_window{0};
-  /// Tiles whose histograms were perceived this frame.
-  std::vector<int> perceived_tiles;
-  /// The room-awareness' inputs of this frame, exactly as update() got them (a recorded stream replays
-  /// them): the perceived histograms, the camera motion of the estimate, and the estimate (above) with
-  /// the training flag (decision.train_background). The true camera view is for error statistics.
-  PerceivedTiles<double> perceived;
-  CameraMotion<double> motion{CameraMotion<double>::stationary(CameraView<double>{})};
-  CameraView<double> true_camera{};
-  /// On the first frame a room-awareness instance sees (the start of training, the start of the trial),
-  /// a copy of it before that frame's update: params, seed and background model. Null otherwise.
-  std::shared_ptr<const RoomAwarenessd> feature_start;
-  /// MCL particles after this frame's step and command.
-  std::vector<Particled> mcl_particles;
-  /// Only for frames the observer asked for: the rendered BGR image (the camera's own resolution) and
-  /// the tiles as the estimate projects them into it (Fig. 3.8 / 3.22b). Empty otherwise.
-  cv::Mat image;
-  TileProjection<double> projection;
-};
-
 /// A per-frame observer of run_trial. It only reads: a trial with an observer gives the same
 /// TrialResult as one without (tested). `image_times` are trial-phase times [s] (negative: training);
 /// the frame nearest each (round(T·rate)) carries its image.
@@ -108,22 +56,6 @@ struct TrialObserver {
   std::function<void(const FrameRecord&)> on_frame;
   std::vector<double> image_times;
 };
-
-/// What a trial runs in: the rendered world, the map's symmetry group, the cylinder the room-awareness
-/// uses about the symmetry centre, and for the arena the landmark map of its localization.
-struct TrialWorld {
-  std::string name;  ///< Scenario::world
-  sim::World world;
-  SymmetryGroupd group;
-  CylinderParams<double> cylinder;
-  std::shared_ptr<const LandmarkMap<double>> landmarks;  ///< arena worlds only
-};
-
-/// The world of `scenario.world` with the room of `room_seed`. The SPL field uses the thesis' cylinder
-/// (r = 4 m, 2 × 26 tiles, about the centre); the hexagonal arena, read from
-/// examples/maps/hexagon_arena.geojson and analysed for its group, uses 2 × 24 tiles (columns must be a
-/// multiple of n = 6) of r = 4 m about its centre.
-TrialWorld make_world(const Scenario& scenario, std::uint32_t room_seed);
 
 /// Runs one trial of `scenario` in the room generated from `room_seed`; every random draw derives from
 /// `trial_seed`, so the same arguments give the same result. Throws InvalidArgument for a bad scenario.
@@ -136,12 +68,7 @@ TrialResult run_trial(const Scenario& scenario, const TrialWorld& world, std::ui
 TrialResult run_trial(const Scenario& scenario, const TrialWorld& world, std::uint64_t trial_seed,
                       const TrialObserver& observer);
 
-/// Fills the room-awareness part of `r` from the feature after its update and this frame's perception:
-/// view particles, the expected view points of r.estimate and its twins, the true camera (from r.truth)
-/// and its view point, the confidence window, the perceived tiles. Uses r.estimate, r.truth, r.head_yaw.
-void record_views(FrameRecord& r, const RoomAwarenessd& feature, const Perception<double>& seen,
-                  const CameraMount<double>& mount, double head_pitch);
-
+/// "flip", "purge" or "none" (plots::command_name).
 const char* to_string(ReorientationCommand c);
 
 }  // namespace reorient::trials
