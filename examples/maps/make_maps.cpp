@@ -26,6 +26,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "reorient/belief/mcl/spl_field.hpp"
 #include "reorient/geometry/angle.hpp"
 #include "reorient/geometry/pose2.hpp"
 
@@ -200,17 +201,8 @@ std::string to_wkt(const VectorMap& map) {
 // RoboCup SPL fields
 // ------------------------------------------------------------------------------------------------
 
-/// Dimensions of an SPL field in metres, all measured to the centre of the 50 mm lines.
-struct SplField {
-  double length, width;                     // field lines' centre lines
-  double penalty_length, penalty_width;     // penalty area (the "goal area" of the current rules is
-  double goal_box_length, goal_box_width;   //   goal_box_*; 0 when the field has none)
-  double penalty_mark_distance;             // from the goal line
-  double centre_circle_radius;              // of the line's centre
-  double border_strip;                      // carpet beyond the outer lines
-  double post_x, post_y;                    // post centres, |x| and |y|
-  bool centre_mark;
-};
+// The dimensions are the library's own SplFieldDimensions (the field model the MCL and the simulator
+// use), so the bundled maps and the field model cannot disagree; the notes cite their sources.
 
 struct SplNotes {
   std::string boundary, halfway, circle, penalty_area, goal_box, penalty_mark, centre_mark, post, carpet;
@@ -218,32 +210,33 @@ struct SplNotes {
 
 /// A box drawn against the goal line at x = sign·L/2: three sides, open at the goal line, which is part
 /// of the boundary line.
-Path goal_line_box(const SplField& f, double sign, double box_length, double box_width) {
-  const double xg = sign * f.length / 2, xb = sign * (f.length / 2 - box_length), y = box_width / 2;
+Path goal_line_box(const SplFieldDimensions& f, double sign, const SplBoxDimensions& box) {
+  const double xg = sign * f.field_length / 2, xb = sign * (f.field_length / 2 - box.depth), y = box.width / 2;
   return {Vec(xg, y), Vec(xb, y), Vec(xb, -y), Vec(xg, -y)};
 }
 
 /// Both goals get the same label: the two halves are alike, which is why an SPL robot cannot tell its
 /// own half from the opponent's by the field alone (the 180° rotation of the field).
-VectorMap spl_field(const std::string& name, const SplField& f, const SplNotes& n) {
+VectorMap spl_field(const std::string& name, const SplFieldDimensions& f, const SplNotes& n) {
+  f.validate();
   VectorMap m;
   m.name = name;
-  const double hx = f.length / 2, hy = f.width / 2;
+  const double hx = f.field_length / 2, hy = f.field_width / 2;
   m.features.push_back(polyline(centred_rectangle(hx, hy), "line", n.boundary));
   m.features.push_back(polyline({Vec(0, -hy), Vec(0, hy)}, "line", n.halfway));
   // 64 segments starting on the +x axis: 64 is a multiple of 4, so the polygon keeps both mirror axes
   // of the field and its 180° rotation exactly.
-  m.features.push_back(polyline(regular_polygon(Vec::Zero(), f.centre_circle_radius, 64, 0.0), "line", n.circle));
+  m.features.push_back(polyline(regular_polygon(Vec::Zero(), f.center_circle_radius, 64, 0.0), "line", n.circle));
   for (double sign : {-1.0, 1.0}) {
-    m.features.push_back(polyline(goal_line_box(f, sign, f.penalty_length, f.penalty_width), "line", n.penalty_area));
-    if (f.goal_box_length > 0)
-      m.features.push_back(polyline(goal_line_box(f, sign, f.goal_box_length, f.goal_box_width), "line", n.goal_box));
+    m.features.push_back(polyline(goal_line_box(f, sign, f.penalty_area), "line", n.penalty_area));
+    if (f.goal_area) m.features.push_back(polyline(goal_line_box(f, sign, *f.goal_area), "line", n.goal_box));
   }
   for (double sign : {-1.0, 1.0})
-    m.features.push_back(point(Vec(sign * (hx - f.penalty_mark_distance), 0), "penalty_mark", n.penalty_mark));
-  if (f.centre_mark) m.features.push_back(point(Vec::Zero(), "center_mark", n.centre_mark));
+    m.features.push_back(point(Vec(sign * f.penalty_mark_x, 0), "penalty_mark", n.penalty_mark));
+  if (f.center_mark) m.features.push_back(point(Vec::Zero(), "center_mark", n.centre_mark));
   for (double sx : {-1.0, 1.0})
-    for (double sy : {-1.0, 1.0}) m.features.push_back(point(Vec(sx * f.post_x, sy * f.post_y), "goal_post", n.post));
+    for (double sy : {-1.0, 1.0})
+      m.features.push_back(point(Vec(sx * f.goal_post_x, sy * f.goal_post_y), "goal_post", n.post));
   m.features.push_back(
       polygon({centred_rectangle(hx + f.border_strip, hy + f.border_strip)}, "carpet", n.carpet));
   return m;
@@ -263,18 +256,13 @@ const char* const kRulesCurrent =
 VectorMap spl_2012() {
   const std::string team2010 =
       "team FieldDimensions.cpp (B-Human derived, 2010+ hockey-ball era): ";
-  SplField f{};
-  f.length = 6.0;
-  f.width = 4.0;
-  f.penalty_length = 0.6;  // xPosOpponentPenaltyArea = 2400 with the goal line at 3000
-  f.penalty_width = 2.2;   // yPosLeftPenaltyArea = 1100
-  f.penalty_mark_distance = 1.8;  // mark drawn at x = 1200, 1.8 m in front of the goal line at 3000
-  // 2012 rules sec. 1.2: outside diameter 1250 mm, lines 50 mm wide -> line centre at 0.625 - 0.025.
-  f.centre_circle_radius = 1.25 / 2 - 0.05 / 2;
-  f.border_strip = 0.7;  // carpet 7.4 m x 5.4 m (2012 rules sec. 1.1) around a 6 m x 4 m field
-  f.post_x = 3.05;       // xPosOpponentGoalpost = 3050
-  f.post_y = 0.75;       // yPosLeftGoal = 750
-  f.centre_mark = false;
+  // SplFieldDimensions::spl_2012(): field 6 m x 4 m; penalty area 0.6 m x 2.2 m
+  // (xPosOpponentPenaltyArea = 2400 with the goal line at 3000, yPosLeftPenaltyArea = 1100); penalty
+  // marks at x = +-1.2, drawn at x = 1200, 1.8 m in front of the goal line at 3000; centre circle 0.6 m
+  // (2012 rules sec. 1.2: outside diameter 1250 mm, lines 50 mm wide -> line centre at 0.625 - 0.025);
+  // border strip 0.7 m (carpet 7.4 m x 5.4 m, 2012 rules sec. 1.1, around a 6 m x 4 m field); posts at
+  // x = 3.05 (xPosOpponentGoalpost = 3050), y = +-0.75 (yPosLeftGoal = 750); no goal area, no centre mark.
+  const SplFieldDimensions f = SplFieldDimensions::spl_2012();
   SplNotes n;
   n.boundary = "6 m x 4 m field (line centres), not in the 2012 rule-book text (figure only): " + team2010 +
                "xPosOpponentGroundline = 3000, yPosLeftSideline = 2000; lines 50 mm: " + kRules2012 +
@@ -298,21 +286,13 @@ VectorMap spl_2012() {
 /// The current field: 9 m x 6 m with a goal area and a penalty area (figure IDs A to K of the rule book).
 VectorMap spl_current() {
   const std::string rules = kRulesCurrent;
-  SplField f{};
-  f.length = 9.0;                  // A
-  f.width = 6.0;                   // B
-  f.goal_box_length = 0.6;         // E, goal area length
-  f.goal_box_width = 2.2;          // F, goal area width
-  f.penalty_length = 1.65;         // G
-  f.penalty_width = 4.0;           // H
-  f.penalty_mark_distance = 1.3;   // I, penalty cross distance
-  f.centre_circle_radius = 0.75;   // J = 1500 mm, measured to the line centre
-  f.border_strip = 0.7;            // K
-  // Goal inner width 1.5 m and post diameter 0.1 m (FieldGenerator/field_2020.json of the rules
-  // repository) put the post centres at y = +-(0.75 + 0.05). x: goal line plus half a line width.
-  f.post_x = 4.5 + 0.05 / 2;
-  f.post_y = 1.5 / 2 + 0.1 / 2;
-  f.centre_mark = true;  // "there is a dash at center field"
+  // SplFieldDimensions::spl_current(), by the rule book's figure IDs: field 9 m x 6 m (A, B); goal area
+  // 0.6 m x 2.2 m (E, F); penalty area 1.65 m x 4.0 m (G, H); penalty marks at x = +-3.2, the penalty
+  // cross 1.3 m from the goal line (I); centre circle 0.75 m (J = 1500 mm, to the line centre); border
+  // strip 0.7 m (K). Goal inner width 1.5 m and post diameter 0.1 m (FieldGenerator/field_2020.json of
+  // the rules repository) put the post centres at y = +-(0.75 + 0.05); x = 4.525: goal line plus half a
+  // line width. Centre mark: "there is a dash at center field".
+  const SplFieldDimensions f = SplFieldDimensions::spl_current();
   SplNotes n;
   n.boundary = "field 9000 mm x 6000 mm (A, B), lines 50 mm (C): " + rules;
   n.halfway = "halfway line: " + rules;
