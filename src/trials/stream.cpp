@@ -65,9 +65,9 @@ void put_pose(std::ostream& out, const Pose2d& p) {
 }
 
 void put_camera(std::ostream& out, const CameraView<double>& c) {
-  put_f64(out, c.centre.x());
-  put_f64(out, c.centre.y());
-  put_f64(out, c.centre.z());
+  put_f64(out, c.center.x());
+  put_f64(out, c.center.y());
+  put_f64(out, c.center.z());
   put_f64(out, c.yaw);
   put_f64(out, c.elevation);
 }
@@ -249,9 +249,9 @@ Pose2d read_pose(Reader& r, const char* what) {
 CameraView<double> read_camera(Reader& r, const char* what) {
   const std::uint64_t at = r.offset();
   CameraView<double> c;
-  c.centre.x() = r.f64(what);
-  c.centre.y() = r.f64(what);
-  c.centre.z() = r.f64(what);
+  c.center.x() = r.f64(what);
+  c.center.y() = r.f64(what);
+  c.center.z() = r.f64(what);
   c.yaw = r.f64(what);
   c.elevation = r.f64(what);
   if (!(std::abs(c.elevation) < pi_v<double> / 2))
@@ -287,7 +287,7 @@ RoomAwarenessParams<double> read_legacy_params(Reader& r, std::uint32_t version)
   f.injection = r.boolean("filter injection");
   f.injection_rate = r.f64("filter injection_rate");
   f.temperature = r.f64("filter temperature");
-  f.initialisation = r.enumeration<ViewInitialisation>("filter initialisation");
+  f.initialization = r.enumeration<ViewInitialization>("filter initialisation");
   f.initial_theta = r.f64("filter initial_theta");
   f.initial_z = r.f64("filter initial_z");
   p.confidence.window = r.f64("confidence window");

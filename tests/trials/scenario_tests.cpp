@@ -10,6 +10,7 @@
 
 #include "reorient/error.hpp"
 #include "reorient/trials/scenario.hpp"
+#include "reorient/trials/scenario_file.hpp"
 #include "reorient/trials/trial.hpp"
 #include "support/trial_fixtures.hpp"
 
@@ -79,7 +80,7 @@ TEST_CASE("A walking robot goes back and forth between the penalty marks with no
   CHECK((last.estimate.translation() - last.truth.translation()).norm() < 0.15);
 }
 
-TEST_CASE("The walking wrong-side trial flips onto the true reflection", "[trials][scenario]") {
+TEST_CASE("The walking wrong-side trial flips onto the true twin", "[trials][scenario]") {
   const Observed o = observe(shortened("wrong-side-walk"), 2);
   CHECK(o.result.first_command == ReorientationCommand::flip);
   CHECK_FALSE(o.result.estimate_right_at_command);
@@ -122,7 +123,7 @@ TEST_CASE("A penalised robot is off the field for penalty_s and re-enters at a s
     CHECK(std::abs(back->truth.x()) < 0.05);
     CHECK(std::abs(std::abs(back->truth.y()) - 2.0) < 0.05);
     sides.insert(back->truth.y() > 0 ? 1 : -1);
-    // Whatever side the referee chose, the first command leaves the estimate on the true reflection.
+    // Whatever side the referee chose, the first command leaves the estimate on the true twin.
     CHECK(o.result.correct);
   }
   CHECK(sides.size() == 2);  // both re-entry sides occur
@@ -138,7 +139,7 @@ TEST_CASE("A fall turns the true heading, pauses the robot for fall_s, and the e
   CHECK((trial.front().truth.translation() - s.start.translation()).norm() < 0.5);
   for (const auto& f : trial)
     if (f.fallen) CHECK_FALSE(f.decision.train_background);
-  CHECK(o.result.final_on_true_reflection);
+  CHECK(o.result.final_on_true_twin);
   CHECK_FALSE(o.result.false_flip);
 }
 

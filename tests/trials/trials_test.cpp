@@ -32,7 +32,7 @@ void check_same(const TrialResult& a, const TrialResult& b) {
   CHECK(a.first_command == b.first_command);
   CHECK(a.time_to_command_s == b.time_to_command_s);
   CHECK(a.estimate_right_at_command == b.estimate_right_at_command);
-  CHECK(a.final_on_true_reflection == b.final_on_true_reflection);
+  CHECK(a.final_on_true_twin == b.final_on_true_twin);
   CHECK(a.final_pose_error_m == b.final_pose_error_m);
   CHECK(a.correct == b.correct);
   CHECK(a.failed == b.failed);
@@ -43,7 +43,7 @@ void check_same(const TrialResult& a, const TrialResult& b) {
 
 }  // namespace
 
-TEST_CASE("A wrong-side head-only trial ends with a flip onto the true reflection", "[trials]") {
+TEST_CASE("A wrong-side head-only trial ends with a flip onto the true twin", "[trials]") {
   const Scenario s = quick("wrong-side-head");
   REQUIRE(s.starts_wrong());
   REQUIRE(s.width == 160);
@@ -53,7 +53,7 @@ TEST_CASE("A wrong-side head-only trial ends with a flip onto the true reflectio
   REQUIRE(r.time_to_command_s);
   CHECK(*r.time_to_command_s < s.timeout_s);
   CHECK_FALSE(r.estimate_right_at_command);
-  CHECK(r.final_on_true_reflection);
+  CHECK(r.final_on_true_twin);
   CHECK(r.final_pose_error_m < 0.3);
   CHECK(r.correct);
   CHECK_FALSE(r.failed);
@@ -74,7 +74,7 @@ TEST_CASE("A correct-start trial never flips", "[trials]") {
     INFO("seed " << seed << ": first command " << to_string(r.first_command));
     CHECK(r.first_command != ReorientationCommand::flip);
     CHECK_FALSE(r.false_flip);
-    CHECK(r.final_on_true_reflection);
+    CHECK(r.final_on_true_twin);
     CHECK(r.correct);
     CHECK_FALSE(r.failed);
   }

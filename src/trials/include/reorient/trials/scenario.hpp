@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Scenario: what one closed-loop reorientation trial does. The built-in scenarios follow
+/// Scenario: what one closed-loop reorientation trial does (its file format: scenario_file.hpp). The
+/// built-in scenarios follow
 /// the thesis' head-only experiment (§4.3, Table 4.1): a NAO standing beside the SPL 2012 field sweeps
 /// its head between −π/2 and +π/2 (§4.2); its self-localization is first run with the correct pose while
 /// the background is trained, and then — for the wrong-side scenarios — replaced by the twin belief.
@@ -11,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "reorient/enum_names.hpp"
 #include "reorient/config/robot_config.hpp"
 #include "reorient/geometry/pose2.hpp"
 
@@ -44,8 +46,29 @@ enum class TrialMotion {
   walk,
 };
 
-const char* to_string(TrialEvent e);
-const char* to_string(TrialMotion m);
+}  // namespace reorient::trials
+
+namespace reorient {
+template <>
+struct EnumNames<trials::TrialEvent> {
+  static constexpr std::array<std::pair<const char*, trials::TrialEvent>, 5> values{{
+    {"none", trials::TrialEvent::none},
+    {"twin_belief", trials::TrialEvent::twin_belief},
+    {"kidnap_twin", trials::TrialEvent::kidnap_twin},
+    {"fall", trials::TrialEvent::fall},
+    {"penalty", trials::TrialEvent::penalty},
+  }};
+};
+template <>
+struct EnumNames<trials::TrialMotion> {
+  static constexpr std::array<std::pair<const char*, trials::TrialMotion>, 2> values{{
+    {"stand", trials::TrialMotion::stand},
+    {"walk", trials::TrialMotion::walk},
+  }};
+};
+}  // namespace reorient
+
+namespace reorient::trials {
 
 /// Everything that defines a trial apart from its seeds. Times in seconds of simulated time.
 struct Scenario {
@@ -115,14 +138,5 @@ Scenario builtin_scenario(const std::string& name);
 
 /// Names of the built-in scenarios, in a fixed order.
 std::vector<std::string> list_scenarios();
-
-/// A scenario from a YAML file: `base:` names a built-in scenario to start from (default
-/// wrong-side-head), every other key overrides the field of that name (docs/trials.md lists them).
-/// InputError naming the file, line and key for unknown keys, bad types and bad values.
-Scenario load_scenario(const std::string& path);
-Scenario parse_scenario(const std::string& yaml_text, const std::string& source);
-
-/// A built-in name or, when `name_or_file` ends in .yaml / .yml, the file.
-Scenario resolve_scenario(const std::string& name_or_file);
 
 }  // namespace reorient::trials
