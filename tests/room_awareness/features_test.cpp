@@ -142,6 +142,24 @@ TEMPLATE_TEST_CASE("View confidences swap when the estimate is replaced by its r
   CHECK(asked.confidence[0] == a.confidence[1]);
 }
 
+TEST_CASE("Without the twin-aware motion the twin estimate's confidences are not an exact swap",
+          "[features][room_awareness]") {
+  // The same runs as above with the thesis' F^R (no component): the twin estimate's particles turn about
+  // the twin camera, not the true one, so the confidences differ from the right estimate's by more than
+  // relabelling — what the twin-aware F^R component is for.
+  const SymmetryGroupd field(2, Eigen::Vector2d::Zero());
+  RoomAwarenessd trained(field, RoomAwarenessParams<double>{});
+  std::mt19937 world(9), noise(10);
+  const auto room = testing::random_room(trained.cylinder(), world);
+  const Pose2d truth(1.5, -0.8, 0.3);
+  train(trained, room, truth, noise);
+  RoomAwarenessd right = trained, twin = trained;
+  std::mt19937 noise_a(11), noise_b(11);
+  run(right, room, truth, truth, 30, false, noise_a);
+  run(twin, room, truth, field.apply(1, truth), 30, false, noise_b);
+  CHECK(std::abs(twin.last_evidence().confidence[1] - right.last_evidence().confidence[0]) > 1e-2);
+}
+
 TEST_CASE("Rotating the estimate by g_k permutes the room-awareness confidences by k",
           "[features][room_awareness][property]") {
   rc::prop("n = 6: c(g_k P)[m] = c(P)[m + k]", [] {
