@@ -24,7 +24,8 @@ reorient_test(core_tests LIBS reorient::core SOURCES
   core/angle_test.cpp
   core/pose2_test.cpp
   core/symmetry_group_test.cpp
-  core/two_point_rigid_fit_test.cpp)
+  core/two_point_rigid_fit_test.cpp
+  core/enum_names_test.cpp)
 
 reorient_test(belief_tests LIBS reorient::core reorient::sim_percepts SOURCES
   belief/reorientation_test.cpp
