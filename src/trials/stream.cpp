@@ -72,8 +72,8 @@ void put_camera(std::ostream& out, const CameraView<double>& c) {
   put_f64(out, c.elevation);
 }
 
-/// A section's parameters as the schema writes them (parameter_schema.hpp): u64 byte count, then the
-/// YAML text, whose exact round trip the configuration tests check.
+/// u64 byte count, then the text: a section's parameters as the schema writes them (parameter_schema.hpp,
+/// whose exact YAML round trip the configuration tests check), or the background model's own format.
 void put_text(std::ostream& out, const std::string& text) {
   put_u64(out, text.size());
   out.write(text.data(), static_cast<std::streamsize>(text.size()));
@@ -96,10 +96,8 @@ void put_segment_header(std::ostream& out, const RoomAwarenessParams<double>& pa
   // its layout; its training flag is not part of that format, so it goes first.
   std::ostringstream text;
   model.save(text);
-  const std::string s = text.str();
   put_bool(out, model.training());
-  put_u64(out, s.size());
-  out.write(s.data(), static_cast<std::streamsize>(s.size()));
+  put_text(out, text.str());
 }
 
 void put_frame(std::ostream& out, const StreamFrame& f) {
@@ -230,6 +228,15 @@ class Reader {
     return s;
   }
 
+  /// A u64 byte count ("<what> byte count", at most `limit`), then that many bytes of text (`text_what`).
+  std::string counted_text(const std::string& what, const char* text_what, std::uint64_t limit) {
+    const std::uint64_t at = offset_;
+    const std::string count_what = what + " byte count";
+    const std::uint64_t n = u64(count_what.c_str());
+    if (n > limit) fail(at, detail::concat(count_what, " ", n, " exceeds the limit ", limit));
+    return text(n, text_what);
+  }
+
   /// True at a clean end of the input (nothing more to read).
   bool at_end() { return in_.peek() == std::char_traits<char>::eof(); }
 
@@ -325,11 +332,8 @@ RoomAwarenessParams<double> read_legacy_params(Reader& r, std::uint32_t version)
 /// A section recorded as its YAML text (version 5 on).
 template <class Params>
 Params read_section(Reader& r, const char* what) {
-  const std::uint64_t at = r.offset();
-  const std::uint64_t bytes = r.u64(what);
-  if (bytes > kMaxSectionBytes) r.fail(at, detail::concat(what, " byte count ", bytes, " exceeds the limit ", kMaxSectionBytes));
-  const std::uint64_t text_at = r.offset();
-  const std::string text = r.text(bytes, what);
+  const std::uint64_t text_at = r.offset() + 8;
+  const std::string text = r.counted_text(what, what, kMaxSectionBytes);
   return parse_section<Params>(text, detail::concat(r.source(), ": byte ", text_at, ": ", what));
 }
 
@@ -341,14 +345,14 @@ StreamSegment read_segment(Reader& r, const SymmetryGroupd& group, std::uint32_t
     s.combine = read_section<CombineParams<double>>(r, "combine parameters");
   } else {
     s.params = read_legacy_params(r, version);
-  }
-  if (version >= 2 && version < 5) {
-    const std::uint64_t combine_at = r.offset();
-    s.combine.floor = r.f64("combine floor");
-    try {
-      s.combine.validate();
-    } catch (const InvalidArgument& e) {
-      r.fail(combine_at, e.what());
+    if (version >= 2) {  // version 1: the default floor, all it could have fused with
+      const std::uint64_t combine_at = r.offset();
+      s.combine.floor = r.f64("combine floor");
+      try {
+        s.combine.validate();
+      } catch (const InvalidArgument& e) {
+        r.fail(combine_at, e.what());
+      }
     }
   }
   const std::uint32_t regions = r.count("region count", kMaxRegions);
@@ -361,11 +365,8 @@ StreamSegment read_segment(Reader& r, const SymmetryGroupd& group, std::uint32_t
     s.regions.push_back(std::move(v));
   }
   const bool training = r.boolean("model training flag");
-  const std::uint64_t model_at = r.offset();
-  const std::uint64_t bytes = r.u64("model byte count");
-  if (bytes > kMaxModelBytes) r.fail(model_at, detail::concat("model byte count ", bytes, " exceeds the limit ", kMaxModelBytes));
-  const std::uint64_t text_at = r.offset();
-  std::istringstream text(r.text(bytes, "background model"));
+  const std::uint64_t text_at = r.offset() + 8;
+  std::istringstream text(r.counted_text("model", "background model", kMaxModelBytes));
   try {
     s.model = BackgroundModel<double>::load(text, "background model");
   } catch (const InputError& e) {

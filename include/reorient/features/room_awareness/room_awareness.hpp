@@ -102,7 +102,6 @@ class RoomAwareness {
         filter_(cylinder_, params_.filter),
         confidence_(cylinder_, group.order(), params_.confidence),
         regions_(std::move(regions)),
-        evidence_(group.order()),
         rng_(params_.seed) {
     check_regions(cylinder_, regions_);
     fractions_.assign(regions_.size(), Scalar(0));
@@ -110,6 +109,9 @@ class RoomAwareness {
       contrast_.emplace(*params_.twin_contrast, group_.order(), params_.confidence.average_cycles,
                         params_.filter.distance);
     if (params_.training_guard) guard_.emplace(*params_.training_guard);
+    // The view confidences' evidence, then the contrast evidence when the component has that part.
+    const bool contrast_evidence = contrast_ && contrast_->params().evidence;
+    evidences_.assign(contrast_evidence ? 2 : 1, SymmetryEvidence<Scalar>(group_.order()));
   }
 
   /// One frame (see the file comment). Returns the evidence for `estimate`'s twins, valid until the next
@@ -151,22 +153,19 @@ class RoomAwareness {
         model_.update(tile, histogram);
       }
 
-    evidence_.confidence.assign(confidence_.confidences().begin(), confidence_.confidences().end());
-    evidence_.available = view.has_value() && trained_fraction() >= params_.min_trained_fraction &&
+    SymmetryEvidence<Scalar>& own = evidences_[0];
+    own.confidence.assign(confidence_.confidences().begin(), confidence_.confidences().end());
+    own.available = view.has_value() && trained_fraction() >= params_.min_trained_fraction &&
                           cycles_since_measurement_ < params_.confidence.average_cycles &&
                           (!contrast_ || contrast_->open());
-    evidence_.landmark.clear();
+    own.landmark.clear();
     for (std::size_t i = 0; i < regions_.size(); ++i)
       if (fractions_[i] >= params_.landmark_fraction && fractions_[i] > Scalar(0)) {
-        evidence_.landmark = regions_[i].label;
+        own.landmark = regions_[i].label;
         break;
       }
-    // Copy-assignment into kept elements: no allocation once the vectors have their size.
-    const bool contrast_evidence = contrast_ && contrast_->params().evidence;
-    evidences_.resize(contrast_evidence ? 2 : 1);
-    evidences_[0] = evidence_;
-    if (contrast_evidence) evidences_[1] = contrast_->evidence();
-    return evidence_;
+    if (evidences_.size() > 1) evidences_[1] = contrast_->evidence();
+    return own;
   }
 
   /// Every evidence the last update produced, to be fused with combine(): the view confidences first
@@ -180,19 +179,19 @@ class RoomAwareness {
   SymmetryEvidence<Scalar> evidence(const SymmetryGroup<Scalar>& group, const Pose2<Scalar>& estimate) const {
     REORIENT_CHECK(group.order() == group_.order(), "RoomAwareness::evidence: group of order ", group.order(),
                    ", the feature was built for order ", group_.order());
-    SymmetryEvidence<Scalar> out = evidence_;
+    SymmetryEvidence<Scalar> out = evidences_[0];
     if (!last_estimate_) return out;
     const int n = group_.order();
     const int k = group_.closest_element(*last_estimate_, estimate, metric_);
     for (int m = 0; m < n; ++m)
-      out.confidence[static_cast<std::size_t>(m)] = evidence_.confidence[static_cast<std::size_t>((m + k) % n)];
+      out.confidence[static_cast<std::size_t>(m)] = evidences_[0].confidence[static_cast<std::size_t>((m + k) % n)];
     return out;
   }
 
   /// Hysteresis (§3.6.1): the behaviour calls this after acting on the confidences.
   void reset_confidences() {
     confidence_.reset();
-    evidence_.confidence.assign(evidence_.confidence.size(), Scalar(0));
+    evidences_[0].confidence.assign(evidences_[0].confidence.size(), Scalar(0));
     if (contrast_) contrast_->reset();
   }
 
@@ -209,7 +208,7 @@ class RoomAwareness {
     return Scalar(seen) / Scalar(model_.tiles());
   }
 
-  const SymmetryEvidence<Scalar>& last_evidence() const { return evidence_; }
+  const SymmetryEvidence<Scalar>& last_evidence() const { return evidences_[0]; }
   /// The twin-contrast component (κ̄, D_m, its evidence), or nullptr when the params have none.
   const TwinContrastMonitor<Scalar>* twin_contrast() const { return contrast_ ? &*contrast_ : nullptr; }
   /// Perceived tiles the last update did not learn because the training guard refused them.
@@ -249,12 +248,12 @@ class RoomAwareness {
   ViewConfidence<Scalar> confidence_;
   std::vector<ViewRegion> regions_;
   std::vector<Scalar> fractions_;
-  SymmetryEvidence<Scalar> evidence_;
   std::mt19937 rng_;
   PoseMetric<Scalar> metric_{};
   std::optional<Pose2<Scalar>> last_estimate_;
   std::optional<TwinContrastMonitor<Scalar>> contrast_;
   std::optional<TrainingGuard<Scalar>> guard_;
+  /// evidences()[0] is the view confidences' evidence (last_evidence()); the rest the components'.
   std::vector<SymmetryEvidence<Scalar>> evidences_;
   int rejected_{0};
   static constexpr int kLongAgo = 1 << 30;

@@ -132,9 +132,9 @@ class TwinContrastMonitor {
   /// The estimate jumped to its k-th twin: distance m of the old frame is distance m − k of the new one.
   void relabel(int k) {
     if (mean_distances_.empty()) return;
-    const std::vector<Scalar> old = mean_distances_;
-    for (int m = 0; m < order_; ++m)
-      mean_distances_[static_cast<std::size_t>(m)] = old[static_cast<std::size_t>((m + k) % order_)];
+    // new[m] = old[(m + k) mod n]: a left rotation by k, in place.
+    std::rotate(mean_distances_.begin(), mean_distances_.begin() + ((k % order_) + order_) % order_,
+                mean_distances_.end());
   }
 
   /// κ̄ (0 before the first frame).
