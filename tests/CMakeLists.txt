@@ -102,9 +102,11 @@ reorient_test(reorienting_localization_tests LIBS reorient::sim reorient::sim_pe
 
 # The SPL/NAO demo end to end: it exits 0 only when it flipped and ended on the true side.
 add_test(NAME spl_nao_demo COMMAND reorient_spl_nao --out ${CMAKE_BINARY_DIR}/test_spl_nao_demo)
-add_test(NAME spl_nao_demo_thesis_no_ball COMMAND reorient_spl_nao --no-ball
+# The thesis' pipeline alone (no ball) runs in the ideal world: in the realistic one it fails in about half
+# of the trials (docs/trials.md), so a single seed there would test the seed, not the wiring.
+add_test(NAME spl_nao_demo_thesis_no_ball COMMAND reorient_spl_nao --no-ball --conditions ideal
   --config ${PROJECT_SOURCE_DIR}/examples/spl_nao/config/thesis.yaml --out ${CMAKE_BINARY_DIR}/test_spl_nao_demo_thesis_no_ball)
 
 # Twin similarity of generated rooms (a hall that looks alike from the field's twin poses).
 target_sources(sim_tests PRIVATE sim/room_twin_test.cpp sim/panorama_test.cpp)
-target_sources(sim_tests PRIVATE sim/people_test.cpp)
+target_sources(sim_tests PRIVATE sim/people_test.cpp sim/field_robots_test.cpp)

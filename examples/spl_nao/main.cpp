@@ -29,6 +29,7 @@
 #include "reorient/enum_names.hpp"
 #include "reorient/sim/camera_response.hpp"
 #include "reorient/sim/conditions.hpp"
+#include "reorient/sim/field_robots.hpp"
 #include "reorient/sim/panorama.hpp"
 #include "reorient/sim/people.hpp"
 #include "reorient/sim/renderer.hpp"
@@ -88,7 +89,7 @@ int run(const Options& opt) {
     const std::string path = opt.room_image.empty() ? data_path("rooms/st_fagans_interior.png").string() : opt.room_image;
     room = sim::Room::photographed(room, std::make_shared<const sim::Panorama>(sim::Panorama::load(path)), 0.0);
   }
-  const sim::World world(field, room);
+  sim::World world(field, room);
   // What the simulated world does that the robot is not told (sim/conditions.hpp).
   const sim::CameraOffsets offsets = sim::draw_camera_offsets(levels, opt.seed + 3);
   std::optional<sim::CameraResponse> response;
@@ -104,6 +105,10 @@ int run(const Options& opt) {
 
   std::mt19937 mcl_rng(opt.seed), percept_rng(opt.seed + 1), ball_rng(opt.seed + 2);
   const Pose2d truth(-1.5, -2.0, pi_v<double> / 2);  // beside the field on the sideline, facing in
+  std::optional<sim::FieldRobots> others;
+  if (levels.field_robots)
+    others.emplace(Eigen::Vector2d(field.half_length(), field.half_width()), Eigen::Vector2d::Zero(),
+                   *levels.field_robots, opt.seed + 7, truth.translation());
   robot.core().localization().initialize_around(truth, 0.05, 0.03, mcl_rng);
   const Ball ball;
   const PerceptNoise<double> noise{};
@@ -141,6 +146,7 @@ int run(const Options& opt) {
       sim::reproject(f.percepts, sim::true_extrinsics(mount, {}, residual, f.head_yaw, f.head_pitch),
                      head_extrinsics(mount, f.head_yaw, f.head_pitch));
       rp.noise_sigma = 0;
+      world.robots = others->robots();
       bgr = sim::render(world, truth, camera, seen, rp, opt.seed * 7919u + static_cast<std::uint32_t>(k),
                         crowd->people());
       sim::FrameLight light;
@@ -149,7 +155,9 @@ int run(const Options& opt) {
                            std::abs(std::cos(2 * pi_v<double> * (static_cast<double>(k) / kRate) / 8.0));
       response->apply(bgr, light, speed, 1.0 / kRate);
       f.obstacles = sim::detected_obstacles(crowd->people(), truth, levels.obstacle_range_m);
+      sim::detect_obstacles(world.robots, truth, levels.obstacle_range_m, f.obstacles);
       crowd->step(1.0 / kRate);
+      others->step(1.0 / kRate, truth.translation());
     }
     const cv::Mat yuyv = sim::to_yuyv(bgr);
     f.image = view_of(yuyv, PixelFormat::yuyv);

@@ -40,6 +40,7 @@ ConditionLevels realistic() {
   l.light_drift = 0.2;
   l.light_gradient = 0.3;
   l.crowd = CrowdParams{};  // 6–8 people, 1.72 ± 0.095 m
+  l.field_robots = FieldRobotsParams{};  // 3–5 NAOs walking 0.1–0.3 m/s
   l.percept_pitch_deg = 2.3;
   l.percept_roll_deg = 1.1;
   l.percept_pitch_walking_deg = 3.4;
@@ -75,6 +76,8 @@ ConditionLevels harsh() {
   l.light_gradient = 0.6;
   l.crowd->count_min = 12;
   l.crowd->count_max = 16;
+  l.field_robots->count_min = 7;
+  l.field_robots->count_max = 9;
   l.percept_pitch_deg *= 2;
   l.percept_roll_deg *= 2;
   l.percept_pitch_walking_deg *= 2;

@@ -256,15 +256,4 @@ std::vector<Eigen::Vector2d> Crowd::route(const Eigen::Vector2d& p, const Eigen:
   return path;
 }
 
-std::vector<ObstacleDisc<double>> detected_obstacles(const std::vector<Person>& people, const Pose2d& robot,
-                                                    double range) {
-  std::vector<ObstacleDisc<double>> out;
-  const Pose2d to_robot = robot.inverse();
-  for (const Person& p : people) {
-    const Eigen::Vector2d r = to_robot * p.center;
-    if (r.norm() <= range) out.emplace_back(r, p.radius + 0.1, p.height);
-  }
-  return out;
-}
-
 }  // namespace reorient::sim

@@ -13,6 +13,7 @@
 #include "reorient/plots/frame.hpp"
 #include "reorient/trials/body.hpp"
 #include "reorient/sim/camera_response.hpp"
+#include "reorient/sim/field_robots.hpp"
 #include "reorient/vision/opencv_image.hpp"
 #include "draws.hpp"
 #include "site.hpp"
@@ -62,6 +63,14 @@ class Run {
                                                     : Eigen::Vector2d(w.field.half_length(), w.field.half_width());
       const Eigen::Vector2d center = w.arena_geometry ? w.arena_geometry->center() : Eigen::Vector2d::Zero();
       crowd_.emplace(w.room, half, center, *levels_.crowd, stream_seed(seed, 11));
+    }
+    if (levels_.field_robots) {
+      const sim::World& w = world.world;
+      const Eigen::Vector2d half = w.arena_geometry ? w.arena_geometry->half_extent()
+                                                    : Eigen::Vector2d(w.field.half_length(), w.field.half_width());
+      const Eigen::Vector2d center = w.arena_geometry ? w.arena_geometry->center() : Eigen::Vector2d::Zero();
+      field_robots_.emplace(half, center, *levels_.field_robots, stream_seed(seed, 12), body_.truth().translation());
+      scene_.emplace(w);
     }
     if (observer_)
       for (double t : observer_->image_times)
@@ -163,6 +172,7 @@ class Run {
     else if (!away) bgr = see_real(truth, t, true_yaw, true_pitch, trial_time.has_value(), in);
     last_true_yaw_ = true_yaw;
     if (crowd_) crowd_->step(dt);
+    if (field_robots_) field_robots_->step(dt, body_.truth().translation());
     if (!bgr.empty()) {
       yuyv = sim::to_yuyv(bgr);
       in.image = view_of(yuyv, PixelFormat::yuyv);
@@ -243,9 +253,15 @@ class Run {
     static const std::vector<sim::Person> nobody;
     const std::vector<sim::Person>& people = crowd_ ? crowd_->people() : nobody;
     const CameraExtrinsicsd seen = true_extrinsics(mount, offsets_, sway_at(levels_, t, walking()), true_yaw, true_pitch);
-    cv::Mat bgr = sim::render(world_.world, truth, camera_, seen, rp, frame_seed_ + static_cast<std::uint32_t>(frame_),
-                              people);
+    if (field_robots_) {
+      scene_->robots = world_.world.robots;
+      const auto& others = field_robots_->robots();
+      scene_->robots.insert(scene_->robots.end(), others.begin(), others.end());
+    }
+    cv::Mat bgr = sim::render(scene_ ? *scene_ : world_.world, truth, camera_, seen, rp,
+                              frame_seed_ + static_cast<std::uint32_t>(frame_), people);
     in.obstacles = sim::detected_obstacles(people, truth, levels_.obstacle_range_m);
+    if (scene_) sim::detect_obstacles(scene_->robots, truth, levels_.obstacle_range_m, in.obstacles);
     response_->apply(bgr, light(t, trial_phase), std::abs(true_yaw - last_true_yaw_) / dt, dt);
     return bgr;
   }
@@ -292,6 +308,8 @@ class Run {
   double light_phase_{0}, gradient_phase_{0};
   double last_true_yaw_{0};
   std::optional<sim::Crowd> crowd_;  ///< absent in an empty hall
+  std::optional<sim::FieldRobots> field_robots_;  ///< absent when the robot is alone on the field
+  std::optional<sim::World> scene_;  ///< the hall with the field robots where they are now; absent without them
 };
 
 /// A command is right when it is a flip that moved a wrong estimate onto the true twin, or a purge of a

@@ -80,8 +80,8 @@ TrialWorld in_hall(const TrialWorld& base, const Scenario& scenario, const Halls
   sim::Room room = generated_room(base, seed, scenario.room_twin_similarity);
   out.room = "generated " + std::to_string(seed);
   if (!halls.photos.empty()) {
-    const std::uint32_t pick = hall_seed(trial_seed, 1);
-    const auto& photo = halls.photos[pick % halls.photos.size()];
+    // Trial seeds of a batch are consecutive: they take the panoramas in turn, k·m trials m each.
+    const auto& photo = halls.photos[trial_seed % halls.photos.size()];
     // A heading in [−π, π) from the raw draw (the std distributions are implementation-defined).
     const double yaw = halls.photo_yaw ? *halls.photo_yaw
                                        : (static_cast<double>(hall_seed(trial_seed, 2)) / 4294967296.0 - 0.5) * 2 *

@@ -26,6 +26,7 @@
 
 #include "reorient/enum_names.hpp"
 #include "reorient/sim/camera_response.hpp"
+#include "reorient/sim/field_robots.hpp"
 #include "reorient/sim/people.hpp"
 
 namespace reorient::sim {
@@ -65,9 +66,11 @@ struct ConditionLevels {
   /// light_gradient_period_s (a lamp out in one corner, the sun moving along the windows).
   double light_drift{0}, light_drift_period_s{600};
   double light_gradient{0}, light_gradient_period_s{3600};
-  /// People walking and standing outside the field lines (sim::Crowd); absent: an empty hall. Those
-  /// within obstacle_range_m of the robot are the obstacles its perception detects and passes on.
+  /// People walking and standing outside the field lines (sim::Crowd); absent: an empty hall.
   std::optional<CrowdParams> crowd;
+  /// Other robots walking on the field (sim::FieldRobots); absent: the robot is alone on it.
+  std::optional<FieldRobotsParams> field_robots;
+  /// People and robots within this distance are the obstacles the perception detects.
   double obstacle_range_m{4.0};
   /// Percepts of the localization: σ of the per-frame residual camera pitch and roll, standing and
   /// walking; miss probability and false positives per kind and frame.

@@ -92,12 +92,29 @@ struct CrowdParams {
 inline constexpr double person_height_min = 1.45;
 inline constexpr double person_height_max = 2.05;
 
-/// People in the band around the field, some standing, some walking from waypoint to waypoint.
-/// The people a robot at `robot` detects as obstacles: those within `range` m, as discs of their radius
-/// plus a 0.1 m margin and their height, robot frame (what tile_projection.hpp excludes tiles behind).
-std::vector<ObstacleDisc<double>> detected_obstacles(const std::vector<Person>& people, const Pose2d& robot,
-                                                    double range);
+/// What a robot at `robot` detects as obstacles among `occluders` (people, or RobotOccluder: anything
+/// with a world-frame centre, a radius and a height): those within `range` m, as discs of their radius
+/// plus a 0.1 m margin and their height, robot frame (what tile_projection.hpp excludes tiles behind),
+/// appended to `out`.
+template <class Occluder>
+void detect_obstacles(const std::vector<Occluder>& occluders, const Pose2d& robot, double range,
+                      std::vector<ObstacleDisc<double>>& out) {
+  const Pose2d to_robot = robot.inverse();
+  for (const Occluder& o : occluders) {
+    const Eigen::Vector2d r = to_robot * o.center;
+    if (r.norm() <= range) out.emplace_back(r, o.radius + 0.1, o.height);
+  }
+}
 
+/// The people a robot at `robot` detects as obstacles (detect_obstacles).
+inline std::vector<ObstacleDisc<double>> detected_obstacles(const std::vector<Person>& people, const Pose2d& robot,
+                                                           double range) {
+  std::vector<ObstacleDisc<double>> out;
+  detect_obstacles(people, robot, range, out);
+  return out;
+}
+
+/// People in the band around the field, some standing, some walking from waypoint to waypoint.
 class Crowd {
  public:
   /// People in the band between the field lines' outer rectangle (half extents `lines_half_extent`,

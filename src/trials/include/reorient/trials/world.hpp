@@ -35,8 +35,8 @@ struct TrialWorld {
 /// Which hall each trial of a batch stands in.
 ///  - photos empty, room_seed set: the generated hall of that seed, the same for every trial;
 ///  - photos empty, no room_seed: each trial its own generated hall, its seed drawn from the trial seed;
-///  - photos set: a photographed hall (Room::photographed) — the panorama drawn from the trial seed among
-///    `photos` (one: always it), turned by photo_yaw or, absent, by a heading drawn from the trial seed,
+///  - photos set: a photographed hall (Room::photographed) — panorama number trial seed mod |photos|
+///    (a batch's trial seeds are consecutive, so k·m trials stand m in each of k panoramas), turned by photo_yaw or, absent, by a heading drawn from the trial seed,
 ///    on the geometry of the generated hall of room_seed (absent: of a seed drawn from the trial seed).
 struct Halls {
   std::optional<std::uint32_t> room_seed;
