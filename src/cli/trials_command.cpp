@@ -32,6 +32,12 @@ struct TrialsOptions {
 
 nlohmann::json opt_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
 
+nlohmann::json without_json(const std::vector<sim::ConditionPart>& parts) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const sim::ConditionPart p : parts) out.push_back(to_string(p));
+  return out;
+}
+
 nlohmann::json to_json(const trials::BatchStats& s) {
   return {{"scenario", s.scenario},
           {"trials", s.trials},
@@ -51,6 +57,7 @@ nlohmann::json to_json(const trials::BatchStats& s) {
            {{"median", opt_json(s.final_pose_error_m.median)}, {"p90", opt_json(s.final_pose_error_m.p90)}}},
           {"rooms", s.per_room.size()},
           {"conditions", to_string(s.conditions)},
+          {"conditions_without", without_json(s.conditions_without)},
           {"wall_s", s.wall_s}};
 }
 
@@ -78,7 +85,10 @@ void print_human(const trials::BatchStats& s, std::ostream& out) {
   const auto pct = [&](int k) { return 100.0 * k / s.trials; };
   out << std::fixed << std::setprecision(1);
   out << "scenario:        " << s.scenario << " (" << s.trials << " trials, " << to_string(s.conditions)
-      << " conditions)\n";
+      << " conditions";
+  for (std::size_t i = 0; i < s.conditions_without.size(); ++i)
+    out << (i ? ", " : " without ") << to_string(s.conditions_without[i]);
+  out << ")\n";
   out << "correct:         " << s.correct << " (" << pct(s.correct) << " %)\n";
   out << "first command:   flip " << s.flip << ", purge " << s.purge << ", none " << s.none << "\n";
   out << "failed:          " << s.failed << " (no flip within the timeout after a wrong-side start)\n";

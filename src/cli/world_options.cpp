@@ -21,17 +21,28 @@ void WorldOptions::add_to(CLI::App& cmd) {
                  "drawn from its seed); with --room-image the photographed halls' geometry");
   cmd.add_option("--room-image", room_image,
                  "Photographed halls: an equirectangular 360-degree panorama (PNG or JPEG, width = 2 x height, "
-                 ">= 512 x 256), or a directory of them; each trial draws one and a heading from its seed "
-                 "(docs/simulator.md)");
+                 ">= 512 x 256), or a directory of them, taken in turn by trial seed, each with a heading drawn "
+                 "from the seed (docs/simulator.md)");
   cmd.add_option("--conditions", conditions,
                  "ideal|realistic|harsh: how far the simulated world is from an ideal one (docs/simulator.md); "
                  "default: the scenario's (realistic unless its file says otherwise)");
+  cmd.add_option("--without", without,
+                 "Parts of the conditions to turn off, comma-separated (" + enum_name_list<sim::ConditionPart>() +
+                     "; docs/simulator.md); added to the scenario's conditions_without")
+      ->delimiter(',');
 }
 
 void WorldOptions::apply(trials::Scenario& scenario) const {
   if (!config.empty()) scenario.robot = load_robot_config(config);
   if (!room_image.empty()) scenario.room_image = room_image;
   if (!conditions.empty()) scenario.conditions = conditions_option(conditions);
+  for (const std::string& name : without) {
+    const auto part = enum_from_string<sim::ConditionPart>(name);
+    if (!part)
+      throw InvalidArgument("--without takes parts among " + enum_name_list<sim::ConditionPart>() + ", got '" + name +
+                            "'");
+    scenario.conditions_without.push_back(*part);
+  }
 }
 
 }  // namespace reorient::cli

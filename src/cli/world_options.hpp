@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -17,8 +18,9 @@ struct WorldOptions {
   std::optional<std::uint32_t> room_seed;
   std::string room_image;
   std::string conditions;
+  std::vector<std::string> without;
 
-  /// Registers --config, --room-seed, --room-image and --conditions on `cmd`.
+  /// Registers --config, --room-seed, --room-image, --conditions and --without on `cmd`.
   void add_to(CLI::App& cmd);
   /// The options given, applied to `scenario` (config, room image, conditions); the room seed is the
   /// caller's. InputError / InvalidArgument for a bad file or value.

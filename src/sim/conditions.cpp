@@ -98,6 +98,40 @@ ConditionLevels ConditionLevels::of(Conditions c) {
   return ConditionLevels{};
 }
 
+ConditionLevels ConditionLevels::without(ConditionPart part) const {
+  const ConditionLevels ideal;
+  ConditionLevels l = *this;
+  switch (part) {
+    case ConditionPart::camera_offsets:
+      l.camera_yaw_deg = l.camera_pitch_deg = l.camera_roll_deg = l.neck_height_m = 0;
+      break;
+    case ConditionPart::body_motion: l.torso_pitch_deg = l.torso_roll_deg = l.camera_bob_m = 0; break;
+    case ConditionPart::head_readings: l.head_reading_sigma_deg = l.head_reading_latency_s = 0; break;
+    case ConditionPart::camera_response:
+      if (l.camera) {
+        l.camera->auto_exposure.reset();
+        l.camera->auto_white_balance.reset();
+        l.camera->vignetting.reset();
+        l.camera->motion_blur.reset();
+      }
+      break;
+    case ConditionPart::lens:
+      if (l.camera) l.camera->lens_distortion.reset();
+      break;
+    case ConditionPart::light: l.light_drift = l.light_gradient = 0; break;
+    case ConditionPart::crowd: l.crowd.reset(); break;
+    case ConditionPart::field_robots: l.field_robots.reset(); break;
+    case ConditionPart::percept_residual:
+      l.percept_pitch_deg = l.percept_roll_deg = l.percept_pitch_walking_deg = l.percept_roll_walking_deg = 0;
+      break;
+    case ConditionPart::percept_errors:
+      l.percept_miss = ideal.percept_miss;
+      l.percept_false_positive = ideal.percept_false_positive;
+      break;
+  }
+  return l;
+}
+
 double ConditionLevels::drift_exposure(double t, double phase) const {
   return 1 + light_drift * std::sin(2 * pi_v<double> * t / light_drift_period_s + phase);
 }

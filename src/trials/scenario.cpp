@@ -73,8 +73,14 @@ std::optional<WalkPath> Scenario::training_path() const {
   return WalkPath{start.translation() - Eigen::Vector2d(1.0, 0.0), start.translation() + Eigen::Vector2d(1.0, 0.0)};
 }
 
+ConditionLevels Scenario::levels() const {
+  ConditionLevels l = ConditionLevels::of(conditions);
+  for (const sim::ConditionPart part : conditions_without) l = l.without(part);
+  return l;
+}
+
 double Scenario::observe_after_s() const {
-  return observe_after_command_s.value_or(ConditionLevels::of(conditions).observe_after_command_s);
+  return observe_after_command_s.value_or(levels().observe_after_command_s);
 }
 
 std::vector<std::string> list_scenarios() {

@@ -62,6 +62,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     s.observe_after_command_s = v;
   }
   f.get_enum("conditions", s.conditions, EnumNames<Conditions>::values);
+  f.get_enum_list("conditions_without", s.conditions_without, EnumNames<sim::ConditionPart>::values);
   if (f.has("training_walk")) {
     YamlFields walk = f.sub("training_walk");
     std::array<double, 2> a{0, 0}, b{0, 0};

@@ -40,7 +40,7 @@ class Run {
   Run(const Scenario& s, const TrialWorld& world, std::uint64_t seed, const TrialObserver* observer)
       : s_(s),
         world_(world),
-        levels_(ConditionLevels::of(s.conditions)),
+        levels_(s.levels()),
         site_(world, levels_),
         camera_(PinholeCamerad::nao_v4(s.width, s.height)),
         robot_(site_.make_mcl(s.robot), camera_, robot_params(s, world, stream_seed(seed, 4))),

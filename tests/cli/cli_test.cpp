@@ -125,18 +125,22 @@ TEST_CASE("trials --list names the built-in scenarios and bad trials input exits
                            Catch::Contains("--list"));
 }
 
-TEST_CASE("trials and simulate take photographed halls; a bad room image exits 2 with the reason",
+TEST_CASE("trials and simulate take photographed halls in turn, a bad room image exits 2 with the reason, "
+          "parts of the conditions can be turned off",
           "[cli][halls]") {
-  const Run batch = run("trials --scenario wrong-side-head --trials 3 --room-image examples/rooms --json", false);
+  const Run batch =
+      run("trials --scenario wrong-side-head --trials 3 --room-image examples/rooms --without lens,crowd --json", false);
   REQUIRE(batch.status == 0);
   const auto j = nlohmann::json::parse(batch.out);
-  CHECK(j.at("rooms").get<int>() >= 1);
-  int trials = 0;
+  CHECK(j.at("rooms").get<int>() == 3);  // three bundled panoramas, three trials: one each
   for (const auto& r : j.at("per_room")) {
     CHECK(r.at("room").get<std::string>().find(".png") != std::string::npos);
-    trials += r.at("trials").get<int>();
+    CHECK(r.at("trials").get<int>() == 1);
   }
-  CHECK(trials == 3);
+  CHECK(j.at("conditions_without") == nlohmann::json::array({"lens", "crowd"}));
+  const Run fog = run("trials --scenario wrong-side-head --trials 1 --without lens,fog");
+  CHECK(fog.status == 2);
+  CHECK_THAT(fog.out, Catch::Contains("--without") && Catch::Contains("fog") && Catch::Contains("field_robots"));
   const Run missing = run("trials --scenario wrong-side-head --trials 1 --room-image examples/rooms/none.png");
   CHECK(missing.status == 2);
   CHECK_THAT(missing.out, Catch::Contains("none.png") && Catch::Contains("no such file"));

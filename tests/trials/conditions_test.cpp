@@ -5,8 +5,12 @@
 #include <cmath>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "reorient/error.hpp"
 #include "reorient/trials/batch.hpp"
+#include "reorient/trials/world.hpp"
+#include "reorient/trials/frame_record.hpp"
 #include "reorient/sim/conditions.hpp"
 #include "reorient/sim/true_camera.hpp"
 #include "reorient/trials/scenario_file.hpp"
@@ -157,4 +161,97 @@ TEST_CASE("Scenario files choose the conditions and the light of the trial", "[t
   CHECK(parse_scenario("observe_after_command_s: 5\n", "x.yaml").observe_after_s() == 5);
   CHECK_THROWS_WITH(parse_scenario("conditions: cloudy\n", "x.yaml"), Contains("conditions") && Contains("cloudy"));
   CHECK_THROWS_WITH(parse_scenario("trial_light: {exposure: -1}\n", "x.yaml"), Contains("exposure"));
+}
+
+TEST_CASE("A world without a part of its conditions has that part as in the ideal world, the rest unchanged",
+          "[trials][conditions]") {
+  const ConditionLevels ideal = ConditionLevels::of(Conditions::ideal);
+  const ConditionLevels real = ConditionLevels::of(Conditions::realistic);
+  const ConditionLevels a = real.without(ConditionPart::camera_offsets);
+  CHECK(a.camera_yaw_deg == 0);
+  CHECK(a.camera_pitch_deg == 0);
+  CHECK(a.camera_roll_deg == 0);
+  CHECK(a.neck_height_m == 0);
+  CHECK(a.torso_pitch_deg == real.torso_pitch_deg);
+  CHECK(a.percept_pitch_deg == real.percept_pitch_deg);
+  const ConditionLevels b = real.without(ConditionPart::body_motion);
+  CHECK(b.torso_pitch_deg == 0);
+  CHECK(b.torso_roll_deg == 0);
+  CHECK(b.camera_bob_m == 0);
+  CHECK(b.camera_pitch_deg == real.camera_pitch_deg);
+  const ConditionLevels c = real.without(ConditionPart::camera_response);
+  REQUIRE(c.camera);
+  CHECK_FALSE(c.camera->auto_exposure);
+  CHECK_FALSE(c.camera->auto_white_balance);
+  CHECK_FALSE(c.camera->vignetting);
+  CHECK_FALSE(c.camera->motion_blur);
+  CHECK(c.camera->sensor_noise == real.camera->sensor_noise);
+  CHECK(c.camera->lens_distortion == real.camera->lens_distortion);
+  const ConditionLevels d = real.without(ConditionPart::lens);
+  CHECK_FALSE(d.camera->lens_distortion);
+  CHECK(d.camera->auto_exposure == real.camera->auto_exposure);
+  CHECK_FALSE(real.without(ConditionPart::crowd).crowd);
+  CHECK(real.without(ConditionPart::crowd).field_robots);
+  CHECK_FALSE(real.without(ConditionPart::field_robots).field_robots);
+  const ConditionLevels e = real.without(ConditionPart::percept_errors);
+  CHECK(e.percept_miss == ideal.percept_miss);
+  CHECK(e.percept_false_positive == ideal.percept_false_positive);
+  CHECK(e.percept_pitch_deg == real.percept_pitch_deg);
+  const ConditionLevels f = real.without(ConditionPart::percept_residual);
+  CHECK(f.percept_pitch_deg == 0);
+  CHECK(f.percept_roll_walking_deg == 0);
+  CHECK(f.percept_miss == real.percept_miss);
+  const ConditionLevels g = real.without(ConditionPart::light);
+  CHECK(g.light_drift == 0);
+  CHECK(g.light_gradient == 0);
+  const ConditionLevels h = real.without(ConditionPart::head_readings);
+  CHECK(h.head_reading_sigma_deg == 0);
+  CHECK(h.head_reading_latency_s == 0);
+  CHECK(h.observe_after_command_s == real.observe_after_command_s);
+  // Every world without a part is still one that runs.
+  for (const auto& [name, part] : EnumNames<ConditionPart>::values) {
+    const ConditionLevels l = real.without(part);
+    if (l.camera) CHECK_NOTHROW(l.camera->validate());
+    if (l.crowd) CHECK_NOTHROW(l.crowd->validate());
+    if (l.field_robots) CHECK_NOTHROW(l.field_robots->validate());
+  }
+}
+
+TEST_CASE("Scenario files and the trials turn parts of the conditions off", "[trials][conditions][scenario]") {
+  const Scenario s = parse_scenario("conditions_without: [lens, crowd]\n", "x.yaml");
+  REQUIRE(s.conditions_without.size() == 2);
+  CHECK_FALSE(s.levels().crowd);
+  CHECK_FALSE(s.levels().camera->lens_distortion);
+  CHECK(s.levels().camera->auto_exposure);
+  CHECK(parse_scenario("conditions_without: []\n", "x.yaml").conditions_without.empty());
+  CHECK_THROWS_WITH(parse_scenario("conditions_without: [fog]\n", "x.yaml"),
+                    Contains("conditions_without[0]") && Contains("fog") && Contains("field_robots"));
+  CHECK_THROWS_WITH(parse_scenario("conditions_without: lens\n", "x.yaml"),
+                    Contains("conditions_without") && Contains("sequence"));
+  // Turned off in a trial, a part is gone from what the robot sees: without people and robots the
+  // camera image changes and nothing is passed on as an obstacle, the percepts stay as they were.
+  Scenario t = testing::shortened_scenario("wrong-side-head", 2.0, 0.5);
+  t.training_s = 2.0;
+  t.conditions = Conditions::realistic;
+  const TrialWorld world = make_world(t, 1);
+  const auto images = [&](const Scenario& sc) {  // every frame's image, side by side
+    std::vector<cv::Mat> all;
+    TrialObserver obs;
+    for (int k = -20; k <= 5; ++k) obs.image_times.push_back(0.1 * k);
+    obs.on_frame = [&](const FrameRecord& f) {
+      if (!f.image.empty()) all.push_back(f.image.clone());
+    };
+    run_trial(sc, world, 3, obs);
+    cv::Mat out;
+    if (!all.empty()) cv::hconcat(all, out);
+    return out;
+  };
+  const cv::Mat with = images(t);
+  t.conditions_without = {ConditionPart::crowd, ConditionPart::field_robots};
+  const cv::Mat without = images(t);
+  REQUIRE_FALSE(with.empty());
+  REQUIRE(with.size() == without.size());
+  CHECK(cv::norm(with, without, cv::NORM_L1) > 0);
+  t.conditions_without = {ConditionPart::light};
+  CHECK(cv::norm(images(t), with, cv::NORM_L1) > 0);
 }

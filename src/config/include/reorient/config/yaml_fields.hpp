@@ -63,18 +63,21 @@ class YamlFields {
   /// `names`: any range of std::pair<const char*, E> (e.g. a std::array), or a braced list.
   template <class E, class Names>
   YamlFields& get_enum(const char* key, E& value, const Names& names) {
+    if (const YAML::Node* node = find(key)) value = read_enum<E>(*node, key_path(key), names);
+    return *this;
+  }
+
+  /// Reads `key`, a YAML sequence of any length (possibly empty), as names in `names` (see get_enum).
+  template <class E, class Names>
+  YamlFields& get_enum_list(const char* key, std::vector<E>& values, const Names& names) {
     const YAML::Node* node = find(key);
     if (!node) return *this;
-    const std::string text = read<std::string>(*node, key_path(key));
-    std::string allowed;
-    for (const auto& [name, e] : names) {
-      if (text == name) {
-        value = e;
-        return *this;
-      }
-      allowed += allowed.empty() ? std::string(name) : std::string(", ") + name;
-    }
-    fail(*node, key_path(key), "unknown value (allowed: " + allowed + ")", text);
+    if (!node->IsSequence()) fail(*node, key_path(key), "expected a sequence", node->IsScalar() ? node->Scalar() : "");
+    values.clear();
+    std::size_t i = 0;
+    for (const YAML::Node& item : *node)
+      values.push_back(read_enum<E>(item, key_path(key) + "[" + std::to_string(i++) + "]", names));
+    return *this;
   }
   template <class E>
   YamlFields& get_enum(const char* key, E& value, std::initializer_list<std::pair<const char*, E>> names) {
@@ -116,6 +119,17 @@ class YamlFields {
   bool read_bool(const YAML::Node& node, const std::string& path) const;
   std::string read_string(const YAML::Node& node, const std::string& path) const;
   std::vector<YAML::Node> read_sequence(const YAML::Node& node, const std::string& path, std::size_t size) const;
+
+  template <class E, class Names>
+  E read_enum(const YAML::Node& node, const std::string& path, const Names& names) const {
+    const std::string text = read<std::string>(node, path);
+    std::string allowed;
+    for (const auto& [name, e] : names) {
+      if (text == name) return e;
+      allowed += allowed.empty() ? std::string(name) : std::string(", ") + name;
+    }
+    fail(node, path, "unknown value (allowed: " + allowed + ")", text);
+  }
 
   template <class T>
   struct is_std_array : std::false_type {};

@@ -33,6 +33,22 @@ namespace reorient::sim {
 
 enum class Conditions { ideal, realistic, harsh };
 
+/// One part of the conditions, to run a world without it (which part of the world does what to a
+/// result): ConditionLevels::without. Each names the fields of ConditionLevels it resets to the ideal
+/// world's.
+enum class ConditionPart {
+  camera_offsets,    ///< camera_*_deg, neck_height_m: the camera where the configuration says
+  body_motion,       ///< torso_*_deg, camera_bob_m: an upright torso while walking
+  head_readings,     ///< head_reading_*: exact, current joint readings
+  camera_response,   ///< auto exposure, auto white balance, vignetting, motion blur (noise and lens stay)
+  lens,              ///< the lens distortion
+  light,             ///< light_drift, light_gradient (a scenario's trial_light stays)
+  crowd,             ///< nobody in the hall
+  field_robots,      ///< no other robot on the field
+  percept_residual,  ///< percept_*_deg: percepts from the true camera
+  percept_errors,    ///< percept_miss, percept_false_positive at the ideal world's rates
+};
+
 }  // namespace reorient::sim
 
 namespace reorient {
@@ -42,6 +58,21 @@ struct EnumNames<sim::Conditions> {
     {"ideal", sim::Conditions::ideal},
     {"realistic", sim::Conditions::realistic},
     {"harsh", sim::Conditions::harsh},
+  }};
+};
+template <>
+struct EnumNames<sim::ConditionPart> {
+  static constexpr std::array<std::pair<const char*, sim::ConditionPart>, 10> values{{
+    {"camera_offsets", sim::ConditionPart::camera_offsets},
+    {"body_motion", sim::ConditionPart::body_motion},
+    {"head_readings", sim::ConditionPart::head_readings},
+    {"camera_response", sim::ConditionPart::camera_response},
+    {"lens", sim::ConditionPart::lens},
+    {"light", sim::ConditionPart::light},
+    {"crowd", sim::ConditionPart::crowd},
+    {"field_robots", sim::ConditionPart::field_robots},
+    {"percept_residual", sim::ConditionPart::percept_residual},
+    {"percept_errors", sim::ConditionPart::percept_errors},
   }};
 };
 }  // namespace reorient
@@ -81,6 +112,9 @@ struct ConditionLevels {
   double observe_after_command_s{10};
 
   static ConditionLevels of(Conditions c);
+
+  /// These levels with `part` as in the ideal world (the others unchanged).
+  ConditionLevels without(ConditionPart part) const;
 
   /// The factor light_drift puts on the scene's light at run time t, for a drift of phase `phase` (rad).
   double drift_exposure(double t, double phase) const;

@@ -27,6 +27,7 @@ struct Summary {
 struct BatchStats {
   std::string scenario;
   Conditions conditions{Conditions::realistic};  ///< the scenario's
+  std::vector<sim::ConditionPart> conditions_without;  ///< the scenario's
   int trials{0};
   int correct{0};
   int flip{0};   ///< trials whose first command was a flip

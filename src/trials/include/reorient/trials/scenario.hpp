@@ -138,6 +138,9 @@ struct Scenario {
   std::optional<double> observe_after_command_s;
   /// How far the world is from an ideal one (conditions.hpp).
   Conditions conditions{Conditions::realistic};
+  /// Parts of those conditions turned off (ConditionLevels::without): to tell which part of the world
+  /// causes a result. Empty: all of them.
+  std::vector<sim::ConditionPart> conditions_without;
   /// The light of the trial phase is not the light of training: from the trial's start, `exposure`
   /// multiplies the scene's linear light and `white_balance` shifts the delivered image's chroma
   /// (dCb, dCr in 8-bit levels), on top of the conditions' drift. Absent: the same light.
@@ -156,6 +159,8 @@ struct Scenario {
   /// injection gate.
   std::optional<RobotConfig> robot;
 
+  /// The levels of `conditions` without the parts in `conditions_without`.
+  ConditionLevels levels() const;
   /// observe_after_command_s, or the conditions' default for it.
   double observe_after_s() const;
   /// training_walk, or the conditions' default for it (none in the ideal world or the arena).
