@@ -64,12 +64,12 @@ class Run {
       const Eigen::Vector2d center = w.arena_geometry ? w.arena_geometry->center() : Eigen::Vector2d::Zero();
       crowd_.emplace(w.room, half, center, *levels_.crowd, stream_seed(seed, 11));
     }
-    if (levels_.field_robots) {
+    // Robots walk on the SPL field's rectangle; an arena's floor is a polygon with pillars, which
+    // FieldRobots does not keep to, so the arena stays free of them.
+    if (levels_.field_robots && !world.world.arena_geometry) {
       const sim::World& w = world.world;
-      const Eigen::Vector2d half = w.arena_geometry ? w.arena_geometry->half_extent()
-                                                    : Eigen::Vector2d(w.field.half_length(), w.field.half_width());
-      const Eigen::Vector2d center = w.arena_geometry ? w.arena_geometry->center() : Eigen::Vector2d::Zero();
-      field_robots_.emplace(half, center, *levels_.field_robots, stream_seed(seed, 12), body_.truth().translation());
+      field_robots_.emplace(Eigen::Vector2d(w.field.half_length(), w.field.half_width()), Eigen::Vector2d::Zero(),
+                            *levels_.field_robots, stream_seed(seed, 12), body_.truth().translation());
       scene_.emplace(w);
     }
     if (observer_)
