@@ -70,7 +70,9 @@ class Run {
       const sim::World& w = world.world;
       field_robots_.emplace(Eigen::Vector2d(w.field.half_length(), w.field.half_width()), Eigen::Vector2d::Zero(),
                             *levels_.field_robots, stream_seed(seed, 12), body_.truth().translation());
+      // The hall's own robots first, the field robots after them: each frame rewrites only the latter.
       scene_.emplace(w);
+      scene_->robots.insert(scene_->robots.end(), field_robots_->robots().begin(), field_robots_->robots().end());
     }
     if (observer_)
       for (double t : observer_->image_times)
@@ -254,14 +256,13 @@ class Run {
     const std::vector<sim::Person>& people = crowd_ ? crowd_->people() : nobody;
     const CameraExtrinsicsd seen = true_extrinsics(mount, offsets_, sway_at(levels_, t, walking()), true_yaw, true_pitch);
     if (field_robots_) {
-      scene_->robots = world_.world.robots;
       const auto& others = field_robots_->robots();
-      scene_->robots.insert(scene_->robots.end(), others.begin(), others.end());
+      std::copy(others.begin(), others.end(), scene_->robots.end() - static_cast<std::ptrdiff_t>(others.size()));
     }
-    cv::Mat bgr = sim::render(scene_ ? *scene_ : world_.world, truth, camera_, seen, rp,
-                              frame_seed_ + static_cast<std::uint32_t>(frame_), people);
+    const sim::World& scene = scene_ ? *scene_ : world_.world;
+    cv::Mat bgr = sim::render(scene, truth, camera_, seen, rp, frame_seed_ + static_cast<std::uint32_t>(frame_), people);
     in.obstacles = sim::detected_obstacles(people, truth, levels_.obstacle_range_m);
-    if (scene_) sim::detect_obstacles(scene_->robots, truth, levels_.obstacle_range_m, in.obstacles);
+    if (scene_) sim::detect_obstacles(scene.robots, truth, levels_.obstacle_range_m, in.obstacles);
     response_->apply(bgr, light(t, trial_phase), std::abs(true_yaw - last_true_yaw_) / dt, dt);
     return bgr;
   }
@@ -309,7 +310,8 @@ class Run {
   double last_true_yaw_{0};
   std::optional<sim::Crowd> crowd_;  ///< absent in an empty hall
   std::optional<sim::FieldRobots> field_robots_;  ///< absent when the robot is alone on the field
-  std::optional<sim::World> scene_;  ///< the hall with the field robots where they are now; absent without them
+  /// The hall with its own robots and the field robots where they are now; present with field_robots_.
+  std::optional<sim::World> scene_;
 };
 
 /// A command is right when it is a flip that moved a wrong estimate onto the true twin, or a purge of a
