@@ -86,7 +86,8 @@ if(REORIENT_BUILD_BENCHMARKS)
 endif()
 
 # The configuration wing: the strict YAML field reader and the robot configuration files.
-reorient_test(config_tests LIBS reorient::config SOURCES config/yaml_fields_test.cpp config/robot_config_test.cpp)
+reorient_test(config_tests LIBS reorient::config SOURCES config/yaml_fields_test.cpp config/robot_config_test.cpp
+  config/thesis_mode_test.cpp)
 
 # Landmark localization (core) and the map → landmark-map conversion (map wing): the hexagonal arena.
 reorient_test(landmark_tests LIBS reorient::symmetry reorient::sim_percepts SOURCES

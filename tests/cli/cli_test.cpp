@@ -249,10 +249,16 @@ TEST_CASE("replay reruns the stream simulate recorded bit for bit and reads othe
   CHECK_THAT(human.out, Catch::Contains("bit-identical: yes") && Catch::Contains("e_mθ trial phase") &&
                             Catch::Contains("300 training"));
 
-  // The recording ran the default configuration, which thesis.yaml writes out: the same confidences.
+  // The recording ran the default configuration (an empty file): the same confidences. thesis.yaml
+  // counts particles and keeps α constant (thesis mode): other confidences.
+  const fs::path empty = dir / "empty.yaml";
+  std::ofstream(empty) << "# the defaults\n";
+  const Run defaults = run("replay '" + stream + "' --config '" + empty.string() + "' --json", false);
+  REQUIRE(defaults.status == 0);
+  CHECK(nlohmann::json::parse(defaults.out).at("bit_identical") == true);
   const Run thesis = run("replay '" + stream + "' --config examples/spl_nao/config/thesis.yaml --json", false);
   REQUIRE(thesis.status == 0);
-  CHECK(nlohmann::json::parse(thesis.out).at("bit_identical") == true);
+  CHECK(nlohmann::json::parse(thesis.out).at("bit_identical") == false);
   // Our configuration turns F^R about the twin cameras and adds the contrast evidence: other confidences.
   const Run ours = run("replay '" + stream + "' --config examples/spl_nao/config/ours.yaml --json", false);
   REQUIRE(ours.status == 0);

@@ -14,6 +14,7 @@
 #include "reorient/features/room_awareness/training_guard.hpp"
 #include "reorient/features/room_awareness/twin_aware_motion.hpp"
 #include "reorient/features/room_awareness/twin_contrast_monitor.hpp"
+#include "reorient/features/room_awareness/twin_likelihood.hpp"
 
 using Catch::Matchers::Contains;
 using reorient::InputError;
@@ -21,6 +22,7 @@ using reorient::RobotConfig;
 using reorient::TrainingGuardParams;
 using reorient::TwinAwareMotionParams;
 using reorient::TwinContrastParams;
+using reorient::TwinLikelihoodParams;
 
 namespace {
 
@@ -61,7 +63,8 @@ RobotConfig random_valid_config() {
   ra.filter.distance.kind =
       one_of(reorient::ViewDistanceKind::ssd, reorient::ViewDistanceKind::chi2, reorient::ViewDistanceKind::patch);
   ra.filter.distance.patch_norm = one_of(reorient::HistogramNorm::ssd, reorient::HistogramNorm::chi2);
-  ra.filter.distance.unseen = one_of(reorient::UnseenTiles::skip, reorient::UnseenTiles::penalty);
+  ra.filter.distance.unseen =
+      one_of(reorient::UnseenTiles::skip, reorient::UnseenTiles::penalty, reorient::UnseenTiles::empty);
   ra.filter.distance.unseen_penalty = in(0.0, 2.0);
   ra.filter.motion.model = one_of(reorient::ViewMotionModel::about_camera, reorient::ViewMotionModel::about_center,
                                   reorient::ViewMotionModel::static_noise);
@@ -75,6 +78,7 @@ RobotConfig random_valid_config() {
   ra.filter.initial_theta = in(-kPi, kPi);
   ra.confidence.window = in(0.01, 1.0);
   ra.confidence.average_cycles = in(1, 100);
+  ra.confidence.measure = one_of(reorient::ConfidenceMeasure::weights, reorient::ConfidenceMeasure::counts);
   ra.landmark_fraction = in(0.0, 1.0);
   ra.seed = *rc::gen::arbitrary<std::uint32_t>();
   // Each optional component present or absent, with random parameters when present.
@@ -89,6 +93,20 @@ RobotConfig random_valid_config() {
   }
   if (*rc::gen::arbitrary<bool>())
     ra.components.set(TrainingGuardParams<double>{in(1e-3, 2.0), in(1, 100)});
+  if (*rc::gen::arbitrary<bool>()) {
+    TwinLikelihoodParams<double> tl;
+    tl.noise = in(1e-3, 0.5);
+    tl.min_count = in(1, 50);
+    tl.outlier = in(0.0, 0.99);
+    tl.outlier_sigma = in(0.01, 1.0);
+    tl.clip = in(0.1, 50.0);
+    tl.confirm = in(0.1, 50.0);
+    tl.temperature = in(0.1, 20.0);
+    tl.average_cycles = in(1, 100);
+    if (*rc::gen::arbitrary<bool>()) tl.gate.emplace();
+    if (*rc::gen::arbitrary<bool>()) tl.pause_training = reorient::TwinLikelihoodPauseParams<double>{in(0.0, 10.0)};
+    ra.components.set(tl);
+  }
   if (*rc::gen::arbitrary<bool>()) c.controller.ambiguity_pause.emplace();
 
   c.controller.flip_threshold = in(0.01, 1.0);
@@ -190,29 +208,6 @@ TEST_CASE("Random valid configurations round-trip through to_yaml exactly", "[co
     RC_ASSERT(back == c);
     RC_ASSERT(reorient::to_yaml(back) == reorient::to_yaml(c));
   });
-}
-
-TEST_CASE("The thesis configuration file", "[config][robot_config]") {
-  const RobotConfig c = reorient::load_robot_config(REORIENT_SOURCE_DIR "/examples/spl_nao/config/thesis.yaml");
-  const auto& ra = c.room_awareness;
-  CHECK(ra.cylinder.radius == 4.0);
-  CHECK(ra.cylinder.rows == 2);
-  CHECK(ra.cylinder.columns == 26);
-  CHECK(ra.filter.particles == 100);
-  CHECK(ra.filter.distance.kind == reorient::ViewDistanceKind::ssd);
-  CHECK(ra.filter.motion.model == reorient::ViewMotionModel::about_camera);
-  CHECK(ra.filter.motion.alpha == 0.02);
-  CHECK(ra.filter.resample_rate == 0.02);
-  CHECK(ra.filter.injection);
-  CHECK(ra.filter.injection_rate == 0.01);
-  // No optional component: F^R about the estimated camera only, every trusted view learnt, no contrast.
-  CHECK_FALSE(ra.components.get<TwinAwareMotionParams<double>>());
-  CHECK_FALSE(ra.components.get<TwinContrastParams<double>>());
-  CHECK_FALSE(ra.components.get<TrainingGuardParams<double>>());
-  CHECK_FALSE(c.controller.ambiguity_pause);
-  // thesis.yaml is the library's default configuration written out (docs/configuration.md); if a
-  // default moves away from it, this says so.
-  CHECK(c == RobotConfig{});
 }
 
 TEST_CASE("Our configuration file is the library default with four components on", "[config][robot_config]") {

@@ -16,7 +16,8 @@
 /// (0, col(t) − col(v)) for the column-only kinds ssd and chi2. Every perceived tile k at (row_k, col_k)
 /// is paired with model tile (row_k + Δrow, (col_k + Δcol) mod columns). A pair is *matched* when that
 /// row exists and the model tile has been seen; it then contributes f(m, h_k). Unmatched tiles are either
-/// skipped (UnseenTiles::skip) or contribute `unseen_penalty` each (UnseenTiles::penalty). The distance is
+/// skipped (UnseenTiles::skip) or contribute `unseen_penalty` each (UnseenTiles::penalty); with
+/// UnseenTiles::empty a pair on an untrained tile is matched against the empty histogram. The distance is
 /// the mean over the contributing tiles:
 ///
 ///     d_t = ( Σ_matched f(m, h_k) + [penalty] · unseen_penalty · #unmatched ) / #contributing
@@ -79,12 +80,18 @@ struct EnumNames<ViewDistanceKind> {
 enum class UnseenTiles {
   skip,     ///< nothing: the mean is over matched tiles only
   penalty,  ///< `unseen_penalty`, counted like a matched tile
+  /// An untrained tile holds the empty histogram, f(0, h), counted like a matched tile: a model that
+  /// starts at zero before its first sight is copied (§3.4.3), with eq. 3.23 summing every perceived
+  /// tile — the literal reading of the thesis, which does not say what an untrained tile contributes.
+  /// A pair shifted off the band is skipped.
+  empty,
 };
 template <>
 struct EnumNames<UnseenTiles> {
-  static constexpr std::array<std::pair<const char*, UnseenTiles>, 2> values{{
+  static constexpr std::array<std::pair<const char*, UnseenTiles>, 3> values{{
     {"skip", UnseenTiles::skip},
     {"penalty", UnseenTiles::penalty},
+    {"empty", UnseenTiles::empty},
   }};
 };
 
@@ -168,7 +175,12 @@ Scalar shifted_patch_distance(const Cylinder<Scalar>& cylinder, const Background
     // Cylinder::tile wraps the column: the modulo eq. 3.23 omits (§3.5.2).
     const int t = cylinder.tile(row, cylinder.column_of(id) + dcol);
     if (!model.seen(t)) {
-      ++unmatched;
+      if (params.unseen == UnseenTiles::empty) {
+        sum += histogram_distance(norm, ColourHistogram<Scalar>::Zero().eval(), h);
+        ++contributing;
+      } else {
+        ++unmatched;
+      }
       continue;
     }
     sum += histogram_distance(norm, model.mean(t), h);

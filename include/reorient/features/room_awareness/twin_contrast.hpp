@@ -56,6 +56,8 @@ void twin_distances(const Cylinder<Scalar>& cylinder, const BackgroundModel<Scal
         sum += ssd_distance(model.mean(t), h);
       } else if (distance.unseen == UnseenTiles::penalty) {
         sum += distance.unseen_penalty;
+      } else if (distance.unseen == UnseenTiles::empty) {
+        sum += h.squaredNorm();  // f_ssd(0, h)
       } else {
         continue;
       }

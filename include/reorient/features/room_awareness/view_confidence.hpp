@@ -7,7 +7,11 @@
 /// (expected_view_point). The twin g_m·P̂ carries its camera along the rotation about the cylinder centre,
 /// so its expected view point is θ_m = θ₀ + 2πm/n — the column shift m·columns/n of Cylinder::rotate_column,
 /// which is why the column count must be a multiple of n. The raw confidence r_m is the fraction of the
-/// particles' weight within ±window of θ_m. The window is clamped to π/n so that no particle counts for
+/// particles' weight within ±window of θ_m (`measure: weights`), or the fraction of the particles there
+/// (`measure: counts`, the thesis' "counting particles", §3.6). The two differ in what they remember:
+/// after the measurement the weights describe this frame only (view_filter.hpp), while the particles
+/// themselves change by the resample and injection rates per frame (2 % + 1 % in §4.3), so counts carry
+/// the filter's memory and weights follow the current frame. The window is clamped to π/n so that no particle counts for
 /// two twins; the r_m then sum to at most 1, the rest being weight that agrees with no twin.
 ///
 /// Smoothing and hysteresis (§3.6.1, Fig. 3.23). The confidence c_m is the moving average of r_m over
@@ -27,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "reorient/enum_names.hpp"
 #include "reorient/error.hpp"
 #include "reorient/features/room_awareness/cylinder.hpp"
 #include "reorient/features/room_awareness/view_particle.hpp"
@@ -35,6 +40,19 @@
 
 namespace reorient {
 
+/// What the raw view confidence r_m measures (file comment).
+enum class ConfidenceMeasure {
+  weights,  ///< the fraction of this frame's particle weight
+  counts,   ///< the fraction of the particles (§3.6)
+};
+template <>
+struct EnumNames<ConfidenceMeasure> {
+  static constexpr std::array<std::pair<const char*, ConfidenceMeasure>, 2> values{{
+      {"weights", ConfidenceMeasure::weights},
+      {"counts", ConfidenceMeasure::counts},
+  }};
+};
+
 template <class Scalar>
 struct ViewConfidenceParams {
   /// rad, half-width of the window about each twin's expected view point (clamped to π/n). 0.3 rad
@@ -42,6 +60,7 @@ struct ViewConfidenceParams {
   /// ~0.3 m and ~10° while keeping the twins of a 6-fold room apart.
   Scalar window{0.3};
   int average_cycles{10};  ///< cycles in the moving average (≈ 0.3 s at 30 fps)
+  ConfidenceMeasure measure{ConfidenceMeasure::weights};
 
   void validate() const {
     using std::isfinite;
@@ -52,10 +71,12 @@ struct ViewConfidenceParams {
   }
 };
 
-/// Raw view confidences r_m (see the file comment), m = 0 … n−1, written into `out` (resized to n).
+/// Raw view confidences r_m (see the file comment), m = 0 … n−1, written into `out` (resized to n);
+/// each particle counts with its weight, or with 1 for ConfidenceMeasure::counts.
 template <class Scalar>
 void view_weight_fractions(const std::vector<ViewParticle<Scalar>>& particles, Scalar expected_theta, int order,
-                           Scalar window, std::vector<Scalar>& out) {
+                           Scalar window, std::vector<Scalar>& out,
+                           ConfidenceMeasure measure = ConfidenceMeasure::weights) {
   using std::abs;
   using std::floor;
   using std::isfinite;
@@ -67,11 +88,12 @@ void view_weight_fractions(const std::vector<ViewParticle<Scalar>>& particles, S
   out.assign(static_cast<std::size_t>(order), Scalar(0));
   Scalar total(0);
   for (const auto& p : particles) {
-    total += p.weight;
+    const Scalar w = measure == ConfidenceMeasure::counts ? Scalar(1) : p.weight;
+    total += w;
     // Nearest twin by rounding the offset to whole steps; one comparison instead of n.
     const Scalar d = angle_diff(p.theta, expected_theta);
     const int m = static_cast<int>(floor(d / step + Scalar(0.5)));
-    if (abs(d - Scalar(m) * step) <= half) out[static_cast<std::size_t>(((m % order) + order) % order)] += p.weight;
+    if (abs(d - Scalar(m) * step) <= half) out[static_cast<std::size_t>(((m % order) + order) % order)] += w;
   }
   if (total > Scalar(0))
     for (auto& v : out) v /= total;
@@ -101,7 +123,7 @@ class ViewConfidence {
 
   /// Pushes this cycle's raw confidences for the estimate whose expected view point is `expected_theta`.
   void update(const std::vector<ViewParticle<Scalar>>& particles, Scalar expected_theta) {
-    view_weight_fractions(particles, expected_theta, order_, params_.window, raw_);
+    view_weight_fractions(particles, expected_theta, order_, params_.window, raw_, params_.measure);
     const std::size_t n = static_cast<std::size_t>(order_);
     // The history is kept per twin of a reference estimate; offset_ maps the current estimate's twin m
     // to it (relabel).

@@ -29,6 +29,7 @@
 #include "reorient/features/room_awareness/training_guard.hpp"
 #include "reorient/features/room_awareness/twin_aware_motion.hpp"
 #include "reorient/features/room_awareness/twin_contrast_monitor.hpp"
+#include "reorient/features/room_awareness/twin_likelihood.hpp"
 #include "reorient/features/symmetry_breaking_feature.hpp"
 #include "reorient/features/team_ball.hpp"
 
@@ -106,6 +107,20 @@ void twin_contrast_fields(V& v, P&... p) {
 }
 
 template <class V, class... P>
+void twin_likelihood_fields(V& v, P&... p) {
+  v.field("noise", p.noise...);
+  v.field("min_count", p.min_count...);
+  v.field("outlier", p.outlier...);
+  v.field("outlier_sigma", p.outlier_sigma...);
+  v.field("clip", p.clip...);
+  v.field("confirm", p.confirm...);
+  v.field("temperature", p.temperature...);
+  v.field("average_cycles", p.average_cycles...);
+  v.component("gate", [](auto&, auto&...) {}, p.gate...);
+  v.component("pause_training", [](auto& s, auto&... q) { s.field("below", q.below...); }, p.pause_training...);
+}
+
+template <class V, class... P>
 void room_awareness_fields(V& v, P&... p) {
   v.section("cylinder", [&](auto& s) { cylinder_fields(s, p.cylinder...); });
   v.field("model_window", p.model_window...);
@@ -113,6 +128,7 @@ void room_awareness_fields(V& v, P&... p) {
   v.section("confidence", [&](auto& s) {
     s.field("window", p.confidence.window...);
     s.field("average_cycles", p.confidence.average_cycles...);
+    s.choice("measure", p.confidence.measure...);
   });
   v.field("min_trained_fraction", p.min_trained_fraction...);
   v.field("landmark_fraction", p.landmark_fraction...);
@@ -125,6 +141,8 @@ void room_awareness_fields(V& v, P&... p) {
     s.field("max_distance", g.max_distance...);
     s.field("min_count", g.min_count...);
   }, component_slot<TrainingGuardParams>(p.components)...);
+  v.component("twin_likelihood", [](auto& s, auto&... c) { twin_likelihood_fields(s, c...); },
+              component_slot<TwinLikelihoodParams>(p.components)...);
 }
 
 template <class V, class... P>
