@@ -54,6 +54,7 @@ reorient_test(room_awareness_tests LIBS reorient::core SOURCES
   room_awareness/view_filter_test.cpp
   room_awareness/features_test.cpp
   room_awareness/twin_contrast_test.cpp
+  room_awareness/twin_likelihood_test.cpp
   room_awareness/components_test.cpp
   room_awareness/background_model_test.cpp)
 

@@ -573,3 +573,79 @@ TEST_CASE("Order 1 has no twins so nothing is ever commanded", "[behaviour]") {
     CHECK(d.train_background);
   }
 }
+
+// Adversarial evidence: whatever the features say — alternating, ambiguous, slowly drifting, or
+// favouring a wrong twin for fewer than min_cycles cycles — the controller keeps its contract.
+namespace {
+
+enum class Adversary { alternating, ambiguous, drifting, short_bursts, random };
+
+SymmetryEvidence<double> adversarial(Adversary kind, int n, int cycle, std::mt19937& rng, int min_cycles) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> c(static_cast<std::size_t>(n), 0.0);
+  switch (kind) {
+    case Adversary::alternating:  // the winner changes every cycle
+      c[static_cast<std::size_t>(cycle % n)] = 0.95;
+      break;
+    case Adversary::ambiguous:  // near-equal confidences
+      for (auto& v : c) v = 1.0 / n + 0.05 * (u(rng) - 0.5);
+      break;
+    case Adversary::drifting: {  // the winner drifts slowly round the orbit
+      const double phase = 0.002 * cycle * n;
+      for (int m = 0; m < n; ++m) {
+        const double d = std::fmod(std::abs(phase - m) + n, double(n));
+        c[static_cast<std::size_t>(m)] = std::exp(-3.0 * std::min(d, n - d));
+      }
+      break;
+    }
+    case Adversary::short_bursts:  // a wrong twin for min_cycles − 1 cycles, then the estimate
+      c[static_cast<std::size_t>(cycle % min_cycles == min_cycles - 1 ? 0 : 1 + (cycle / min_cycles) % (n - 1))] = 0.95;
+      break;
+    case Adversary::random:
+      for (auto& v : c) v = u(rng);
+      break;
+  }
+  double sum = 0;
+  for (const double v : c) sum += v;
+  for (auto& v : c) v = sum > 0 ? v / sum : 1.0 / n;
+  return evidence(c, true);
+}
+
+}  // namespace
+
+TEST_CASE("Adversarial evidence never makes the controller flip twice within the cooldown, flip while the "
+          "estimate is favoured, purge while it is not, or oscillate",
+          "[behaviour][property]") {
+  rc::prop("controller contract under adversarial evidence", [] {
+    const int n = *rc::gen::inRange(2, 7);
+    const auto kind = *rc::gen::element(Adversary::alternating, Adversary::ambiguous, Adversary::drifting,
+                                        Adversary::short_bursts, Adversary::random);
+    std::mt19937 rng(*rc::gen::arbitrary<std::uint32_t>());
+    ReorientationControllerParams<double> p;
+    Controller c(n, p);
+    std::optional<double> last_command;
+    int flips = 0;
+    for (int k = 0; k < 3000; ++k) {
+      const double t = k * kDt;
+      const auto e = adversarial(kind, n, k, rng, p.min_cycles);
+      const auto d = c.step(input(e, t));
+      if (d.command == Command::none) continue;
+      if (last_command) RC_ASSERT(t - *last_command >= p.cooldown_s);
+      last_command = t;
+      const double c0 = e.confidence[0];
+      double best_other = 0;
+      for (int m = 1; m < n; ++m) best_other = std::max(best_other, e.confidence[static_cast<std::size_t>(m)]);
+      if (d.command == Command::flip) {
+        ++flips;
+        RC_ASSERT(e.confidence[static_cast<std::size_t>(d.m)] > c0 + p.margin);  // never while the estimate is favoured
+      } else {
+        RC_ASSERT(c0 > best_other + p.margin);  // never purge while a twin is as likely
+      }
+    }
+    // Evidence that never holds one twin for min_cycles cycles gives no flip at all.
+    if (kind == Adversary::alternating || kind == Adversary::ambiguous || kind == Adversary::short_bursts)
+      RC_ASSERT(flips == 0);
+    // No oscillation: at most one flip per cooldown over the run.
+    RC_ASSERT(flips <= static_cast<int>(3000 * kDt / p.cooldown_s) + 1);
+  });
+}

@@ -7,28 +7,35 @@
 /// The view confidences say which twin's expected view point the view filter's belief is nearest to.
 /// They cannot say "none of them": a view of a wall never trained, an occluded view or a view under
 /// changed light still leaves the particles somewhere, most often where the estimate put them, and the
-/// estimate is confirmed. This component asks instead, per twin m, whether the perception is explained
-/// by what the model learnt at the tiles twin m expects, *better than by a background hypothesis*
-/// ("some other part of this hall, or something not in the model at all"). docs/room-awareness.md
-/// ("Evidence that knows what it has not seen") derives it; in short, per frame:
+/// estimate is confirmed. This component asks instead, per twin m, whether the perceived patch is
+/// explained by what the model learnt where twin m expects it *better than by a background hypothesis*
+/// ("the view is of some other part of this hall, or of something not in the model at all").
+/// docs/room-awareness.md ("Evidence that knows what it has not seen") derives it; per frame:
 ///
-///  * noise model: a perceived histogram h of model tile t is μ_t + ε, ε ~ N(0, diag(σ²_t + s²)), with μ_t,
-///    σ²_t the tile's learnt mean and per-bin variance (eq. 3.16–3.17) and s = `noise` the floor a tile
-///    seen a few times under steady light needs; only tiles seen at least `min_count` times predict;
-///  * background: p_∅(h) = (1 − ε) · mean over the trained tiles j of N(h; μ_j, σ²_j + s²)
-///                          + ε · N(h; 1/14, `outlier_sigma`²), ε = `outlier`;
-///  * per perceived tile k at estimate tile t_k and twin m, with t_m = rotate_tile(t_k, m):
-///        λ_m,k = max(−clip, log N(h_k; μ_{t_m}, σ²_{t_m} + s²) − log p_∅(h_k))   if t_m is trained,
-///        λ_m,k = 0 (no information: an untrained tile is as likely to show h as any tile)    otherwise;
-///    λ ≤ log(trained tiles / (1 − ε)), positive only where h matches t_m better than the hall at large;
-///  * per frame Λ_m = Σ_k λ_m,k, and Ā_m its exponential average over `average_cycles` frames.
+///  * tile noise: a perceived histogram h of model tile t is the tile's mean μ_t plus isotropic
+///    Student-t noise (ν = `dof`) of per-bin variance v_t = mean_b σ²_t,b + s², σ²_t,b the learnt
+///    variance (eq. 3.16–3.17), s = `noise`; with weight ε = `outlier` it is anything at all (a broad
+///    t about the flat histogram, σ = `outlier_sigma`): ℓ(h | t) = log[(1 − ε) t(h; μ_t, v_t) + ε b(h)].
+///    Only tiles seen at least `min_count` times predict; an untrained tile predicts ℓ_∅(h) below;
+///  * a tile of anywhere: ℓ_∅(h) = log[(1 − ε) mean over the trained tiles j of t(h; μ_j, v_j) + ε b(h)];
+///  * the patch at column shift c (the perceived tiles are labelled by the estimate's projection, so
+///    shift 0 is the estimate's own view and shift m·C/n twin m's): L(c) = Σ_k ℓ(h_k | tile(row_k, col_k + c));
+///  * twin m: the camera looks within ±`window_columns` of its expected shift (pose error, parallax):
+///        H_m = log mean_{|c − mC/n| ≤ w} e^{L(c)};
+///  * background: the view is anywhere on the wall, or its tiles are unrelated to the hall's layout:
+///        H_∅ = log[(1 − η) mean_c e^{L(c)} + η e^{Σ_k ℓ_∅(h_k)}],  η = `novelty`;
+///  * Λ_m = max(−B, H_m − H_∅), B = log(C / (2w + 1)) − log(1 − η) the most H_m − H_∅ can be, so a
+///    frame counts at most B either way; positive only when the patch fits twin m's expected view
+///    better than the wall at large and better than a random arrangement of its tiles; a positive Λ_m
+///    is scaled by the fraction of the perceived tiles whose twin-m tile is trained, so that support
+///    comes only from trained tiles that match (the wall fitting badly elsewhere is no support).
+///    Ā_m is their leaky sum over about `average_cycles` frames (Ā ← (1 − 1/W) Ā + Λ).
 ///
-/// State and evidence (state()):
+/// State and evidence (verdict()):
 ///  * confirmed(m): Ā_m ≥ `confirm` and Ā_m − Ā_m' ≥ `confirm` for every other twin m';
 ///  * ambiguous: some twin reaches `confirm` but another is within `confirm` of it (the hall looks
 ///    alike from these twins where the camera looks): contrast() = Ā_(1) − Ā_(2);
-///  * unknown: no twin reaches `confirm` — nothing the camera sees is explained by a trained tile under
-///    any twin better than by the background. The evidence is then unavailable: never support for the
+///  * unknown: no twin reaches `confirm`. The evidence is then unavailable: never support for the
 ///    estimate, never for a twin.
 /// Available (confirmed or ambiguous), c_m = exp((Ā_m − max Ā) / T) / Σ, T = `temperature`.
 ///
@@ -96,15 +103,20 @@ template <class Scalar>
 struct TwinLikelihoodParams {
   using Component = TwinLikelihood<Scalar>;
   /// histogram fraction per bin, > 0: s, the noise floor added to a tile's learnt standard deviation.
-  Scalar noise{0.05};
-  int min_count{5};  ///< sightings before a model tile predicts, in [1, model_window]
-  /// — [0, 1): weight ε of the broad component of the background (content not in the model).
+  Scalar noise{0.1};
+  Scalar dof{4};     ///< ν > 0 of the Student-t tile noise (heavy tails: a partly seen tile, a shadow)
+  int min_count{5};  ///< sightings before a model tile predicts, ≥ 1
+  /// — [0, 1): weight ε of "anything at all" in a tile's likelihood (occluders, glare).
   Scalar outlier{0.05};
-  Scalar outlier_sigma{0.3};  ///< histogram fraction per bin, > 0: σ of the broad component
-  Scalar clip{5};             ///< nats, > 0: the most one tile can count against a twin
-  Scalar confirm{8};          ///< nats, > 0: Ā a twin needs, and its lead over every other twin
-  Scalar temperature{4};      ///< nats, > 0: T of c_m
-  int average_cycles{10};     ///< frames, ≥ 1: the window of Ā's exponential average
+  Scalar outlier_sigma{0.3};  ///< histogram fraction per bin, > 0: σ of that broad part
+  /// columns, ≥ 0: w, how far from its expected view a twin's camera may look — the estimate's view
+  /// error and the parallax of real walls off the virtual cylinder (3 columns of 26: ±42°).
+  int window_columns{3};
+  /// — (0, 1): η, weight of "the tiles are unrelated to the hall's layout" in the background.
+  Scalar novelty{0.5};
+  Scalar confirm{8};         ///< nats, > 0: Ā a twin needs, and its lead over every other twin
+  Scalar temperature{4};     ///< nats, > 0: T of c_m
+  int average_cycles{30};    ///< frames, ≥ 1: W of Ā's leaky sum
   std::optional<TwinLikelihoodGateParams<Scalar>> gate;
   std::optional<TwinLikelihoodPauseParams<Scalar>> pause_training;
 
@@ -114,27 +126,35 @@ struct TwinLikelihoodParams {
       REORIENT_CHECK(isfinite(v) && v > Scalar(0), "TwinLikelihoodParams: ", name, " must be finite and > 0, got ", v);
     };
     positive("noise", noise);
+    positive("dof", dof);
     positive("outlier_sigma", outlier_sigma);
-    positive("clip", clip);
     positive("confirm", confirm);
     positive("temperature", temperature);
     REORIENT_CHECK(min_count >= 1, "TwinLikelihoodParams: min_count must be >= 1, got ", min_count);
     REORIENT_CHECK(isfinite(outlier) && outlier >= Scalar(0) && outlier < Scalar(1),
                    "TwinLikelihoodParams: outlier must be in [0, 1), got ", outlier);
+    REORIENT_CHECK(window_columns >= 0 && window_columns <= 1000,
+                   "TwinLikelihoodParams: window_columns must be in [0, 1000], got ", window_columns);
+    REORIENT_CHECK(isfinite(novelty) && novelty > Scalar(0) && novelty < Scalar(1),
+                   "TwinLikelihoodParams: novelty must be in (0, 1), got ", novelty);
     REORIENT_CHECK(average_cycles >= 1 && average_cycles <= 100000,
                    "TwinLikelihoodParams: average_cycles must be in [1, 100000], got ", average_cycles);
     if (gate) gate->validate();
     if (pause_training) pause_training->validate();
   }
   bool operator==(const TwinLikelihoodParams& o) const {
-    return noise == o.noise && min_count == o.min_count && outlier == o.outlier && outlier_sigma == o.outlier_sigma &&
-           clip == o.clip && confirm == o.confirm && temperature == o.temperature &&
-           average_cycles == o.average_cycles && gate == o.gate && pause_training == o.pause_training;
+    return noise == o.noise && dof == o.dof && min_count == o.min_count && outlier == o.outlier &&
+           outlier_sigma == o.outlier_sigma && window_columns == o.window_columns && novelty == o.novelty &&
+           confirm == o.confirm && temperature == o.temperature && average_cycles == o.average_cycles &&
+           gate == o.gate && pause_training == o.pause_training;
   }
 };
 
 /// Λ_m of one frame for m = 0 … n−1 into `out` (file comment), and in `informative[m]` the number of
-/// perceived tiles whose twin-m tile is trained. Free so that tests and tools can score a frame alone.
+/// perceived tiles whose twin-m tile (at the expected shift) is trained. 0 for every m when no tile is
+/// trained or nothing is perceived. Free so that tests and tools can score a frame alone. Throws
+/// InvalidArgument when the cylinder's columns are not a multiple of n. `window_columns` is clamped so
+/// that the twins' windows do not overlap.
 template <class Scalar>
 void twin_log_likelihood_ratios(const Cylinder<Scalar>& cylinder, const BackgroundModel<Scalar>& model,
                                 const PerceivedTiles<Scalar>& perceived, int n, const TwinLikelihoodParams<Scalar>& p,
@@ -154,8 +174,8 @@ class TwinLikelihood : public ComponentBase<TwinLikelihood<Scalar>, Scalar> {
   void observe(const Cylinder<Scalar>& cylinder, const BackgroundModel<Scalar>& model,
                const PerceivedTiles<Scalar>& perceived) override {
     twin_log_likelihood_ratios(cylinder, model, perceived, order_, params_, frame_, informative_);
-    const Scalar a = Scalar(1) / Scalar(params_.average_cycles);
-    for (std::size_t m = 0; m < mean_.size(); ++m) mean_[m] += a * (frame_[m] - mean_[m]);
+    const Scalar keep = Scalar(1) - Scalar(1) / Scalar(params_.average_cycles);
+    for (std::size_t m = 0; m < mean_.size(); ++m) mean_[m] = keep * mean_[m] + frame_[m];
     judge();
   }
 
@@ -183,7 +203,7 @@ class TwinLikelihood : public ComponentBase<TwinLikelihood<Scalar>, Scalar> {
   /// Ā_(1) − Ā_(2), nats (+∞ for n = 1).
   Scalar contrast() const { return contrast_; }
   /// Ā_m, nats.
-  const std::vector<Scalar>& mean_log_ratios() const { return mean_; }
+  const std::vector<Scalar>& log_ratios() const { return mean_; }
   /// Λ_m of the last frame and the informative tile counts.
   const std::vector<Scalar>& frame_log_ratios() const { return frame_; }
   const std::vector<int>& informative() const { return informative_; }
@@ -234,57 +254,91 @@ void twin_log_likelihood_ratios(const Cylinder<Scalar>& cylinder, const Backgrou
                                 std::vector<Scalar>& out, std::vector<int>& informative) {
   using std::exp;
   using std::log;
+  using std::log1p;
   REORIENT_CHECK(n >= 1, "twin_log_likelihood_ratios: order n must be >= 1, got ", n);
   check_model(cylinder, model);
+  const int C = cylinder.columns();
+  REORIENT_CHECK(C % n == 0, "twin_log_likelihood_ratios: ", C, " columns cannot follow a ", n, "-fold rotation");
   out.assign(static_cast<std::size_t>(n), Scalar(0));
   informative.assign(static_cast<std::size_t>(n), 0);
-  const Scalar s2 = p.noise * p.noise;
-  const Scalar log2pi = log(Scalar(2) * pi_v<Scalar>);
-  // log N(h; μ_t, σ²_t + s²), diagonal.
-  const auto log_density = [&](int t, const ColourHistogram<Scalar>& h) {
-    Scalar q(0), logdet(0);
-    const auto& mu = model.mean(t);
-    const auto& var = model.variance(t);
-    for (int b = 0; b < kColourBins; ++b) {
-      const Scalar v = var[b] + s2;
-      const Scalar d = h[b] - mu[b];
-      q += d * d / v;
-      logdet += log(v);
-    }
-    return Scalar(-0.5) * (q + logdet + Scalar(kColourBins) * log2pi);
+  const Scalar K = Scalar(kColourBins), nu = p.dof, s2 = p.noise * p.noise;
+  // Isotropic Student-t, log t_ν(h; μ, v) up to the constant every term shares.
+  const auto log_t = [&](Scalar d2, Scalar v) {
+    return Scalar(-0.5) * K * log(v) - Scalar(0.5) * (nu + K) * log1p(d2 / (nu * v));
   };
+  const Scalar vb = p.outlier_sigma * p.outlier_sigma;
+  const auto log_broad = [&](const ColourHistogram<Scalar>& h) {
+    return log_t((h - ColourHistogram<Scalar>::Constant(Scalar(1) / K)).squaredNorm(), vb);
+  };
+  // log(a e^x + b e^y) for a, b ≥ 0, stable.
+  const auto log_mix = [](Scalar a, Scalar x, Scalar b, Scalar y) {
+    if (b <= Scalar(0)) return log(a) + x;
+    const Scalar top = std::max(x, y);
+    return top + log(a * exp(x - top) + b * exp(y - top));
+  };
+  const Scalar eps = p.outlier;
   std::vector<int> trained;
   for (int t = 0; t < model.tiles(); ++t)
     if (model.count(t) >= p.min_count) trained.push_back(t);
-  if (trained.empty()) return;
-  const Scalar vb = p.outlier_sigma * p.outlier_sigma;
-  const Scalar broad_norm = Scalar(-0.5) * Scalar(kColourBins) * (log(vb) + log2pi);
-  const Scalar log_mix = log(Scalar(1) - p.outlier) - log(Scalar(trained.size()));
-  std::vector<Scalar> logs(trained.size());
-  for (const auto& [tile, h] : perceived) {
-    // log p_∅(h) by log-sum-exp over the trained tiles and the broad component.
+  if (trained.empty() || perceived.empty()) return;
+
+  // Per perceived tile k: t(h_k; tile) for every tile (−∞ for an untrained one), b(h_k), ℓ_∅(h_k).
+  const std::size_t P = perceived.size();
+  std::vector<Scalar> tile_log(P * static_cast<std::size_t>(model.tiles()), -std::numeric_limits<Scalar>::infinity());
+  std::vector<Scalar> broad(P), anywhere(P);
+  for (std::size_t k = 0; k < P; ++k) {
+    const auto& h = perceived[k].second;
+    Scalar* row = &tile_log[k * static_cast<std::size_t>(model.tiles())];
     Scalar top = -std::numeric_limits<Scalar>::infinity();
-    for (std::size_t j = 0; j < trained.size(); ++j) top = std::max(top, logs[j] = log_density(trained[j], h) + log_mix);
-    Scalar broad = -std::numeric_limits<Scalar>::infinity();
-    if (p.outlier > Scalar(0)) {
-      Scalar q(0);
-      for (int b = 0; b < kColourBins; ++b) {
-        const Scalar d = h[b] - Scalar(1) / Scalar(kColourBins);
-        q += d * d / vb;
-      }
-      broad = log(p.outlier) + broad_norm - Scalar(0.5) * q;
-      top = std::max(top, broad);
+    for (const int t : trained) {
+      row[t] = log_t((h - model.mean(t)).squaredNorm(), model.variance(t).sum() / K + s2);
+      top = std::max(top, row[t]);
     }
     Scalar sum(0);
-    for (const Scalar l : logs) sum += exp(l - top);
-    if (p.outlier > Scalar(0)) sum += exp(broad - top);
-    const Scalar log_background = top + log(sum);
-    for (int m = 0; m < n; ++m) {
-      const int t = cylinder.rotate_tile(tile, m, n);
-      if (model.count(t) < p.min_count) continue;
-      out[static_cast<std::size_t>(m)] += std::max(-p.clip, log_density(t, h) - log_background);
-      ++informative[static_cast<std::size_t>(m)];
+    for (const int t : trained) sum += exp(row[t] - top);
+    broad[k] = log_broad(h);
+    anywhere[k] = log_mix((Scalar(1) - eps) / Scalar(trained.size()), top + log(sum), eps, broad[k]);
+  }
+  // L(c) for every column shift c.
+  std::vector<Scalar> L(static_cast<std::size_t>(C), Scalar(0));
+  Scalar novel(0);
+  for (std::size_t k = 0; k < P; ++k) novel += anywhere[k];
+  for (int c = 0; c < C; ++c) {
+    Scalar sum(0);
+    for (std::size_t k = 0; k < P; ++k) {
+      const int id = perceived[k].first;
+      const int t = cylinder.tile(cylinder.row_of(id), cylinder.column_of(id) + c);
+      sum += model.count(t) >= p.min_count
+                 ? log_mix(Scalar(1) - eps, tile_log[k * static_cast<std::size_t>(model.tiles()) + t], eps, broad[k])
+                 : anywhere[k];
     }
+    L[static_cast<std::size_t>(c)] = sum;
+  }
+  // log mean exp over a set of shifts.
+  const auto log_mean_exp = [&](int first, int count) {
+    Scalar top = -std::numeric_limits<Scalar>::infinity();
+    for (int i = 0; i < count; ++i) top = std::max(top, L[static_cast<std::size_t>(cylinder.wrap_column(first + i))]);
+    Scalar sum(0);
+    for (int i = 0; i < count; ++i) sum += exp(L[static_cast<std::size_t>(cylinder.wrap_column(first + i))] - top);
+    return top + log(sum / Scalar(count));
+  };
+  const Scalar wall = log_mean_exp(0, C);
+  const Scalar background = log_mix(Scalar(1) - p.novelty, wall, p.novelty, novel);
+  // The twins' windows never overlap: w is clamped to (C/n − 1)/2.
+  const int w = n == 1 ? std::min(p.window_columns, (C - 1) / 2) : std::min(p.window_columns, (C / n - 1) / 2);
+  for (int m = 0; m < n; ++m) {
+    const int expected = m * (C / n);
+    // Λ ≤ log(C / (2w + 1)) − log(1 − η); bounded below by the same amount, so that a stretch of
+    // contradicting frames weighs no more than a stretch of confirming ones.
+    const Scalar bound = log(Scalar(C) / Scalar(2 * w + 1)) - log(Scalar(1) - p.novelty);
+    int& trained_here = informative[static_cast<std::size_t>(m)];
+    for (const auto& tile_and_histogram : perceived)
+      trained_here += model.count(cylinder.rotate_tile(tile_and_histogram.first, m, n)) >= p.min_count ? 1 : 0;
+    Scalar ratio = std::max(-bound, log_mean_exp(expected - w, 2 * w + 1) - background);
+    // Support must come from trained tiles that match: a twin whose expected tiles are untrained gains
+    // nothing from the background fitting the view badly elsewhere.
+    if (ratio > Scalar(0)) ratio *= Scalar(trained_here) / Scalar(P);
+    out[static_cast<std::size_t>(m)] = ratio;
   }
 }
 

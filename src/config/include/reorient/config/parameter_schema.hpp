@@ -109,10 +109,12 @@ void twin_contrast_fields(V& v, P&... p) {
 template <class V, class... P>
 void twin_likelihood_fields(V& v, P&... p) {
   v.field("noise", p.noise...);
+  v.field("dof", p.dof...);
   v.field("min_count", p.min_count...);
   v.field("outlier", p.outlier...);
   v.field("outlier_sigma", p.outlier_sigma...);
-  v.field("clip", p.clip...);
+  v.field("window_columns", p.window_columns...);
+  v.field("novelty", p.novelty...);
   v.field("confirm", p.confirm...);
   v.field("temperature", p.temperature...);
   v.field("average_cycles", p.average_cycles...);
