@@ -99,7 +99,9 @@ RobotConfig random_valid_config() {
     tl.min_count = in(1, 50);
     tl.outlier = in(0.0, 0.99);
     tl.outlier_sigma = in(0.01, 1.0);
-    tl.clip = in(0.1, 50.0);
+    tl.dof = in(0.5, 30.0);
+    tl.window_columns = in(0, 10);
+    tl.novelty = in(0.01, 0.99);
     tl.confirm = in(0.1, 50.0);
     tl.temperature = in(0.1, 20.0);
     tl.average_cycles = in(1, 100);
@@ -113,6 +115,8 @@ RobotConfig random_valid_config() {
   c.controller.margin = in(0.0, 0.99);
   c.controller.min_cycles = in(1, 100);
   c.controller.cooldown_s = in(0.0, 10.0);
+  c.controller.injection_gate = one_of(reorient::InjectionGateKind::evidence, reorient::InjectionGateKind::goal_confidences);
+  c.controller.goal_min_fraction = in(0.01, 1.0);
   c.controller.max_cluster_spread = *rc::gen::element(0.0, kInf) + in(0.0, 2.0);
 
   c.mcl.particle_count = *rc::gen::inRange<std::size_t>(1, std::numeric_limits<std::size_t>::max());
@@ -132,6 +136,8 @@ RobotConfig random_valid_config() {
   c.perception.histogram.thresholds.c3 = in(0, 10000);
   c.perception.histogram.step = in(1, 8);
   c.perception.histogram.blur = in(0.0, 1.0);
+  if (*rc::gen::arbitrary<bool>())
+    c.perception.histogram.normalise = reorient::LightNormalisationParams<double>{in(1.0, 100.0), in(1.0, 50.0), in(1, 9)};
 
   c.combine.floor = in(0.001, 1.0);
   c.team_ball.sigma = in(0.01, 3.0);

@@ -28,6 +28,7 @@ TEST_CASE("thesis.yaml holds the thesis' value of every option", "[config][thesi
   CHECK(ra.filter.injection);                                              // §4.2.5.3, §4.3
   CHECK(ra.filter.injection_rate == 0.01);                                 // §3.5.4
   CHECK(ra.confidence.measure == reorient::ConfidenceMeasure::counts);     // §3.6, §3.6.1
+  CHECK(c.controller.injection_gate == reorient::InjectionGateKind::goal_confidences);  // §3.6.2
   // None of our additions: F^R about the estimated camera only, every trusted view learnt (§3.4.3),
   // the view confidences the only evidence, training whatever the evidence says (§4.3).
   CHECK(ra.components.empty());
@@ -39,6 +40,7 @@ TEST_CASE("thesis.yaml holds the thesis' value of every option", "[config][thesi
   expected.room_awareness.filter.motion.alpha_per_radian = 0.0;
   expected.room_awareness.filter.motion.alpha_per_metre = 0.0;
   expected.room_awareness.confidence.measure = reorient::ConfidenceMeasure::counts;
+  expected.controller.injection_gate = reorient::InjectionGateKind::goal_confidences;
   CHECK(c == expected);
   // ... and each of them is a real change of the default, so the default is not the thesis.
   const RobotConfig defaults;
@@ -46,4 +48,5 @@ TEST_CASE("thesis.yaml holds the thesis' value of every option", "[config][thesi
   CHECK(defaults.room_awareness.filter.motion.alpha_per_radian > 0.0);
   CHECK(defaults.room_awareness.filter.motion.alpha_per_metre > 0.0);
   CHECK(defaults.room_awareness.confidence.measure == reorient::ConfidenceMeasure::weights);
+  CHECK(defaults.controller.injection_gate == reorient::InjectionGateKind::evidence);
 }

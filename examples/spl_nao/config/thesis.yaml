@@ -5,7 +5,8 @@
 #
 # The keys marked "thesis mode" set the thesis' value where the library's default is an addition of
 # ours (docs/configuration.md, "The default configuration"): view confidences that count particles,
-# constant motion noise, untrained tiles that hold the empty histogram. tests/config/thesis_mode_test.cpp
+# constant motion noise, untrained tiles that hold the empty histogram, and, where the goal is known,
+# injection gated by the goal confidences. tests/config/thesis_mode_test.cpp
 # loads this file and checks every key against the thesis.
 #
 # The behaviour trains the background whenever the robot is up, in play and localized, whatever the
@@ -33,3 +34,5 @@ room_awareness:
     injection_rate: 0.01  # fraction of N injected per cycle (§3.5.4: one percent)
   confidence:
     measure: counts    # thesis mode: view confidences count the particles near each view point (§3.6, §3.6.1)
+controller:
+  injection_gate: goal_confidences  # thesis mode: with the goal known, inject by the goal confidences (§3.6.2)

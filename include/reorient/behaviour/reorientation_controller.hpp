@@ -31,6 +31,20 @@
 
 namespace reorient {
 
+/// What gates the self-localization's injection of a hypothesis from a landmark sighting when the goal's
+/// identity is to be known (ReorientingLocalizationParams::gate_injection; injection_gates.hpp).
+enum class InjectionGateKind {
+  evidence,          ///< the fused evidence names the twin the robot is at (EvidenceInjectionGate)
+  goal_confidences,  ///< the goal confidences say which goal is in view (RegionInjectionGate, §3.6.2)
+};
+template <>
+struct EnumNames<InjectionGateKind> {
+  static constexpr std::array<std::pair<const char*, InjectionGateKind>, 2> values{{
+      {"evidence", InjectionGateKind::evidence},
+      {"goal_confidences", InjectionGateKind::goal_confidences},
+  }};
+};
+
 /// Parameters of ReorientationController; the field names are the YAML keys. Defaults assume fused
 /// evidence from combine() (normalised, Σ c_m = 1) at about 30 cycles per second.
 template <class Scalar>
@@ -60,6 +74,10 @@ struct ReorientationControllerParams {
   Scalar max_cluster_spread{Scalar(0.5)};
   /// — (0, 1]: the injection gate on fused evidence needs the winning twin's confidence to reach this.
   Scalar injection_min_confidence{Scalar(0.6)};
+  /// Which gate, when injection is gated. §3.6.2 gates on the goal confidences.
+  InjectionGateKind injection_gate{InjectionGateKind::evidence};
+  /// — (0, 1]: the goal-confidence gate needs this fraction of the view particles in the goal's region.
+  Scalar goal_min_fraction{Scalar(0.5)};
   /// Pause training while the evidence does not favour the estimate (ambiguity_pause.hpp). Absent, the
   /// background is trained whenever the robot is up, in play and well localized — the thesis' policy
   /// (§3.4.3), which lets a robot standing on the wrong twin learn the wrong background (§4.3's failures).
@@ -93,6 +111,7 @@ struct ReorientationControllerParams {
     REORIENT_CHECK(!isnan(max_cluster_spread) && max_cluster_spread >= Scalar(0),
                    "ReorientationControllerParams: max_cluster_spread must be >= 0 m, got ", max_cluster_spread);
     unit_open_closed("injection_min_confidence", injection_min_confidence);
+    unit_open_closed("goal_min_fraction", goal_min_fraction);
     if (ambiguity_pause) ambiguity_pause->validate();
   }
 };

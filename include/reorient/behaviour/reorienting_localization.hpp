@@ -49,8 +49,10 @@ struct ReorientingLocalizationParams {
   ReorientationControllerParams<Scalar> controller{};
   PerceptionParams<Scalar> perception{};
   CombineParams<Scalar> combine{};
-  /// Goal identity known (§3.6.2): the MCL's sensor resetting goes through the controller's injection
-  /// gate on the fused evidence. Otherwise injection is ungated (the "unknown" rows of Table 4.1).
+  /// Goal identity known (§3.6.2): the MCL's sensor resetting goes through the injection gate the
+  /// controller names (controller.injection_gate: the fused evidence, or the goal confidences of the
+  /// goal regions given to the constructor). Otherwise injection is ungated (the "unknown" rows of
+  /// Table 4.1).
   bool gate_injection{false};
   CameraMount<Scalar> mount{};
 
@@ -105,14 +107,16 @@ class ReorientingLocalization {
   using Params = ReorientingLocalizationParams<Scalar>;
   using Feature = RoomAwareness<Scalar>;
 
-  /// `mcl` carries the map's symmetry group; the feature is built for it. Throws InvalidArgument for bad
-  /// params (and whatever RoomAwareness rejects: a cylinder off the symmetry centre, columns not a
-  /// multiple of n).
-  ReorientingLocalization(Mcl mcl, const PinholeCamera<Scalar>& camera, const Params& params = {})
+  /// `mcl` carries the map's symmetry group; the feature is built for it, with the labelled wall
+  /// `regions` (e.g. the goals, view_region_about) whose goal confidences it reports (§3.6.2). Throws
+  /// InvalidArgument for bad params, for the goal-confidence gate without regions, and whatever
+  /// RoomAwareness rejects (a cylinder off the symmetry centre, columns not a multiple of n, a bad region).
+  ReorientingLocalization(Mcl mcl, const PinholeCamera<Scalar>& camera, const Params& params = {},
+                          std::vector<ViewRegion> regions = {})
       : mcl_(std::move(mcl)),
         camera_(camera),
-        params_(checked(params)),
-        feature_(mcl_.symmetry_group(), params_.room_awareness),
+        params_(checked(params, regions)),
+        feature_(mcl_.symmetry_group(), params_.room_awareness, std::move(regions)),
         controller_(mcl_.symmetry_group().order(), params_.controller),
         gate_evidence_(mcl_.symmetry_group().order()) {}
 
@@ -130,10 +134,15 @@ class ReorientingLocalization {
                   "ReorientingLocalization::cycle: Mcl::step must take the odometry, these percepts and Rng");
     REORIENT_CHECK(std::isfinite(in.time), "ReorientingLocalization::cycle: time must be finite, got ", in.time);
     const SymmetryGroup<Scalar>& group = mcl_.symmetry_group();
-    if (params_.gate_injection)
-      mcl_.set_injection_hook(injection_gate(group, gate_evidence_, gate_estimate_, params_.controller));
-    else
+    if (!params_.gate_injection)
       mcl_.clear_injection_hook();
+    else if (params_.controller.injection_gate == InjectionGateKind::goal_confidences)
+      // The goal confidences of the last update: which goal the view particles say is in view (§3.6.2).
+      mcl_.set_injection_hook(injection_gate(feature_.cylinder(), group, feature_.regions(), feature_.region_fractions(),
+                                             params_.controller.goal_min_fraction, in.head_yaw, in.head_pitch,
+                                             params_.mount));
+    else
+      mcl_.set_injection_hook(injection_gate(group, gate_evidence_, gate_estimate_, params_.controller));
     mcl_.step(in.odometry, percepts, rng);
     out_.estimate = mcl_.estimate();
     const Pose& est = out_.estimate.pose;
@@ -209,7 +218,7 @@ class ReorientingLocalization {
   void restart_feature(std::uint32_t seed) {
     RoomAwarenessParams<Scalar> p = params_.room_awareness;
     p.seed = seed;
-    Feature fresh(mcl_.symmetry_group(), p);
+    Feature fresh(mcl_.symmetry_group(), p, feature_.regions());
     fresh.set_model(feature_.model());
     feature_ = std::move(fresh);
     last_view_.reset();
@@ -226,8 +235,12 @@ class ReorientingLocalization {
   const PinholeCamera<Scalar>& camera() const { return camera_; }
 
  private:
-  static const Params& checked(const Params& p) {
+  static const Params& checked(const Params& p, const std::vector<ViewRegion>& regions) {
     p.validate();
+    REORIENT_CHECK(!p.gate_injection || p.controller.injection_gate != InjectionGateKind::goal_confidences ||
+                       !regions.empty(),
+                   "ReorientingLocalization: controller.injection_gate is goal_confidences but no goal regions were "
+                   "given (pass the wall regions of the goals to the constructor)");
     return p;
   }
 

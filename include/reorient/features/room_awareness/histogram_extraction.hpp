@@ -28,6 +28,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -43,6 +44,44 @@
 
 namespace reorient {
 
+/// Per-frame light normalisation, an addition to Listing 3.1 (absent = the thesis' fixed thresholds on
+/// absolute YCbCr). A cloud, a switched lamp or the camera's auto exposure and white balance move every
+/// pixel of the frame; with fixed thresholds the pixels near them change bins and a tile stops looking
+/// like itself. With this section, each frame's wall pixels (those of the visible tiles, sampled every
+/// `sample_step` px) give the frame's light: mean luma Ȳ, mean chroma (C̄b, C̄r) and luma deviation σ_Y.
+/// Every pixel is binned as
+///
+///     y' = g (Y − Ȳ),  cb' = g (Cb − C̄b),  cr' = g (Cr − C̄r),  g = spread / max(σ_Y, min_spread),
+///
+/// with the thresholds of Listing 3.1 applied to (y', cb', cr'): an exposure change (Y, Cb − 128 and
+/// Cr − 128 scaled by k) and a white-balance shift (Cb, Cr offset) leave the bins unchanged, up to
+/// clipping at 0 and 255 (grey-world colour constancy). The price: a tile's histogram depends a little on
+/// what else is in view, since the light is estimated from the whole band in the frame.
+template <class Scalar>
+struct LightNormalisationParams {
+  Scalar spread{40};     ///< luma levels, > 0: σ_Y is scaled to this (the thresholds c1, c2 = ∓40 then cut at ∓1 σ)
+  Scalar min_spread{8};  ///< luma levels, > 0: a flatter frame is not amplified beyond spread / min_spread
+  int sample_step{4};    ///< px, ≥ 1: the grid the light is estimated on
+
+  void validate() const {
+    using std::isfinite;
+    REORIENT_CHECK(isfinite(spread) && spread > 0, "LightNormalisationParams: spread must be finite and > 0, got ", spread);
+    REORIENT_CHECK(isfinite(min_spread) && min_spread > 0,
+                   "LightNormalisationParams: min_spread must be finite and > 0, got ", min_spread);
+    REORIENT_CHECK(sample_step >= 1, "LightNormalisationParams: sample_step must be >= 1 px, got ", sample_step);
+  }
+  bool operator==(const LightNormalisationParams& o) const {
+    return spread == o.spread && min_spread == o.min_spread && sample_step == o.sample_step;
+  }
+};
+
+/// A frame's light (LightNormalisationParams): the pixel transform y' = gain (Y − y_mean), … in 0…255 units.
+template <class Scalar>
+struct FrameLight {
+  Scalar y_mean{128}, cb_mean{128}, cr_mean{128};
+  Scalar gain{1};
+};
+
 template <class Scalar>
 struct HistogramParams {
   ColourBinThresholds thresholds{};
@@ -54,9 +93,12 @@ struct HistogramParams {
   Scalar blur{0};
   /// A visible tile with fewer sampled pixels is not perceived (at least 1: an empty tile has no histogram).
   int min_samples{1};
+  /// Absent: the thesis' absolute thresholds.
+  std::optional<LightNormalisationParams<Scalar>> normalise;
 
   void validate() const {
     using std::isfinite;
+    if (normalise) normalise->validate();
     REORIENT_CHECK(step >= 1, "HistogramParams: step must be >= 1 px, got ", step);
     REORIENT_CHECK(isfinite(blur) && blur >= 0 && blur <= 1, "HistogramParams: blur must be in [0, 1], got ", blur);
     REORIENT_CHECK(min_samples >= 1, "HistogramParams: min_samples must be >= 1, got ", min_samples);
@@ -142,26 +184,13 @@ void count_span(const std::uint8_t* row, int x0, int x1, int step, const ColourB
 /// Smallest multiple of `step` that is >= v (v >= 0).
 inline int align_up(int v, int step) { return (v + step - 1) / step * step; }
 
-}  // namespace detail
-
-/// Counts the pixels of `image` inside the convex quadrilateral `quad` (image coordinates, either
-/// orientation) into `out`, normalised to sum 1, then blurred with params.blur. Returns the number of
-/// sampled pixels; when it is 0, `out` is all zeros. Parts of the quadrilateral outside the image are
-/// ignored.
-template <class Scalar>
-int tile_histogram(const ImageView& image, const std::array<Eigen::Matrix<Scalar, 2, 1>, 4>& quad,
-                   const HistogramParams<Scalar>& params, ColourHistogram<Scalar>& out) {
+/// Calls span(row pointer, first column, end column) for each sampled row of the pixels of `image` inside
+/// the convex quadrilateral `quad` (the pixel rule of the file comment); columns are multiples of `step`.
+template <class Scalar, class Span>
+void scan_quad(const ImageView& image, const std::array<Eigen::Matrix<Scalar, 2, 1>, 4>& quad, int step, Span&& span) {
   using std::ceil;
-  using std::isfinite;
   using std::max;
   using std::min;
-  params.validate();
-  for (const auto& p : quad)
-    REORIENT_CHECK(isfinite(p.x()) && isfinite(p.y()), "tile_histogram: quadrilateral corner (", p.x(), ", ", p.y(),
-                   ") is not finite");
-  const int step = params.step;
-  std::array<int, kColourBins> counts{};
-
   Scalar ymin = quad[0].y(), ymax = ymin;
   for (const auto& p : quad) {
     ymin = min(ymin, p.y());
@@ -171,7 +200,7 @@ int tile_histogram(const ImageView& image, const std::array<Eigen::Matrix<Scalar
   const Scalar rows = Scalar(image.height()), cols = Scalar(image.width());
   const int row_begin = static_cast<int>(min(rows, max(Scalar(0), ceil(ymin - Scalar(0.5)))));
   const int row_end = static_cast<int>(min(rows, max(Scalar(0), ceil(ymax - Scalar(0.5)))));
-  for (int r = detail::align_up(row_begin, step); r < row_end; r += step) {
+  for (int r = align_up(row_begin, step); r < row_end; r += step) {
     const Scalar yc = Scalar(r) + Scalar(0.5);
     Scalar xl = std::numeric_limits<Scalar>::infinity(), xr = -xl;
     for (std::size_t k = 0; k < 4; ++k) {
@@ -188,12 +217,62 @@ int tile_histogram(const ImageView& image, const std::array<Eigen::Matrix<Scalar
     // Columns whose centre c + ½ lies in [xl, xr), clamped to the image.
     const int c0 = static_cast<int>(min(cols, max(Scalar(0), ceil(xl - Scalar(0.5)))));
     const int c1 = static_cast<int>(min(cols, max(Scalar(0), ceil(xr - Scalar(0.5)))));
-    const int start = detail::align_up(c0, step);
-    if (start >= c1) continue;
-    if (image.format() == PixelFormat::ycbcr444)
-      detail::count_span<PixelFormat::ycbcr444>(image.row(r), start, c1, step, params.thresholds, counts);
-    else
-      detail::count_span<PixelFormat::yuyv>(image.row(r), start, c1, step, params.thresholds, counts);
+    const int start = align_up(c0, step);
+    if (start < c1) span(image.row(r), start, c1);
+  }
+}
+
+/// fn(Y, Cb, Cr) (0…255) for the pixels x0, x0 + step, … < x1 of one row.
+template <class Fn>
+void for_each_pixel(PixelFormat format, const std::uint8_t* row, int x0, int x1, int step, Fn&& fn) {
+  for (int x = x0; x < x1; x += step) {
+    if (format == PixelFormat::ycbcr444) {
+      const std::uint8_t* p = row + 3 * static_cast<std::ptrdiff_t>(x);
+      fn(p[0], p[1], p[2]);
+    } else {
+      const std::uint8_t* p = row + 4 * static_cast<std::ptrdiff_t>(x / 2);
+      fn(p[(x & 1) * 2], p[1], p[3]);
+    }
+  }
+}
+
+}  // namespace detail
+
+/// Counts the pixels of `image` inside the convex quadrilateral `quad` (image coordinates, either
+/// orientation) into `out`, normalised to sum 1, then blurred with params.blur. Returns the number of
+/// sampled pixels; when it is 0, `out` is all zeros. Parts of the quadrilateral outside the image are
+/// ignored. With `light`, pixels are binned after the frame's light transform (LightNormalisationParams).
+template <class Scalar>
+int tile_histogram(const ImageView& image, const std::array<Eigen::Matrix<Scalar, 2, 1>, 4>& quad,
+                   const HistogramParams<Scalar>& params, ColourHistogram<Scalar>& out,
+                   const FrameLight<Scalar>* light = nullptr) {
+  using std::isfinite;
+  using std::lround;
+  params.validate();
+  for (const auto& p : quad)
+    REORIENT_CHECK(isfinite(p.x()) && isfinite(p.y()), "tile_histogram: quadrilateral corner (", p.x(), ", ", p.y(),
+                   ") is not finite");
+  const int step = params.step;
+  std::array<int, kColourBins> counts{};
+  if (light) {
+    const FrameLight<Scalar> l = *light;
+    const auto level = [](Scalar v) {
+      return static_cast<int>(std::clamp<long>(lround(v), -100000L, 100000L));
+    };
+    detail::scan_quad(image, quad, step, [&](const std::uint8_t* row, int x0, int x1) {
+      detail::for_each_pixel(image.format(), row, x0, x1, step, [&](int y, int cb, int cr) {
+        ++counts[static_cast<std::size_t>(colour_bin(level(l.gain * (Scalar(y) - l.y_mean)),
+                                                     level(l.gain * (Scalar(cb) - l.cb_mean)),
+                                                     level(l.gain * (Scalar(cr) - l.cr_mean)), params.thresholds))];
+      });
+    });
+  } else {
+    detail::scan_quad(image, quad, step, [&](const std::uint8_t* row, int x0, int x1) {
+      if (image.format() == PixelFormat::ycbcr444)
+        detail::count_span<PixelFormat::ycbcr444>(row, x0, x1, step, params.thresholds, counts);
+      else
+        detail::count_span<PixelFormat::yuyv>(row, x0, x1, step, params.thresholds, counts);
+    });
   }
 
   int total = 0;
@@ -229,6 +308,8 @@ struct Perception {
   std::vector<std::pair<int, ColourHistogram<Scalar>>> tiles;
   /// samples[i]: the sampled pixels behind tiles[i].
   std::vector<int> samples;
+  /// The frame's light the histograms were binned under (identity without normalisation).
+  FrameLight<Scalar> light{};
 
   void reserve(int n) {
     projection.reserve(n);
@@ -236,6 +317,34 @@ struct Perception {
     samples.reserve(static_cast<std::size_t>(n));
   }
 };
+
+/// The light of a frame over the pixels of the `tiles` (LightNormalisationParams); the identity
+/// transform (gain 1 about 128) when they hold no pixel.
+template <class Scalar>
+FrameLight<Scalar> frame_light(const ImageView& image, const std::vector<ProjectedTile<Scalar>>& tiles,
+                               const LightNormalisationParams<Scalar>& p) {
+  using std::sqrt;
+  p.validate();
+  double n = 0, sy = 0, syy = 0, scb = 0, scr = 0;
+  for (const auto& tile : tiles)
+    detail::scan_quad(image, tile.corners, p.sample_step, [&](const std::uint8_t* row, int x0, int x1) {
+      detail::for_each_pixel(image.format(), row, x0, x1, p.sample_step, [&](int y, int cb, int cr) {
+        n += 1;
+        sy += y;
+        syy += double(y) * y;
+        scb += cb;
+        scr += cr;
+      });
+    });
+  FrameLight<Scalar> out;
+  if (n == 0) return out;
+  out.y_mean = Scalar(sy / n);
+  out.cb_mean = Scalar(scb / n);
+  out.cr_mean = Scalar(scr / n);
+  const Scalar sigma = Scalar(sqrt(std::max(0.0, syy / n - (sy / n) * (sy / n))));
+  out.gain = p.spread / std::max(sigma, p.min_spread);
+  return out;
+}
 
 /// Projects the cylinder's tiles for a robot at `robot_pose` and computes the histogram of every visible
 /// tile in `image`, which must have the camera's size. `obstacles` are in the robot frame (ObstacleDisc).
@@ -252,9 +361,14 @@ void perceive(const ImageView& image, const Cylinder<Scalar>& cylinder, const Po
   out.tiles.clear();
   out.samples.clear();
   project_tiles(cylinder, robot_pose, extrinsics, camera, params.projection, obstacles, out.projection);
+  std::optional<FrameLight<Scalar>> light;
+  if (params.histogram.normalise) {
+    light = frame_light(image, out.projection.visible, *params.histogram.normalise);
+  }
+  out.light = light.value_or(FrameLight<Scalar>{});
   ColourHistogram<Scalar> h;
   for (const auto& pt : out.projection.visible) {
-    const int n = tile_histogram(image, pt.corners, params.histogram, h);
+    const int n = tile_histogram(image, pt.corners, params.histogram, h, light ? &*light : nullptr);
     if (n < params.histogram.min_samples) continue;
     out.tiles.emplace_back(pt.tile, h);
     out.samples.push_back(n);

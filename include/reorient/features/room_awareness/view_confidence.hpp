@@ -179,6 +179,26 @@ struct ViewRegion {
   int columns{1};
 };
 
+/// The region of the columns whose centres lie within `half_width` rad of polar angle `theta` (at least
+/// the column at theta), e.g. a goal seen from the symmetry centre.
+template <class Scalar>
+ViewRegion view_region_about(const Cylinder<Scalar>& cylinder, std::string label, Scalar theta, Scalar half_width) {
+  using std::isfinite;
+  REORIENT_CHECK(isfinite(theta) && isfinite(half_width) && half_width >= Scalar(0),
+                 "view_region_about: theta and half_width must be finite, half_width >= 0; got ", theta, ", ",
+                 half_width);
+  const int center = cylinder.column_at(theta);
+  int reach = 0;
+  while (reach < cylinder.columns() / 2 &&
+         std::abs(angle_diff(cylinder.column_angle(center + reach + 1), theta)) <= half_width)
+    ++reach;
+  int back = 0;
+  while (back < cylinder.columns() / 2 &&
+         std::abs(angle_diff(cylinder.column_angle(center - back - 1), theta)) <= half_width)
+    ++back;
+  return ViewRegion{std::move(label), cylinder.wrap_column(center - back), std::min(cylinder.columns(), back + reach + 1)};
+}
+
 /// Throws InvalidArgument unless every region lies on the cylinder and has a label.
 template <class Scalar>
 void check_regions(const Cylinder<Scalar>& cylinder, const std::vector<ViewRegion>& regions) {

@@ -159,6 +159,8 @@ void controller_fields(V& v, P&... p) {
   v.field("min_cluster_weight", p.min_cluster_weight...);
   v.unbounded("max_cluster_spread", p.max_cluster_spread...);  // +inf switches the spread test off
   v.field("injection_min_confidence", p.injection_min_confidence...);
+  v.choice("injection_gate", p.injection_gate...);
+  v.field("goal_min_fraction", p.goal_min_fraction...);
   v.component("ambiguity_pause", [](auto&, auto&...) {}, p.ambiguity_pause...);
 }
 
@@ -208,6 +210,11 @@ void perception_fields(V& v, P&... p) {
     s.field("step", p.histogram.step...);
     s.field("blur", p.histogram.blur...);
     s.field("min_samples", p.histogram.min_samples...);
+    s.component("normalise", [](auto& n, auto&... q) {
+      n.field("spread", q.spread...);
+      n.field("min_spread", q.min_spread...);
+      n.field("sample_step", q.sample_step...);
+    }, p.histogram.normalise...);
   });
 }
 
