@@ -273,3 +273,27 @@ TEST_CASE("reorienting localization - restart_feature keeps the background and d
   CHECK_FALSE(rig.loc.feature().last_evidence().available);
   CHECK(rig.loc.feature().params().seed == 99u);
 }
+
+TEST_CASE("reorienting localization - the goal-confidence gate needs goal regions and reports their confidences",
+          "[behaviour][reorienting]") {
+  ReorientingLocalizationParams<double> p;
+  p.gate_injection = true;
+  p.controller.injection_gate = InjectionGateKind::goal_confidences;
+  const SplFieldModel<double> field{SplFieldDimensions::spl_2012()};
+  const auto mcl = [&] { return Mcl(OdometryMotionModel<double>(), SplSensorModel<double>(field), field.symmetry_group(), {}); };
+  CHECK_THROWS_WITH(Loc(mcl(), PinholeCamerad::nao_v4(320, 240), p), Catch::Contains("goal regions"));
+
+  // The goals seen from the centre: ±(2 columns about 0 and π) on the default 26-column wall.
+  const Cylinder<double> cylinder(p.room_awareness.cylinder);
+  const std::vector<ViewRegion> goals{view_region_about(cylinder, "goal +x", 0.0, 0.3),
+                                      view_region_about(cylinder, "goal -x", pi_v<double>, 0.3)};
+  CHECK(goals[0].columns == 2);  // column centres at ±6.9° lie within 0.3 rad, at ±20.8° not
+  CHECK(goals[0].first_column == 25);
+  CHECK(goals[1].first_column == 12);
+  Loc loc(mcl(), PinholeCamerad::nao_v4(320, 240), p, goals);
+  REQUIRE(loc.feature().regions().size() == 2);
+  CHECK(loc.feature().regions()[1].label == "goal -x");
+  // Without regions the evidence gate needs none.
+  p.controller.injection_gate = InjectionGateKind::evidence;
+  CHECK_NOTHROW(Loc(mcl(), PinholeCamerad::nao_v4(320, 240), p));
+}

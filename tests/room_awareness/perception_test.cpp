@@ -10,6 +10,8 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <random>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -770,4 +772,75 @@ TEST_CASE("perceive does not allocate once its buffers are reserved or warm", "[
   }
   CHECK(reserved == 0);
   CHECK(warm == 0);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Light normalisation
+
+TEST_CASE("With light normalisation an exposure change and a white-balance shift leave the tile histograms",
+          "[room_awareness][histogram][light]") {
+  const NaoScene<double> s;
+  const Pose2<double> pose(0.3, -0.2, 0.4);
+  TileProjection<double> proj;
+  project_tiles(s.cylinder, pose, s.extrinsics, s.camera, TileProjectionParams<double>{}, proj);
+  REQUIRE(proj.visible.size() >= 4u);
+  // Each visible tile a textured patch: pixels spread over the Y, Cb, Cr thresholds about a tile colour.
+  std::mt19937 rng(42);
+  Image444 img(640, 480);
+  img.fill({128, 128, 128});
+  const auto clamp8 = [](double v) { return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L)); };
+  for (const auto& t : proj.visible) {
+    std::normal_distribution<double> y(std::uniform_real_distribution<double>(70, 180)(rng), 30);
+    std::normal_distribution<double> cb(128 + std::uniform_real_distribution<double>(-30, 30)(rng), 15);
+    std::normal_distribution<double> cr(128 + std::uniform_real_distribution<double>(-30, 30)(rng), 15);
+    for (int py = 0; py < 480; ++py)
+      for (int px = 0; px < 640; ++px)
+        if (inside_quad(t.corners, px + 0.5, py + 0.5)) img.set(px, py, {clamp8(y(rng)), clamp8(cb(rng)), clamp8(cr(rng))});
+  }
+  // Relit: linear light times k (Y and the chroma offsets scale), chroma shifted by ±6 levels.
+  const auto relit = [&](double k, double dcb, double dcr) {
+    Image444 out(640, 480);
+    for (int py = 0; py < 480; ++py)
+      for (int px = 0; px < 640; ++px) {
+        const YCbCr c = img.get(px, py);
+        out.set(px, py, {clamp8(k * c.y), clamp8(128 + k * (c.cb - 128) + dcb), clamp8(128 + k * (c.cr - 128) + dcr)});
+      }
+    return out;
+  };
+  const auto mean_ssd = [&](const Image444& other, const PerceptionParams<double>& p) {
+    Perception<double> a, b;
+    perceive(img.view(), s.cylinder, pose, s.extrinsics, s.camera, p, a);
+    perceive(other.view(), s.cylinder, pose, s.extrinsics, s.camera, p, b);
+    REQUIRE(a.tiles.size() == b.tiles.size());
+    double sum = 0;
+    for (std::size_t i = 0; i < a.tiles.size(); ++i) sum += (a.tiles[i].second - b.tiles[i].second).squaredNorm();
+    return sum / double(a.tiles.size());
+  };
+  PerceptionParams<double> fixed, normalised;
+  normalised.histogram.normalise.emplace();
+  for (const auto& [k, dcb, dcr] : {std::tuple{0.75, 6.0, -6.0}, std::tuple{1.25, -6.0, 6.0}}) {
+    const Image444 other = relit(k, dcb, dcr);
+    const double with = mean_ssd(other, normalised), without = mean_ssd(other, fixed);
+    INFO("exposure " << k << ": SSD " << with << " normalised, " << without << " fixed thresholds");
+    CHECK(with < 0.01);
+    CHECK(without > 5 * with);
+  }
+  // The frame's light is reported with the perception.
+  Perception<double> a;
+  perceive(img.view(), s.cylinder, pose, s.extrinsics, s.camera, normalised, a);
+  CHECK(a.light.gain > 0);
+  CHECK(a.light.y_mean > 70);
+  CHECK(a.light.y_mean < 180);
+}
+
+TEST_CASE("Bad light normalisation parameters name the field", "[room_awareness][histogram][light]") {
+  LightNormalisationParams<double> p;
+  p.spread = 0;
+  CHECK_THROWS_WITH(p.validate(), Catch::Contains("spread"));
+  p = {};
+  p.sample_step = 0;
+  CHECK_THROWS_WITH(p.validate(), Catch::Contains("sample_step"));
+  HistogramParams<double> h;
+  h.normalise = LightNormalisationParams<double>{40, -1, 4};
+  CHECK_THROWS_WITH(h.validate(), Catch::Contains("min_spread"));
 }
