@@ -55,6 +55,7 @@ reorient_test(room_awareness_tests LIBS reorient::core SOURCES
   room_awareness/features_test.cpp
   room_awareness/twin_contrast_test.cpp
   room_awareness/twin_likelihood_test.cpp
+  room_awareness/look_direction_test.cpp
   room_awareness/components_test.cpp
   room_awareness/background_model_test.cpp)
 

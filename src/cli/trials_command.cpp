@@ -58,6 +58,7 @@ nlohmann::json to_json(const trials::BatchStats& s) {
           {"rooms", s.per_room.size()},
           {"conditions", to_string(s.conditions)},
           {"conditions_without", without_json(s.conditions_without)},
+          {"head", to_string(s.head)},
           {"wall_s", s.wall_s}};
 }
 

@@ -30,12 +30,20 @@ void WorldOptions::add_to(CLI::App& cmd) {
                  "Parts of the conditions to turn off, comma-separated (" + enum_name_list<sim::ConditionPart>() +
                      "; docs/simulator.md); added to the scenario's conditions_without")
       ->delimiter(',');
+  cmd.add_option("--head", head,
+                 "sweep|active: the head in the trial phase sweeps, or looks where the feature says the twins differ "
+                 "most (docs/trials.md); default: the scenario's (sweep)");
 }
 
 void WorldOptions::apply(trials::Scenario& scenario) const {
   if (!config.empty()) scenario.robot = load_robot_config(config);
   if (!room_image.empty()) scenario.room_image = room_image;
   if (!conditions.empty()) scenario.conditions = conditions_option(conditions);
+  if (!head.empty()) {
+    const auto h = enum_from_string<trials::HeadMotion>(head);
+    if (!h) throw InvalidArgument("--head must be one of " + enum_name_list<trials::HeadMotion>() + ", got '" + head + "'");
+    scenario.head = *h;
+  }
   for (const std::string& name : without) {
     const auto part = enum_from_string<sim::ConditionPart>(name);
     if (!part)

@@ -19,8 +19,9 @@ struct WorldOptions {
   std::string room_image;
   std::string conditions;
   std::vector<std::string> without;
+  std::string head;
 
-  /// Registers --config, --room-seed, --room-image, --conditions and --without on `cmd`.
+  /// Registers --config, --room-seed, --room-image, --conditions, --without and --head on `cmd`.
   void add_to(CLI::App& cmd);
   /// The options given, applied to `scenario` (config, room image, conditions); the room seed is the
   /// caller's. InputError / InvalidArgument for a bad file or value.

@@ -56,6 +56,7 @@ BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, 
   out.scenario = scenario.name;
   out.conditions = scenario.conditions;
   out.conditions_without = scenario.conditions_without;
+  out.head = scenario.head;
   out.trials = trials;
   out.results.resize(static_cast<std::size_t>(trials));
   std::atomic<int> next{0};

@@ -31,6 +31,7 @@ void Scenario::validate() const {
   REORIENT_CHECK(isfinite(head_amplitude) && head_amplitude >= 0 && head_amplitude <= 2.09,
                  "Scenario '", name, "': head_amplitude must be in [0, 2.09] rad, got ", head_amplitude);
   positive("head_period_s", head_period_s);
+  positive("active_head_speed", active_head_speed);
   REORIENT_CHECK(isfinite(head_pitch) && std::abs(head_pitch) < 0.7, "Scenario '", name,
                  "': head_pitch must be in (-0.7, 0.7) rad, got ", head_pitch);
   REORIENT_CHECK(walk_from.allFinite() && walk_to.allFinite() && (walk_to - walk_from).norm() >= 0.2, "Scenario '",

@@ -36,6 +36,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
   s.start = Pose2d(start[0], start[1], start[2]);
   f.get_enum("event", s.event, EnumNames<TrialEvent>::values);
   f.get_enum("motion", s.motion, EnumNames<TrialMotion>::values);
+  f.get_enum("head", s.head, EnumNames<HeadMotion>::values);
   std::array<double, 2> from{s.walk_from.x(), s.walk_from.y()}, to{s.walk_to.x(), s.walk_to.y()};
   f.get("walk_from", from).get("walk_to", to);
   s.walk_from = Eigen::Vector2d(from[0], from[1]);
@@ -49,6 +50,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
       .get("penalty_s", s.penalty_s)
       .get("head_amplitude", s.head_amplitude)
       .get("head_period_s", s.head_period_s)
+      .get("active_head_speed", s.active_head_speed)
       .get("head_pitch", s.head_pitch)
       .get("training_s", s.training_s)
       .get("timeout_s", s.timeout_s)

@@ -108,6 +108,14 @@ class Run {
     return {view_region_about(cylinder, "goal +x", 0.0, half), view_region_about(cylinder, "goal -x", pi_v<double>, half)};
   }
 
+  /// The active head (HeadMotion::active): from the last frame's yaw towards the feature's suggestion,
+  /// or towards the sweep while it says "train here", at most active_head_speed.
+  double active_head_yaw(double t, double dt) const {
+    const double target = look_target_ ? *look_target_ : body_.head_yaw(t);
+    const double reach = s_.active_head_speed * dt;
+    return last_true_yaw_ + std::clamp(target - last_true_yaw_, -reach, reach);
+  }
+
   /// The training phase (§4.3): the localization starts at the truth and the background is trained
   /// with the pose trusted; the controller is not consulted (nothing is wrong yet).
   void train() {
@@ -155,11 +163,14 @@ class Run {
     const double dt = 1.0 / s_.frame_rate;
     const double t = static_cast<double>(frame_) * dt;
     // The true head joints move the rendered camera; the estimator gets their readings (conditions.hpp).
-    const double true_yaw = body_.head_yaw(t), true_pitch = s_.head_pitch;
+    const bool active = s_.head == HeadMotion::active && trial_time.has_value();
+    const double true_yaw = active ? active_head_yaw(t, dt) : body_.head_yaw(t), true_pitch = s_.head_pitch;
     const double deg = pi_v<double> / 180;
-    const double yaw = ideal() ? true_yaw
-                               : body_.head_yaw(t - levels_.head_reading_latency_s) +
-                                     levels_.head_reading_sigma_deg * deg * normal(reading_rng_);
+    // The reading lags the joint by the latency: exact on the scripted sweep, interpolated between the
+    // last two frames for the active head.
+    const double lagging = active ? true_yaw - (true_yaw - last_true_yaw_) * std::min(1.0, levels_.head_reading_latency_s / dt)
+                                  : body_.head_yaw(t - levels_.head_reading_latency_s);
+    const double yaw = ideal() ? true_yaw : lagging + levels_.head_reading_sigma_deg * deg * normal(reading_rng_);
     const double pitch = ideal() ? true_pitch : true_pitch + levels_.head_reading_sigma_deg * deg * normal(reading_rng_);
     const bool away = body_.away(trial_time);
     const bool fallen = away && s_.event == TrialEvent::fall;
@@ -194,6 +205,10 @@ class Run {
     feature_fresh_ = false;
 
     const LocalizationCycle<double>& c = robot_.cycle(in, percepts_, mcl_rng_);
+    if (active) {
+      const LookSuggestion<double> look = robot_.suggest_look(yaw, pitch);
+      look_target_ = look.train_here ? std::nullopt : std::optional<double>(look.head_yaw);
+    }
     Step out;
     out.decision = c.decision;
     out.estimate_right = world_.group.closest_element(truth, c.estimate.pose) == 0;
@@ -318,6 +333,7 @@ class Run {
   std::optional<sim::CameraResponse> response_;  ///< absent in the ideal world
   double light_phase_{0}, gradient_phase_{0};
   double last_true_yaw_{0};
+  std::optional<double> look_target_;  ///< the active head's target (empty: follow the sweep)
   std::optional<sim::Crowd> crowd_;  ///< absent in an empty hall
   std::optional<sim::FieldRobots> field_robots_;  ///< absent when the robot is alone on the field
   /// The hall with its own robots and the field robots where they are now; present with field_robots_.

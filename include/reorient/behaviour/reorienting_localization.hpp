@@ -36,6 +36,7 @@
 #include "reorient/belief/reorientation.hpp"
 #include "reorient/error.hpp"
 #include "reorient/features/room_awareness/histogram_extraction.hpp"
+#include "reorient/features/room_awareness/look_direction.hpp"
 #include "reorient/features/room_awareness/room_awareness.hpp"
 #include "reorient/features/symmetry_breaking_feature.hpp"
 #include "reorient/geometry/pinhole_camera.hpp"
@@ -223,6 +224,14 @@ class ReorientingLocalization {
     feature_ = std::move(fresh);
     last_view_.reset();
     gate_evidence_.set_neutral(mcl_.symmetry_group().order());
+  }
+
+  /// Where the head should look next (look_direction.hpp): the yaw whose view best separates the two
+  /// twins the last cycle's fused evidence finds most likely, for the last cycle's estimate, or "train
+  /// here". `current_yaw` and `head_pitch` are the head's now.
+  LookSuggestion<Scalar> suggest_look(Scalar current_yaw, Scalar head_pitch, const LookParams<Scalar>& p = {}) const {
+    return reorient::suggest_look(feature_.cylinder(), feature_.model(), mcl_.symmetry_group().order(), out_.fused,
+                                  out_.estimate.pose, current_yaw, head_pitch, params_.mount, p);
   }
 
   /// The localization, e.g. to initialise it or to replace the belief; marks nothing.

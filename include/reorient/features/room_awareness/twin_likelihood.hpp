@@ -29,7 +29,8 @@
 ///    better than the wall at large and better than a random arrangement of its tiles; a positive Λ_m
 ///    is scaled by the fraction of the perceived tiles whose twin-m tile is trained, so that support
 ///    comes only from trained tiles that match (the wall fitting badly elsewhere is no support).
-///    Ā_m is their leaky sum over about `average_cycles` frames (Ā ← (1 − 1/W) Ā + Λ).
+///    Ā_m is their leaky sum over about `average_cycles` frames (Ā ← (1 − 1/W) Ā + Λ), bounded at
+///    ±2·confirm so that a few frames of contrary evidence undo any verdict.
 ///
 /// State and evidence (verdict()):
 ///  * confirmed(m): Ā_m ≥ `confirm` and Ā_m − Ā_m' ≥ `confirm` for every other twin m';
@@ -175,7 +176,11 @@ class TwinLikelihood : public ComponentBase<TwinLikelihood<Scalar>, Scalar> {
                const PerceivedTiles<Scalar>& perceived) override {
     twin_log_likelihood_ratios(cylinder, model, perceived, order_, params_, frame_, informative_);
     const Scalar keep = Scalar(1) - Scalar(1) / Scalar(params_.average_cycles);
-    for (std::size_t m = 0; m < mean_.size(); ++m) mean_[m] = keep * mean_[m] + frame_[m];
+    // Bounded at ±2 confirm: however long a verdict held, a few frames of contrary evidence undo it
+    // (a kidnapped robot's old confirmation must not outlive the kidnapping by the controller's streak).
+    const Scalar bound = Scalar(2) * params_.confirm;
+    for (std::size_t m = 0; m < mean_.size(); ++m)
+      mean_[m] = std::clamp(keep * mean_[m] + frame_[m], -bound, bound);
     judge();
   }
 

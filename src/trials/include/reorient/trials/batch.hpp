@@ -28,6 +28,7 @@ struct BatchStats {
   std::string scenario;
   Conditions conditions{Conditions::realistic};  ///< the scenario's
   std::vector<sim::ConditionPart> conditions_without;  ///< the scenario's
+  HeadMotion head{HeadMotion::sweep};                  ///< the scenario's
   int trials{0};
   int correct{0};
   int flip{0};   ///< trials whose first command was a flip

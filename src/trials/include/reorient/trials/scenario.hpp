@@ -51,9 +51,24 @@ enum class TrialMotion {
   walk,
 };
 
+/// How the head moves in the trial phase (training always sweeps, to cover the wall).
+enum class HeadMotion {
+  sweep,   ///< amplitude·sin(2π t / period), the sweep of thesis §4.2
+  /// towards the yaw the feature suggests (look_direction.hpp: the view that best separates the two most
+  /// likely twins), at most active_head_speed; sweeping while the suggestion is "train here".
+  active,
+};
+
 }  // namespace reorient::trials
 
 namespace reorient {
+template <>
+struct EnumNames<trials::HeadMotion> {
+  static constexpr std::array<std::pair<const char*, trials::HeadMotion>, 2> values{{
+    {"sweep", trials::HeadMotion::sweep},
+    {"active", trials::HeadMotion::active},
+  }};
+};
 template <>
 struct EnumNames<trials::TrialEvent> {
   static constexpr std::array<std::pair<const char*, trials::TrialEvent>, 5> values{{
@@ -122,6 +137,11 @@ struct Scenario {
   double head_period_s{8.0};
   /// Head pitch [rad]; 0 keeps the horizon in mid-image, so both the wall and the field are seen.
   double head_pitch{0.0};
+  /// The head in the trial phase (HeadMotion).
+  HeadMotion head{HeadMotion::sweep};
+  /// rad/s, > 0: the active head's speed limit — well below the NAO's HeadYaw joint limit (8.26 rad/s)
+  /// and about twice the default sweep's peak, so the images stay as sharp as the sweep's.
+  double active_head_speed{2.0};
   /// Length of the training phase with the correct pose that precedes the trial (§4.3).
   double training_s{30.0};
   /// Trained here, tested there: during training the robot walks this path instead of doing what the
