@@ -255,3 +255,36 @@ TEST_CASE("Scenario files and the trials turn parts of the conditions off", "[tr
   t.conditions_without = {ConditionPart::light};
   CHECK(cv::norm(images(t), with, cv::NORM_L1) > 0);
 }
+
+TEST_CASE("The active head follows the feature's suggestion within the head's speed and range",
+          "[trials][head]") {
+  CHECK(parse_scenario("head: active\nactive_head_speed: 1.5\n", "x.yaml").head == reorient::trials::HeadMotion::active);
+  CHECK(parse_scenario("", "x.yaml").head == reorient::trials::HeadMotion::sweep);
+  CHECK_THROWS_WITH(parse_scenario("head: wander\n", "x.yaml"), Contains("head") && Contains("active"));
+  CHECK_THROWS_WITH(parse_scenario("active_head_speed: 0\n", "x.yaml"), Contains("active_head_speed"));
+
+  Scenario s = testing::shortened_scenario("wrong-side-head", 6.0, 3.0);
+  s.conditions = Conditions::ideal;  // the readings are the joints: the test sees the true head
+  const TrialWorld world = make_world(s, 1);
+  const auto trial_yaws = [&](const Scenario& sc) {
+    std::vector<double> yaws;
+    TrialObserver obs;
+    obs.on_frame = [&](const FrameRecord& f) {
+      if (f.time >= 0) yaws.push_back(f.head_yaw);
+    };
+    run_trial(sc, world, 4, obs);
+    return yaws;
+  };
+  const std::vector<double> sweep = trial_yaws(s);
+  s.head = reorient::trials::HeadMotion::active;
+  const std::vector<double> active = trial_yaws(s);
+  REQUIRE(active.size() > 10u);
+  const double step = s.active_head_speed / s.frame_rate;
+  for (std::size_t k = 1; k < active.size(); ++k) {
+    CHECK(std::abs(active[k] - active[k - 1]) <= step + 1e-9);
+    CHECK(std::abs(active[k]) <= 2.0857 + 1e-9);
+  }
+  bool differs = false;
+  for (std::size_t k = 0; k < std::min(active.size(), sweep.size()); ++k) differs = differs || active[k] != sweep[k];
+  CHECK(differs);
+}
