@@ -22,6 +22,7 @@
 #include "reorient/features/room_awareness/histogram_extraction.hpp"
 #include "reorient/features/room_awareness/image_view.hpp"
 #include "reorient/features/room_awareness/tile_projection.hpp"
+#include "reorient/features/room_awareness/twin_likelihood.hpp"
 #include "reorient/features/room_awareness/view_filter.hpp"
 #include "reorient/features/room_awareness/view_particle.hpp"
 #include "reorient/geometry/pinhole_camera.hpp"
@@ -308,6 +309,44 @@ void BM_ViewFilterCycleBaseline(benchmark::State& state) {
 }
 BENCHMARK(BM_ViewFilterCycle)->Arg(0)->Arg(1)->Arg(2);
 BENCHMARK(BM_ViewFilterCycleBaseline)->Arg(0)->Arg(1)->Arg(2);
+
+/// One frame of the twin likelihood (twin_likelihood.hpp) on the filter scene's frames (every tile
+/// trained, 10 perceived), n = 2; compare with BM_ViewFilterCycle/0, the view filter's cycle on the same
+/// frames, in the same run.
+void BM_TwinLikelihoodFrame(benchmark::State& state) {
+  const FilterScene s;
+  TwinLikelihood<float> likelihood(TwinLikelihoodParams<float>{}, 2);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    likelihood.observe(s.cylinder, s.model, s.frames[k].perceived);
+    benchmark::DoNotOptimize(likelihood.log_ratios().data());
+    k = (k + 1) % s.frames.size();
+  }
+}
+/// Floor: the per-pair arithmetic of one frame — a squared distance and a log1p for every (perceived,
+/// model tile) pair, P × 52 — as a plain loop over precomputed 14-float arrays.
+void BM_TwinLikelihoodFrameBaseline(benchmark::State& state) {
+  const FilterScene s;
+  const auto& f = s.frames.front();
+  std::vector<std::array<float, kColourBins>> model(static_cast<std::size_t>(s.cylinder.tiles())), seen(f.perceived.size());
+  for (int t = 0; t < s.cylinder.tiles(); ++t)
+    for (int b = 0; b < kColourBins; ++b) model[static_cast<std::size_t>(t)][static_cast<std::size_t>(b)] = s.model.mean(t)[b];
+  for (std::size_t i = 0; i < seen.size(); ++i)
+    for (int b = 0; b < kColourBins; ++b) seen[i][static_cast<std::size_t>(b)] = f.perceived[i].second[b];
+  for (auto _ : state) {
+    float total = 0;
+    for (const auto& h : seen)
+      for (const auto& m : model) {
+        float d = 0;
+        for (int b = 0; b < kColourBins; ++b) d += (m[static_cast<std::size_t>(b)] - h[static_cast<std::size_t>(b)]) *
+                                                   (m[static_cast<std::size_t>(b)] - h[static_cast<std::size_t>(b)]);
+        total += std::log1p(d * 25.0f);
+      }
+    benchmark::DoNotOptimize(total);
+  }
+}
+BENCHMARK(BM_TwinLikelihoodFrame);
+BENCHMARK(BM_TwinLikelihoodFrameBaseline);
 
 // ---------------------------------------------------------------------------------------------------------
 // Background model
