@@ -293,6 +293,10 @@ TEST_CASE("reorienting localization - the goal-confidence gate needs goal region
   Loc loc(mcl(), PinholeCamerad::nao_v4(320, 240), p, goals);
   REQUIRE(loc.feature().regions().size() == 2);
   CHECK(loc.feature().regions()[1].label == "goal -x");
+  // Before any cycle the head suggestion is that of neutral evidence on an untrained model: train here.
+  const auto look = loc.suggest_look(0.0, 0.0);
+  CHECK(look.train_here);
+  CHECK(std::abs(look.head_yaw) <= 2.0857);
   // Without regions the evidence gate needs none.
   p.controller.injection_gate = InjectionGateKind::evidence;
   CHECK_NOTHROW(Loc(mcl(), PinholeCamerad::nao_v4(320, 240), p));

@@ -229,8 +229,11 @@ class ReorientingLocalization {
   /// Where the head should look next (look_direction.hpp): the yaw whose view best separates the two
   /// twins the last cycle's fused evidence finds most likely, for the last cycle's estimate, or "train
   /// here". `current_yaw` and `head_pitch` are the head's now.
+  /// Before the first cycle the evidence is neutral and the estimate the origin.
   LookSuggestion<Scalar> suggest_look(Scalar current_yaw, Scalar head_pitch, const LookParams<Scalar>& p = {}) const {
-    return reorient::suggest_look(feature_.cylinder(), feature_.model(), mcl_.symmetry_group().order(), out_.fused,
+    const int n = mcl_.symmetry_group().order();
+    const SymmetryEvidence<Scalar> neutral(n);
+    return reorient::suggest_look(feature_.cylinder(), feature_.model(), n, out_.fused.order() == n ? out_.fused : neutral,
                                   out_.estimate.pose, current_yaw, head_pitch, params_.mount, p);
   }
 
