@@ -7,15 +7,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include "reorient/sim/conditions.hpp"
 
 namespace reorient::cli {
 
 /// Exit codes shared by every subcommand.
 enum ExitCode : int { kOk = 0, kFailure = 1, kBadInput = 2 };
-
-/// The value of --conditions; InvalidArgument listing the choices for another.
-sim::Conditions conditions_option(const std::string& value);
 
 /// Adds `reorient analyze` to `app`; the returned function runs it once the command line is parsed.
 std::function<int()> add_analyze_command(CLI::App& app);

@@ -7,11 +7,16 @@
 
 namespace reorient::cli {
 
-sim::Conditions conditions_option(const std::string& value) {
-  if (const auto c = enum_from_string<sim::Conditions>(value)) return *c;
-  throw InvalidArgument("--conditions must be one of " + enum_name_list<sim::Conditions>() + ", got '" + value +
-                        "'");
+namespace {
+
+/// The enumerator `value` names for `option`; InvalidArgument listing the choices for another.
+template <class E>
+E enum_option(const char* option, const std::string& value) {
+  if (const auto e = enum_from_string<E>(value)) return *e;
+  throw InvalidArgument(std::string(option) + " must be one of " + enum_name_list<E>() + ", got '" + value + "'");
 }
+
+}  // namespace
 
 void WorldOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--config", config,
@@ -38,19 +43,10 @@ void WorldOptions::add_to(CLI::App& cmd) {
 void WorldOptions::apply(trials::Scenario& scenario) const {
   if (!config.empty()) scenario.robot = load_robot_config(config);
   if (!room_image.empty()) scenario.room_image = room_image;
-  if (!conditions.empty()) scenario.conditions = conditions_option(conditions);
-  if (!head.empty()) {
-    const auto h = enum_from_string<trials::HeadMotion>(head);
-    if (!h) throw InvalidArgument("--head must be one of " + enum_name_list<trials::HeadMotion>() + ", got '" + head + "'");
-    scenario.head = *h;
-  }
-  for (const std::string& name : without) {
-    const auto part = enum_from_string<sim::ConditionPart>(name);
-    if (!part)
-      throw InvalidArgument("--without takes parts among " + enum_name_list<sim::ConditionPart>() + ", got '" + name +
-                            "'");
-    scenario.conditions_without.push_back(*part);
-  }
+  if (!conditions.empty()) scenario.conditions = enum_option<sim::Conditions>("--conditions", conditions);
+  if (!head.empty()) scenario.head = enum_option<trials::HeadMotion>("--head", head);
+  for (const std::string& name : without)
+    scenario.conditions_without.push_back(enum_option<sim::ConditionPart>("--without", name));
 }
 
 }  // namespace reorient::cli

@@ -43,7 +43,7 @@ class Run {
         levels_(s.levels()),
         site_(world, levels_),
         camera_(PinholeCamerad::nao_v4(s.width, s.height)),
-        robot_(site_.make_mcl(s.robot), camera_, robot_params(s, world, stream_seed(seed, 4)), goal_regions(s, world)),
+        robot_(make_robot(site_, camera_, s, world, stream_seed(seed, 4))),
         mcl_rng_(stream_seed(seed, 1)),
         percept_rng_(stream_seed(seed, 2)),
         frame_seed_(stream_seed(seed, 3)),
@@ -98,11 +98,17 @@ class Run {
     return p;
   }
 
+  static Robot make_robot(const Site& site, const PinholeCamerad& camera, const Scenario& s, const TrialWorld& w,
+                          std::uint32_t feature_seed) {
+    const ReorientingLocalizationParams<double> p = robot_params(s, w, feature_seed);
+    return Robot(site.make_mcl(s.robot), camera, p, goal_regions(w, p.room_awareness.cylinder));
+  }
+
   /// The wall regions behind the SPL field's two goals (§3.6.2, Fig. 3.22), as seen from the symmetry
   /// centre: the columns within the angle the goal posts subtend plus half a column. None in the arena.
-  static std::vector<ViewRegion> goal_regions(const Scenario& s, const TrialWorld& w) {
+  static std::vector<ViewRegion> goal_regions(const TrialWorld& w, const CylinderParams<double>& cylinder_params) {
     if (w.world.arena_geometry) return {};
-    const Cylinder<double> cylinder(robot_params(s, w, 0).room_awareness.cylinder);
+    const Cylinder<double> cylinder(cylinder_params);
     const SplFieldDimensions& d = w.world.field.dimensions();
     const double half = std::atan2(d.goal_post_y, d.goal_post_x) + 0.5 * cylinder.column_width();
     return {view_region_about(cylinder, "goal +x", 0.0, half), view_region_about(cylinder, "goal -x", pi_v<double>, half)};

@@ -119,7 +119,9 @@ class ReorientingLocalization {
         params_(checked(params, regions)),
         feature_(mcl_.symmetry_group(), params_.room_awareness, std::move(regions)),
         controller_(mcl_.symmetry_group().order(), params_.controller),
-        gate_evidence_(mcl_.symmetry_group().order()) {}
+        gate_evidence_(mcl_.symmetry_group().order()) {
+    out_.fused.set_neutral(mcl_.symmetry_group().order());  // before the first cycle: no verdict
+  }
 
   /// One cycle. `extra(estimate)` returns further features' evidence about `estimate` (e.g. teammates'
   /// ball), fused with the room-awareness; pass none for the room-awareness alone.
@@ -231,9 +233,7 @@ class ReorientingLocalization {
   /// here". `current_yaw` and `head_pitch` are the head's now.
   /// Before the first cycle the evidence is neutral and the estimate the origin.
   LookSuggestion<Scalar> suggest_look(Scalar current_yaw, Scalar head_pitch, const LookParams<Scalar>& p = {}) const {
-    const int n = mcl_.symmetry_group().order();
-    const SymmetryEvidence<Scalar> neutral(n);
-    return reorient::suggest_look(feature_.cylinder(), feature_.model(), n, out_.fused.order() == n ? out_.fused : neutral,
+    return reorient::suggest_look(feature_.cylinder(), feature_.model(), mcl_.symmetry_group().order(), out_.fused,
                                   out_.estimate.pose, current_yaw, head_pitch, params_.mount, p);
   }
 

@@ -79,6 +79,16 @@ struct SymmetryEvidence {
   }
 };
 
+/// Values kept per twin of an estimate (confidences, distances, log-ratios), re-indexed in place for an
+/// estimate that moved to its own k-th twin: the new estimate's twin m is the old one's twin m + k, so
+/// new[m] = old[(m + k) mod n] — a left rotation by k.
+template <class T>
+void reindex_to_twin(std::vector<T>& per_twin, int k) {
+  const int n = static_cast<int>(per_twin.size());
+  if (n == 0) return;
+  std::rotate(per_twin.begin(), per_twin.begin() + ((k % n) + n) % n, per_twin.end());
+}
+
 /// Detection of the SymmetryBreakingFeature requirements (file comment).
 template <class F, class = void>
 struct is_symmetry_breaking_feature : std::false_type {};

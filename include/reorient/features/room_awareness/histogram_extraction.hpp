@@ -159,6 +159,27 @@ inline void count_yuyv_pairs(const std::uint8_t* row, int x0, int x1, const Colo
   if (x < x1) pair(row + 2 * static_cast<std::ptrdiff_t>(x), true, false);
 }
 
+/// fn(Y, Cb, Cr) (0…255) for the pixels x0, x0 + step, … < x1 of one row of format F.
+template <PixelFormat F, class Fn>
+void for_each_pixel(const std::uint8_t* row, int x0, int x1, int step, Fn&& fn) {
+  for (int x = x0; x < x1; x += step) {
+    if constexpr (F == PixelFormat::ycbcr444) {
+      const std::uint8_t* p = row + 3 * static_cast<std::ptrdiff_t>(x);
+      fn(p[0], p[1], p[2]);
+    } else {
+      const std::uint8_t* p = row + 4 * static_cast<std::ptrdiff_t>(x / 2);
+      fn(p[(x & 1) * 2], p[1], p[3]);
+    }
+  }
+}
+
+/// for_each_pixel for a format known at run time.
+template <class Fn>
+void for_each_pixel(PixelFormat format, const std::uint8_t* row, int x0, int x1, int step, Fn&& fn) {
+  if (format == PixelFormat::ycbcr444) for_each_pixel<PixelFormat::ycbcr444>(row, x0, x1, step, fn);
+  else for_each_pixel<PixelFormat::yuyv>(row, x0, x1, step, fn);
+}
+
 template <PixelFormat F>
 void count_span(const std::uint8_t* row, int x0, int x1, int step, const ColourBinThresholds& t,
                 std::array<int, kColourBins>& counts) {
@@ -168,17 +189,9 @@ void count_span(const std::uint8_t* row, int x0, int x1, int step, const ColourB
       return;
     }
   }
-  for (int x = x0; x < x1; x += step) {
-    int y, cb, cr;
-    if constexpr (F == PixelFormat::ycbcr444) {
-      const std::uint8_t* p = row + 3 * static_cast<std::ptrdiff_t>(x);
-      y = p[0], cb = p[1], cr = p[2];
-    } else {
-      const std::uint8_t* p = row + 4 * static_cast<std::ptrdiff_t>(x / 2);
-      y = p[(x & 1) * 2], cb = p[1], cr = p[3];
-    }
+  for_each_pixel<F>(row, x0, x1, step, [&](int y, int cb, int cr) {
     ++counts[static_cast<std::size_t>(colour_bin(y - 128, cb - 128, cr - 128, t))];
-  }
+  });
 }
 
 /// Smallest multiple of `step` that is >= v (v >= 0).
@@ -219,20 +232,6 @@ void scan_quad(const ImageView& image, const std::array<Eigen::Matrix<Scalar, 2,
     const int c1 = static_cast<int>(min(cols, max(Scalar(0), ceil(xr - Scalar(0.5)))));
     const int start = align_up(c0, step);
     if (start < c1) span(image.row(r), start, c1);
-  }
-}
-
-/// fn(Y, Cb, Cr) (0…255) for the pixels x0, x0 + step, … < x1 of one row.
-template <class Fn>
-void for_each_pixel(PixelFormat format, const std::uint8_t* row, int x0, int x1, int step, Fn&& fn) {
-  for (int x = x0; x < x1; x += step) {
-    if (format == PixelFormat::ycbcr444) {
-      const std::uint8_t* p = row + 3 * static_cast<std::ptrdiff_t>(x);
-      fn(p[0], p[1], p[2]);
-    } else {
-      const std::uint8_t* p = row + 4 * static_cast<std::ptrdiff_t>(x / 2);
-      fn(p[(x & 1) * 2], p[1], p[3]);
-    }
   }
 }
 
@@ -361,14 +360,11 @@ void perceive(const ImageView& image, const Cylinder<Scalar>& cylinder, const Po
   out.tiles.clear();
   out.samples.clear();
   project_tiles(cylinder, robot_pose, extrinsics, camera, params.projection, obstacles, out.projection);
-  std::optional<FrameLight<Scalar>> light;
-  if (params.histogram.normalise) {
-    light = frame_light(image, out.projection.visible, *params.histogram.normalise);
-  }
-  out.light = light.value_or(FrameLight<Scalar>{});
+  const auto& normalise = params.histogram.normalise;
+  out.light = normalise ? frame_light(image, out.projection.visible, *normalise) : FrameLight<Scalar>{};
   ColourHistogram<Scalar> h;
   for (const auto& pt : out.projection.visible) {
-    const int n = tile_histogram(image, pt.corners, params.histogram, h, light ? &*light : nullptr);
+    const int n = tile_histogram(image, pt.corners, params.histogram, h, normalise ? &out.light : nullptr);
     if (n < params.histogram.min_samples) continue;
     out.tiles.emplace_back(pt.tile, h);
     out.samples.push_back(n);

@@ -20,7 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <limits>
+#include <utility>
 
 #include "reorient/error.hpp"
 #include "reorient/features/room_awareness/background_model.hpp"

@@ -179,11 +179,7 @@ class RoomAwareness {
     REORIENT_CHECK(group.order() == group_.order(), "RoomAwareness::evidence: group of order ", group.order(),
                    ", the feature was built for order ", group_.order());
     SymmetryEvidence<Scalar> out = evidences_[0];
-    if (!last_estimate_) return out;
-    const int n = group_.order();
-    const int k = group_.closest_element(*last_estimate_, estimate, metric_);
-    for (int m = 0; m < n; ++m)
-      out.confidence[static_cast<std::size_t>(m)] = evidences_[0].confidence[static_cast<std::size_t>((m + k) % n)];
+    if (last_estimate_) reindex_to_twin(out.confidence, group_.closest_element(*last_estimate_, estimate, metric_));
     return out;
   }
 

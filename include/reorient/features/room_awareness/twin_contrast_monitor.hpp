@@ -139,12 +139,7 @@ class TwinContrastMonitor : public ComponentBase<TwinContrastMonitor<Scalar>, Sc
   }
 
   /// The estimate jumped to its k-th twin: distance m of the old frame is distance m − k of the new one.
-  void relabel(int k) override {
-    if (mean_distances_.empty()) return;
-    // new[m] = old[(m + k) mod n]: a left rotation by k, in place.
-    std::rotate(mean_distances_.begin(), mean_distances_.begin() + ((k % order_) + order_) % order_,
-                mean_distances_.end());
-  }
+  void relabel(int k) override { reindex_to_twin(mean_distances_, k); }
 
   /// κ̄ (0 before the first frame).
   Scalar contrast() const { return contrast_; }

@@ -151,15 +151,28 @@ struct TwinLikelihoodParams {
   }
 };
 
-/// Λ_m of one frame for m = 0 … n−1 into `out` (file comment), and in `informative[m]` the number of
-/// perceived tiles whose twin-m tile (at the expected shift) is trained. 0 for every m when no tile is
-/// trained or nothing is perceived. Free so that tests and tools can score a frame alone. Throws
-/// InvalidArgument when the cylinder's columns are not a multiple of n. `window_columns` is clamped so
-/// that the twins' windows do not overlap.
+/// One frame of the twin likelihood: Λ_m for m = 0 … n−1 (file comment) and, in `informative[m]`, the
+/// number of perceived tiles whose twin-m tile is trained; the rest is scratch, kept so that a reused
+/// instance does not allocate once it has grown to the frame's size.
+template <class Scalar>
+struct TwinLikelihoodFrame {
+  std::vector<Scalar> ratios;
+  std::vector<int> informative;
+
+  std::vector<int> trained_tiles;      ///< the tiles seen at least min_count times
+  std::vector<char> trained;           ///< per tile: one of them
+  std::vector<Scalar> tile_log;        ///< perceived × tiles: log t(h_k; μ_t, v_t), −∞ for untrained t
+  std::vector<Scalar> broad, anywhere;  ///< per perceived tile: log b(h_k), ℓ_∅(h_k)
+  std::vector<Scalar> shift;           ///< per column shift c: L(c)
+};
+
+/// Λ_m of one frame into `out` (0 for every m when no tile is trained or nothing is perceived). Free so
+/// that tests and tools can score a frame alone. Throws InvalidArgument when the cylinder's columns are
+/// not a multiple of n. `window_columns` is clamped so that the twins' windows do not overlap.
 template <class Scalar>
 void twin_log_likelihood_ratios(const Cylinder<Scalar>& cylinder, const BackgroundModel<Scalar>& model,
                                 const PerceivedTiles<Scalar>& perceived, int n, const TwinLikelihoodParams<Scalar>& p,
-                                std::vector<Scalar>& out, std::vector<int>& informative);
+                                TwinLikelihoodFrame<Scalar>& out);
 
 template <class Scalar>
 class TwinLikelihood : public ComponentBase<TwinLikelihood<Scalar>, Scalar> {
@@ -174,13 +187,13 @@ class TwinLikelihood : public ComponentBase<TwinLikelihood<Scalar>, Scalar> {
 
   void observe(const Cylinder<Scalar>& cylinder, const BackgroundModel<Scalar>& model,
                const PerceivedTiles<Scalar>& perceived) override {
-    twin_log_likelihood_ratios(cylinder, model, perceived, order_, params_, frame_, informative_);
+    twin_log_likelihood_ratios(cylinder, model, perceived, order_, params_, frame_);
     const Scalar keep = Scalar(1) - Scalar(1) / Scalar(params_.average_cycles);
     // Bounded at ±2 confirm: however long a verdict held, a few frames of contrary evidence undo it
     // (a kidnapped robot's old confirmation must not outlive the kidnapping by the controller's streak).
     const Scalar bound = Scalar(2) * params_.confirm;
     for (std::size_t m = 0; m < mean_.size(); ++m)
-      mean_[m] = std::clamp(keep * mean_[m] + frame_[m], -bound, bound);
+      mean_[m] = std::clamp(keep * mean_[m] + frame_.ratios[m], -bound, bound);
     judge();
   }
 
@@ -188,7 +201,7 @@ class TwinLikelihood : public ComponentBase<TwinLikelihood<Scalar>, Scalar> {
   const SymmetryEvidence<Scalar>* own_evidence() const override { return &evidence_; }
 
   bool refuses(const BackgroundModel<Scalar>&, int, const ColourHistogram<Scalar>&) const override {
-    return params_.pause_training && contradicted();
+    return contradicted();
   }
 
   void reset() override {
@@ -197,8 +210,7 @@ class TwinLikelihood : public ComponentBase<TwinLikelihood<Scalar>, Scalar> {
   }
 
   void relabel(int k) override {
-    // new[m] = old[(m + k) mod n]
-    std::rotate(mean_.begin(), mean_.begin() + ((k % order_) + order_) % order_, mean_.end());
+    reindex_to_twin(mean_, k);
     judge();
   }
 
@@ -210,8 +222,8 @@ class TwinLikelihood : public ComponentBase<TwinLikelihood<Scalar>, Scalar> {
   /// Ā_m, nats.
   const std::vector<Scalar>& log_ratios() const { return mean_; }
   /// Λ_m of the last frame and the informative tile counts.
-  const std::vector<Scalar>& frame_log_ratios() const { return frame_; }
-  const std::vector<int>& informative() const { return informative_; }
+  const std::vector<Scalar>& frame_log_ratios() const { return frame_.ratios; }
+  const std::vector<int>& informative() const { return frame_.informative; }
   /// Whether the estimate is contradicted (Ā_0 ≤ −pause_training.below; false without that part).
   bool contradicted() const { return params_.pause_training && mean_[0] <= -params_.pause_training->below; }
   const SymmetryEvidence<Scalar>& evidence() const { return evidence_; }
@@ -245,8 +257,8 @@ class TwinLikelihood : public ComponentBase<TwinLikelihood<Scalar>, Scalar> {
 
   TwinLikelihoodParams<Scalar> params_;
   int order_;
-  std::vector<Scalar> mean_, frame_;
-  std::vector<int> informative_;
+  std::vector<Scalar> mean_;
+  TwinLikelihoodFrame<Scalar> frame_;
   TwinVerdict verdict_{TwinVerdict::unknown};
   int best_{0};
   Scalar contrast_{0};
@@ -256,7 +268,7 @@ class TwinLikelihood : public ComponentBase<TwinLikelihood<Scalar>, Scalar> {
 template <class Scalar>
 void twin_log_likelihood_ratios(const Cylinder<Scalar>& cylinder, const BackgroundModel<Scalar>& model,
                                 const PerceivedTiles<Scalar>& perceived, int n, const TwinLikelihoodParams<Scalar>& p,
-                                std::vector<Scalar>& out, std::vector<int>& informative) {
+                                TwinLikelihoodFrame<Scalar>& out) {
   using std::exp;
   using std::log;
   using std::log1p;
@@ -264,16 +276,23 @@ void twin_log_likelihood_ratios(const Cylinder<Scalar>& cylinder, const Backgrou
   check_model(cylinder, model);
   const int C = cylinder.columns();
   REORIENT_CHECK(C % n == 0, "twin_log_likelihood_ratios: ", C, " columns cannot follow a ", n, "-fold rotation");
-  out.assign(static_cast<std::size_t>(n), Scalar(0));
-  informative.assign(static_cast<std::size_t>(n), 0);
-  const Scalar K = Scalar(kColourBins), nu = p.dof, s2 = p.noise * p.noise;
+  out.ratios.assign(static_cast<std::size_t>(n), Scalar(0));
+  out.informative.assign(static_cast<std::size_t>(n), 0);
+  const std::size_t T = static_cast<std::size_t>(model.tiles()), P = perceived.size();
+  out.trained.assign(T, 0);
+  out.trained_tiles.clear();
+  for (int t = 0; t < model.tiles(); ++t)
+    if (model.count(t) >= p.min_count) {
+      out.trained[static_cast<std::size_t>(t)] = 1;
+      out.trained_tiles.push_back(t);
+    }
+  if (out.trained_tiles.empty() || P == 0) return;
+
+  const Scalar K = Scalar(kColourBins), nu = p.dof, s2 = p.noise * p.noise, eps = p.outlier;
+  const Scalar vb = p.outlier_sigma * p.outlier_sigma;
   // Isotropic Student-t, log t_ν(h; μ, v) up to the constant every term shares.
   const auto log_t = [&](Scalar d2, Scalar v) {
     return Scalar(-0.5) * K * log(v) - Scalar(0.5) * (nu + K) * log1p(d2 / (nu * v));
-  };
-  const Scalar vb = p.outlier_sigma * p.outlier_sigma;
-  const auto log_broad = [&](const ColourHistogram<Scalar>& h) {
-    return log_t((h - ColourHistogram<Scalar>::Constant(Scalar(1) / K)).squaredNorm(), vb);
   };
   // log(a e^x + b e^y) for a, b ≥ 0, stable.
   const auto log_mix = [](Scalar a, Scalar x, Scalar b, Scalar y) {
@@ -281,69 +300,61 @@ void twin_log_likelihood_ratios(const Cylinder<Scalar>& cylinder, const Backgrou
     const Scalar top = std::max(x, y);
     return top + log(a * exp(x - top) + b * exp(y - top));
   };
-  const Scalar eps = p.outlier;
-  std::vector<int> trained;
-  for (int t = 0; t < model.tiles(); ++t)
-    if (model.count(t) >= p.min_count) trained.push_back(t);
-  if (trained.empty() || perceived.empty()) return;
 
-  // Per perceived tile k: t(h_k; tile) for every tile (−∞ for an untrained one), b(h_k), ℓ_∅(h_k).
-  const std::size_t P = perceived.size();
-  std::vector<Scalar> tile_log(P * static_cast<std::size_t>(model.tiles()), -std::numeric_limits<Scalar>::infinity());
-  std::vector<Scalar> broad(P), anywhere(P);
+  // Per perceived tile k: log t(h_k; tile) for every trained tile, log b(h_k), ℓ_∅(h_k).
+  out.tile_log.assign(P * T, -std::numeric_limits<Scalar>::infinity());
+  out.broad.resize(P);
+  out.anywhere.resize(P);
+  Scalar novel(0);
   for (std::size_t k = 0; k < P; ++k) {
     const auto& h = perceived[k].second;
-    Scalar* row = &tile_log[k * static_cast<std::size_t>(model.tiles())];
+    Scalar* row = &out.tile_log[k * T];
     Scalar top = -std::numeric_limits<Scalar>::infinity();
-    for (const int t : trained) {
+    for (const int t : out.trained_tiles) {
       row[t] = log_t((h - model.mean(t)).squaredNorm(), model.variance(t).sum() / K + s2);
       top = std::max(top, row[t]);
     }
     Scalar sum(0);
-    for (const int t : trained) sum += exp(row[t] - top);
-    broad[k] = log_broad(h);
-    anywhere[k] = log_mix((Scalar(1) - eps) / Scalar(trained.size()), top + log(sum), eps, broad[k]);
+    for (const int t : out.trained_tiles) sum += exp(row[t] - top);
+    out.broad[k] = log_t((h - ColourHistogram<Scalar>::Constant(Scalar(1) / K)).squaredNorm(), vb);
+    out.anywhere[k] = log_mix((Scalar(1) - eps) / Scalar(out.trained_tiles.size()), top + log(sum), eps, out.broad[k]);
+    novel += out.anywhere[k];
   }
   // L(c) for every column shift c.
-  std::vector<Scalar> L(static_cast<std::size_t>(C), Scalar(0));
-  Scalar novel(0);
-  for (std::size_t k = 0; k < P; ++k) novel += anywhere[k];
+  out.shift.assign(static_cast<std::size_t>(C), Scalar(0));
   for (int c = 0; c < C; ++c) {
     Scalar sum(0);
     for (std::size_t k = 0; k < P; ++k) {
       const int id = perceived[k].first;
-      const int t = cylinder.tile(cylinder.row_of(id), cylinder.column_of(id) + c);
-      sum += model.count(t) >= p.min_count
-                 ? log_mix(Scalar(1) - eps, tile_log[k * static_cast<std::size_t>(model.tiles()) + t], eps, broad[k])
-                 : anywhere[k];
+      const std::size_t t = static_cast<std::size_t>(cylinder.tile(cylinder.row_of(id), cylinder.column_of(id) + c));
+      sum += out.trained[t] ? log_mix(Scalar(1) - eps, out.tile_log[k * T + t], eps, out.broad[k]) : out.anywhere[k];
     }
-    L[static_cast<std::size_t>(c)] = sum;
+    out.shift[static_cast<std::size_t>(c)] = sum;
   }
-  // log mean exp over a set of shifts.
+  // log mean exp of L over `count` shifts from `first`.
   const auto log_mean_exp = [&](int first, int count) {
     Scalar top = -std::numeric_limits<Scalar>::infinity();
-    for (int i = 0; i < count; ++i) top = std::max(top, L[static_cast<std::size_t>(cylinder.wrap_column(first + i))]);
+    for (int i = 0; i < count; ++i)
+      top = std::max(top, out.shift[static_cast<std::size_t>(cylinder.wrap_column(first + i))]);
     Scalar sum(0);
-    for (int i = 0; i < count; ++i) sum += exp(L[static_cast<std::size_t>(cylinder.wrap_column(first + i))] - top);
+    for (int i = 0; i < count; ++i) sum += exp(out.shift[static_cast<std::size_t>(cylinder.wrap_column(first + i))] - top);
     return top + log(sum / Scalar(count));
   };
-  const Scalar wall = log_mean_exp(0, C);
-  const Scalar background = log_mix(Scalar(1) - p.novelty, wall, p.novelty, novel);
+  const Scalar background = log_mix(Scalar(1) - p.novelty, log_mean_exp(0, C), p.novelty, novel);
   // The twins' windows never overlap: w is clamped to (C/n − 1)/2.
-  const int w = n == 1 ? std::min(p.window_columns, (C - 1) / 2) : std::min(p.window_columns, (C / n - 1) / 2);
+  const int w = std::min(p.window_columns, (C / n - 1) / 2);
+  // Λ ≤ log(C / (2w + 1)) − log(1 − η); bounded below by the same amount, so that a stretch of
+  // contradicting frames weighs no more than a stretch of confirming ones.
+  const Scalar bound = log(Scalar(C) / Scalar(2 * w + 1)) - log(Scalar(1) - p.novelty);
   for (int m = 0; m < n; ++m) {
-    const int expected = m * (C / n);
-    // Λ ≤ log(C / (2w + 1)) − log(1 − η); bounded below by the same amount, so that a stretch of
-    // contradicting frames weighs no more than a stretch of confirming ones.
-    const Scalar bound = log(Scalar(C) / Scalar(2 * w + 1)) - log(Scalar(1) - p.novelty);
-    int& trained_here = informative[static_cast<std::size_t>(m)];
+    int& trained_here = out.informative[static_cast<std::size_t>(m)];
     for (const auto& tile_and_histogram : perceived)
-      trained_here += model.count(cylinder.rotate_tile(tile_and_histogram.first, m, n)) >= p.min_count ? 1 : 0;
-    Scalar ratio = std::max(-bound, log_mean_exp(expected - w, 2 * w + 1) - background);
+      trained_here += out.trained[static_cast<std::size_t>(cylinder.rotate_tile(tile_and_histogram.first, m, n))];
+    Scalar ratio = std::max(-bound, log_mean_exp(m * (C / n) - w, 2 * w + 1) - background);
     // Support must come from trained tiles that match: a twin whose expected tiles are untrained gains
     // nothing from the background fitting the view badly elsewhere.
     if (ratio > Scalar(0)) ratio *= Scalar(trained_here) / Scalar(P);
-    out[static_cast<std::size_t>(m)] = ratio;
+    out.ratios[static_cast<std::size_t>(m)] = ratio;
   }
 }
 
