@@ -35,6 +35,7 @@
 #include "reorient/sim/renderer.hpp"
 #include "reorient/sim/room.hpp"
 #include "reorient/sim/spl_percept_simulator.hpp"
+#include "reorient/sim/team_ball_world.hpp"
 #include "reorient/sim/true_camera.hpp"
 #include "reorient/vision/opencv_image.hpp"
 #include "spl_nao_localization.hpp"
@@ -56,23 +57,6 @@ struct Options {
 constexpr double kRate = 10.0;      // Hz
 constexpr double kTraining = 30.0;  // s with the pose known (§4.3's training phase)
 constexpr double kTrial = 20.0;     // s after the wrong-side start
-
-/// The teammates' ball: one ball on the field; a well-localized teammate reports it in the world frame,
-/// the robot sees it when it is in its camera's field of view.
-struct Ball {
-  Eigen::Vector2d world{1.0, -0.6};
-  std::optional<Eigen::Vector2d> seen_by(const Pose2d& truth, double head_yaw, std::mt19937& rng) const {
-    const Eigen::Vector2d local = truth.inverse() * world;
-    const double bearing = std::atan2(local.y(), local.x());
-    if (std::abs(angle_diff(bearing, head_yaw)) > 0.53 || local.norm() > 4.0) return std::nullopt;
-    std::normal_distribution<double> n(0.0, 0.03 + 0.03 * local.norm());
-    return Eigen::Vector2d(local.x() + n(rng), local.y() + n(rng));
-  }
-  Eigen::Vector2d teammate(std::mt19937& rng) const {
-    std::normal_distribution<double> n(0.0, 0.1);
-    return Eigen::Vector2d(world.x() + n(rng), world.y() + n(rng));
-  }
-};
 
 int run(const Options& opt) {
   const RobotConfig config =
@@ -103,14 +87,18 @@ int run(const Options& opt) {
   const SymmetryGroupd group = field.symmetry_group();
   spl_nao::SplNaoLocalization robot(field, camera, config, /*goal_identity_known=*/false);
 
-  std::mt19937 mcl_rng(opt.seed), percept_rng(opt.seed + 1), ball_rng(opt.seed + 2);
+  std::mt19937 mcl_rng(opt.seed), percept_rng(opt.seed + 1);
   const Pose2d truth(-1.5, -2.0, pi_v<double> / 2);  // beside the field on the sideline, facing in
   std::optional<sim::FieldRobots> others;
   if (levels.field_robots)
     others.emplace(Eigen::Vector2d(field.half_length(), field.half_width()), Eigen::Vector2d::Zero(),
                    *levels.field_robots, opt.seed + 7, truth.translation());
   robot.core().localization().initialize_around(truth, 0.05, 0.03, mcl_rng);
-  const Ball ball;
+  // The teammates' ball (sim/team_ball_world.hpp): on the field where the seed puts it, seen in view,
+  // reported by one teammate once a second.
+  sim::TeamBallWorld ball({}, Eigen::Vector2d(field.half_length(), field.half_width()), Eigen::Vector2d::Zero(),
+                          opt.seed + 2);
+  const double half_fov = std::atan(0.5 * camera.width() / camera.fx());
   const PerceptNoise<double> noise{};
 
   plots::prepare_output_dir(opt.out, "reorient_spl_nao");
@@ -162,8 +150,8 @@ int run(const Options& opt) {
     const cv::Mat yuyv = sim::to_yuyv(bgr);
     f.image = view_of(yuyv, PixelFormat::yuyv);
     if (!opt.no_ball) {
-      f.own_ball = ball.seen_by(truth, f.head_yaw, ball_rng);
-      f.teammate_balls = {ball.teammate(ball_rng)};
+      f.own_ball = ball.seen_by(truth, f.head_yaw, half_fov);
+      f.teammate_balls = ball.teammates(static_cast<double>(k) / kRate);
     }
 
     const LocalizationCycle<double>& c = robot.cycle(f, mcl_rng);

@@ -59,6 +59,7 @@ nlohmann::json to_json(const trials::BatchStats& s) {
           {"conditions", to_string(s.conditions)},
           {"conditions_without", without_json(s.conditions_without)},
           {"head", to_string(s.head)},
+          {"features", s.team_ball ? nlohmann::json::array({"room", "ball"}) : nlohmann::json::array({"room"})},
           {"wall_s", s.wall_s}};
 }
 

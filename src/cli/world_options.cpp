@@ -38,6 +38,11 @@ void WorldOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--head", head,
                  "sweep|active: the head in the trial phase sweeps, or looks where the feature says the twins differ "
                  "most (docs/trials.md); default: the scenario's (sweep)");
+  cmd.add_option("--features", features,
+                 "The symmetry-breaking features the robot fuses, comma-separated: room (the room-awareness, always "
+                 "on) and ball (the teammates' ball: a ball on the field that one teammate reports; the scenario's "
+                 "team_ball section, or its defaults); default: the scenario's")
+      ->delimiter(',');
 }
 
 void WorldOptions::apply(trials::Scenario& scenario) const {
@@ -45,6 +50,17 @@ void WorldOptions::apply(trials::Scenario& scenario) const {
   if (!room_image.empty()) scenario.room_image = room_image;
   if (!conditions.empty()) scenario.conditions = enum_option<sim::Conditions>("--conditions", conditions);
   if (!head.empty()) scenario.head = enum_option<trials::HeadMotion>("--head", head);
+  if (!features.empty()) {
+    bool room = false, ball = false;
+    for (const std::string& f : features) {
+      if (f == "room") room = true;
+      else if (f == "ball") ball = true;
+      else throw InvalidArgument("--features must list room and optionally ball, got '" + f + "'");
+    }
+    if (!room) throw InvalidArgument("--features must include room (the room-awareness cannot be turned off)");
+    if (!ball) scenario.team_ball.reset();
+    else if (!scenario.team_ball) scenario.team_ball = sim::TeamBallWorldParams{};
+  }
   for (const std::string& name : without)
     scenario.conditions_without.push_back(enum_option<sim::ConditionPart>("--without", name));
 }

@@ -20,10 +20,11 @@ struct WorldOptions {
   std::string conditions;
   std::vector<std::string> without;
   std::string head;
+  std::vector<std::string> features;
 
-  /// Registers --config, --room-seed, --room-image, --conditions, --without and --head on `cmd`.
+  /// Registers --config, --room-seed, --room-image, --conditions, --without, --head and --features on `cmd`.
   void add_to(CLI::App& cmd);
-  /// The options given, applied to `scenario` (config, room image, conditions); the room seed is the
+  /// The options given, applied to `scenario` (config, room image, conditions, head, features); the room seed is the
   /// caller's. InputError / InvalidArgument for a bad file or value.
   void apply(trials::Scenario& scenario) const;
 };

@@ -57,6 +57,7 @@ BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, 
   out.conditions = scenario.conditions;
   out.conditions_without = scenario.conditions_without;
   out.head = scenario.head;
+  out.team_ball = scenario.team_ball.has_value();
   out.trials = trials;
   out.results.resize(static_cast<std::size_t>(trials));
   std::atomic<int> next{0};

@@ -62,6 +62,13 @@ void Scenario::validate() const {
       throw InvalidArgument("Scenario '" + name + "': trial_light: " + e.what());
     }
   }
+  if (team_ball) {
+    try {
+      team_ball->validate();
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument("Scenario '" + name + "': team_ball: " + e.what());
+    }
+  }
   REORIENT_CHECK(width >= 16 && width <= 1280 && height >= 12 && height <= 960 && width % 2 == 0, "Scenario '", name,
                  "': resolution must be within 16x12 and 1280x960 with an even width, got ", width, "x", height);
   REORIENT_CHECK(isfinite(frame_rate) && frame_rate >= 10 && frame_rate <= 30, "Scenario '", name,

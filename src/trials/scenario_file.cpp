@@ -79,6 +79,17 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     l.white_balance = sim::FrameLight::ChromaShift{wb[0], wb[1]};
     s.trial_light = l;
   }
+  if (f.has("team_ball")) {
+    YamlFields ball = f.sub("team_ball");
+    sim::TeamBallWorldParams b;
+    ball.get("report_period_s", b.report_period_s)
+        .get("teammate_sigma_m", b.teammate_sigma_m)
+        .get("own_sigma_m", b.own_sigma_m)
+        .get("own_sigma_per_m", b.own_sigma_per_m)
+        .get("range_m", b.range_m)
+        .get("miss", b.miss);
+    s.team_ball = b;
+  }
   if (f.has("robot")) {
     RobotConfig robot;
     YamlFields r = f.sub("robot");

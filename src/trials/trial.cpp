@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "reorient/behaviour/reorienting_localization.hpp"
+#include "reorient/features/team_ball.hpp"
 #include "reorient/plots/frame.hpp"
 #include "reorient/trials/body.hpp"
 #include "reorient/sim/camera_response.hpp"
@@ -63,6 +64,14 @@ class Run {
                                                     : Eigen::Vector2d(w.field.half_length(), w.field.half_width());
       const Eigen::Vector2d center = w.arena_geometry ? w.arena_geometry->center() : Eigen::Vector2d::Zero();
       crowd_.emplace(w.room, half, center, *levels_.crowd, stream_seed(seed, 11));
+    }
+    if (s.team_ball) {
+      const sim::World& w = world.world;
+      const Eigen::Vector2d half = w.arena_geometry ? w.arena_geometry->half_extent()
+                                                    : Eigen::Vector2d(w.field.half_length(), w.field.half_width());
+      const Eigen::Vector2d center = w.arena_geometry ? w.arena_geometry->center() : Eigen::Vector2d::Zero();
+      ball_world_.emplace(*s.team_ball, half, center, stream_seed(seed, 13));
+      ball_.emplace(s.robot ? s.robot->team_ball : TeamBallParams<double>{});
     }
     // Robots walk on the SPL field's rectangle; an arena's floor is a polygon with pillars, which
     // FieldRobots does not keep to, so the arena stays free of them.
@@ -210,7 +219,7 @@ class Run {
     if (observer_ && feature_fresh_) feature_start = std::make_shared<const RoomAwarenessd>(robot_.feature());
     feature_fresh_ = false;
 
-    const LocalizationCycle<double>& c = robot_.cycle(in, percepts_, mcl_rng_);
+    const LocalizationCycle<double>& c = see_ball(truth, true_yaw, t, away, in);
     if (active) {
       const LookSuggestion<double> look = robot_.suggest_look(yaw, pitch);
       look_target_ = look.train_here ? std::nullopt : std::optional<double>(look.head_yaw);
@@ -253,6 +262,20 @@ class Run {
   }
 
   bool ideal() const { return s_.conditions == Conditions::ideal; }
+
+  /// The cycle, with the teammates' ball fused in when the scenario has one: the robot's own sighting
+  /// (none while it is away) and the teammate's latest report.
+  const LocalizationCycle<double>& see_ball(const Pose2d& truth, double true_yaw, double t, bool away,
+                                            const LocalizationFrame<double>& in) {
+    if (!ball_world_) return robot_.cycle(in, percepts_, mcl_rng_);
+    const double half_fov = std::atan(0.5 * camera_.width() / camera_.fx());
+    const std::optional<Eigen::Vector2d> own = away ? std::nullopt : ball_world_->seen_by(truth, true_yaw, half_fov);
+    ball_->update(own, ball_world_->teammates(t));
+    return robot_.cycle(in, percepts_, mcl_rng_, [this](const Pose2d& estimate) {
+      ball_->evidence(world_.group, estimate, ball_evidence_);
+      return ball_evidence_.available ? std::optional<SymmetryEvidence<double>>(ball_evidence_) : std::nullopt;
+    });
+  }
 
   /// The ideal world's frame: percepts from the truth, the image from the configured mount.
   cv::Mat see_ideal(const Pose2d& truth, double yaw, double pitch) {
@@ -342,6 +365,9 @@ class Run {
   std::optional<double> look_target_;  ///< the active head's target (empty: follow the sweep)
   std::optional<sim::Crowd> crowd_;  ///< absent in an empty hall
   std::optional<sim::FieldRobots> field_robots_;  ///< absent when the robot is alone on the field
+  std::optional<sim::TeamBallWorld> ball_world_;  ///< absent without the teammates' ball
+  std::optional<TeamBalld> ball_;                 ///< the robot's feature for it
+  SymmetryEvidence<double> ball_evidence_;
   /// The hall with its own robots and the field robots where they are now; present with field_robots_.
   std::optional<sim::World> scene_;
 };

@@ -125,6 +125,21 @@ TEST_CASE("trials --list names the built-in scenarios and bad trials input exits
                            Catch::Contains("--list"));
 }
 
+TEST_CASE("trials --features fuses the teammates' ball and refuses unknown features", "[cli]") {
+  const Run ball = run("trials --scenario wrong-side-head --trials 1 --conditions ideal --features room,ball --json", false);
+  REQUIRE(ball.status == 0);
+  CHECK(nlohmann::json::parse(ball.out).at("features") == nlohmann::json::array({"room", "ball"}));
+  const Run room = run("trials --scenario wrong-side-head --trials 1 --conditions ideal --json", false);
+  REQUIRE(room.status == 0);
+  CHECK(nlohmann::json::parse(room.out).at("features") == nlohmann::json::array({"room"}));
+  const Run sonar = run("trials --scenario wrong-side-head --trials 1 --features room,sonar");
+  CHECK(sonar.status == 2);
+  CHECK_THAT(sonar.out, Catch::Contains("--features") && Catch::Contains("sonar"));
+  const Run alone = run("trials --scenario wrong-side-head --trials 1 --features ball");
+  CHECK(alone.status == 2);
+  CHECK_THAT(alone.out, Catch::Contains("--features") && Catch::Contains("room"));
+}
+
 TEST_CASE("trials and simulate take photographed halls in turn, a bad room image exits 2 with the reason, "
           "parts of the conditions can be turned off",
           "[cli][halls]") {

@@ -35,7 +35,7 @@ struct ObservedTrial {
 /// How much of each frame record observe_trial keeps.
 enum class RecordDetail {
   whole,  ///< every field, particles and images included
-  light,  ///< frame, phase, time, truth, estimate, fallen, penalised, decision, perceived: no particles, no image
+  light,  ///< frame, phase, time, truth, estimate, fallen, penalised, decision, confidences, perceived: no particles, no image
 };
 
 /// Runs one trial of `s` in `world` with an observer that keeps each frame record (images on the frames
@@ -59,6 +59,8 @@ inline ObservedTrial observe_trial(const trials::Scenario& s, const trials::Tria
     light.fallen = r.fallen;
     light.penalised = r.penalised;
     light.decision = r.decision;
+    light.confidence = r.confidence;
+    light.evidence_available = r.evidence_available;
     light.perceived = r.perceived;
     o.frames.push_back(light);
   };

@@ -29,6 +29,7 @@ struct BatchStats {
   Conditions conditions{Conditions::realistic};  ///< the scenario's
   std::vector<sim::ConditionPart> conditions_without;  ///< the scenario's
   HeadMotion head{HeadMotion::sweep};                  ///< the scenario's
+  bool team_ball{false};                               ///< the scenario fuses the teammates' ball
   int trials{0};
   int correct{0};
   int flip{0};   ///< trials whose first command was a flip

@@ -17,6 +17,7 @@
 #include "reorient/geometry/pose2.hpp"
 #include "reorient/sim/camera_response.hpp"
 #include "reorient/sim/conditions.hpp"
+#include "reorient/sim/team_ball_world.hpp"
 
 namespace reorient::trials {
 
@@ -165,6 +166,10 @@ struct Scenario {
   /// multiplies the scene's linear light and `white_balance` shifts the delivered image's chroma
   /// (dCb, dCr in 8-bit levels), on top of the conditions' drift. Absent: the same light.
   std::optional<sim::FrameLight> trial_light;
+  /// The teammates' ball (sim::TeamBallWorld): a ball on the field that the robot sees and a teammate
+  /// reports, fused into the robot's evidence by a TeamBall feature with the robot's `team_ball`
+  /// parameters. Absent: no ball, the room-awareness alone.
+  std::optional<sim::TeamBallWorldParams> team_ball;
   /// Goal identity known: the MCL's sensor resetting goes through the controller's injection gate
   /// (§3.6.2, the "known" rows of Table 4.1). Otherwise injection is ungated.
   bool goal_known{false};

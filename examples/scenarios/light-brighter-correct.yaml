@@ -1,0 +1,3 @@
+# Correct start, standing; the trial's scene 25 % brighter, white balance −6 Cb, +6 Cr (docs/trials.md).
+base: correct-start
+trial_light: {exposure: 1.25, white_balance: [-6, 6]}
