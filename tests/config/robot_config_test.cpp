@@ -137,7 +137,23 @@ RobotConfig random_valid_config() {
   c.perception.histogram.step = in(1, 8);
   c.perception.histogram.blur = in(0.0, 1.0);
   if (*rc::gen::arbitrary<bool>())
-    c.perception.histogram.normalise = reorient::LightNormalisationParams<double>{in(1.0, 100.0), in(1.0, 50.0), in(1, 9)};
+  {
+    auto& n = c.perception.histogram.normalise.emplace();
+    n.spread = in(1.0, 100.0);
+    n.min_spread = in(1.0, 50.0);
+    n.sample_step = in(1, 9);
+    if (*rc::gen::arbitrary<bool>()) {
+      auto& f = n.floor.emplace();
+      f.near = in(0.5, 2.0);
+      f.far = f.near + in(0.1, 3.0);
+      f.half_width = in(0.05, 1.0);
+      f.y = in(10.0, 250.0);
+      f.cb = in(10.0, 250.0);
+      f.cr = in(10.0, 250.0);
+      f.min_samples = in(1, 500);
+      f.max_chroma_offset = in(1.0, 60.0);
+    }
+  }
 
   c.combine.floor = in(0.001, 1.0);
   c.team_ball.sigma = in(0.01, 3.0);

@@ -833,6 +833,104 @@ TEST_CASE("With light normalisation an exposure change and a white-balance shift
   CHECK(a.light.y_mean < 180);
 }
 
+TEST_CASE("With a floor reference an exposure change and a white-balance shift leave the tile histograms, "
+          "whatever else is in view",
+          "[room_awareness][histogram][light]") {
+  const NaoScene<double> s;
+  const Pose2<double> pose(0.3, -0.2, 0.4);
+  TileProjection<double> proj;
+  project_tiles(s.cylinder, pose, s.extrinsics, s.camera, TileProjectionParams<double>{}, proj);
+  REQUIRE(proj.visible.size() >= 4u);
+  PerceptionParams<double> fixed, floor;
+  floor.histogram.normalise.emplace().floor.emplace();
+  const FloorReferenceParams<double>& ref = *floor.histogram.normalise->floor;
+  // The floor (everything but the tiles) in its reference colour with noise, each tile a textured patch.
+  std::mt19937 rng(7);
+  const auto clamp8 = [](double v) { return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L)); };
+  Image444 img(640, 480);
+  std::normal_distribution<double> noise(0, 4);
+  for (int py = 0; py < 480; ++py)
+    for (int px = 0; px < 640; ++px)
+      img.set(px, py, {clamp8(ref.y + noise(rng)), clamp8(ref.cb + noise(rng)), clamp8(ref.cr + noise(rng))});
+  for (const auto& t : proj.visible) {
+    std::normal_distribution<double> y(std::uniform_real_distribution<double>(70, 180)(rng), 30);
+    std::normal_distribution<double> cb(128 + std::uniform_real_distribution<double>(-30, 30)(rng), 15);
+    std::normal_distribution<double> cr(128 + std::uniform_real_distribution<double>(-30, 30)(rng), 15);
+    for (int py = 0; py < 480; ++py)
+      for (int px = 0; px < 640; ++px)
+        if (inside_quad(t.corners, px + 0.5, py + 0.5)) img.set(px, py, {clamp8(y(rng)), clamp8(cb(rng)), clamp8(cr(rng))});
+  }
+  const auto relit = [&](const Image444& in, double k, double dcb, double dcr) {
+    Image444 out(640, 480);
+    for (int py = 0; py < 480; ++py)
+      for (int px = 0; px < 640; ++px) {
+        const YCbCr c = in.get(px, py);
+        out.set(px, py, {clamp8(k * c.y), clamp8(128 + k * (c.cb - 128) + dcb), clamp8(128 + k * (c.cr - 128) + dcr)});
+      }
+    return out;
+  };
+  const auto mean_ssd = [&](const Image444& a_img, const Image444& b_img, const PerceptionParams<double>& p) {
+    Perception<double> a, b;
+    perceive(a_img.view(), s.cylinder, pose, s.extrinsics, s.camera, p, a);
+    perceive(b_img.view(), s.cylinder, pose, s.extrinsics, s.camera, p, b);
+    REQUIRE(a.tiles.size() == b.tiles.size());
+    double sum = 0;
+    for (std::size_t i = 0; i < a.tiles.size(); ++i) sum += (a.tiles[i].second - b.tiles[i].second).squaredNorm();
+    return sum / double(a.tiles.size());
+  };
+  // Under the nominal light the floor is its reference colour: the transform is the identity.
+  Perception<double> nominal;
+  perceive(img.view(), s.cylinder, pose, s.extrinsics, s.camera, floor, nominal);
+  CHECK(nominal.light.gain == Approx(1).margin(0.03));
+  CHECK(nominal.light.cb_mean == Approx(128).margin(2));
+  CHECK(nominal.light.cr_mean == Approx(128).margin(2));
+  CHECK(mean_ssd(img, img, floor) == 0);
+  for (const auto& [k, dcb, dcr] : {std::tuple{0.75, 6.0, -6.0}, std::tuple{1.25, -6.0, 6.0}}) {
+    const Image444 other = relit(img, k, dcb, dcr);
+    const double with = mean_ssd(img, other, floor), without = mean_ssd(img, other, fixed);
+    INFO("exposure " << k << ": SSD " << with << " with the floor reference, " << without << " fixed thresholds");
+    CHECK(with < 0.01);
+    CHECK(without > 5 * with);
+  }
+  // What else is in view does not move a tile: repaint every other tile, the first keeps its histogram.
+  Image444 repainted = img;
+  for (std::size_t i = 1; i < proj.visible.size(); ++i)
+    for (int py = 0; py < 480; ++py)
+      for (int px = 0; px < 640; ++px)
+        if (inside_quad(proj.visible[i].corners, px + 0.5, py + 0.5)) repainted.set(px, py, {230, 90, 170});
+  Perception<double> a, b;
+  perceive(img.view(), s.cylinder, pose, s.extrinsics, s.camera, floor, a);
+  perceive(repainted.view(), s.cylinder, pose, s.extrinsics, s.camera, floor, b);
+  REQUIRE(a.tiles.front().first == b.tiles.front().first);
+  CHECK((a.tiles.front().second - b.tiles.front().second).squaredNorm() == 0);
+}
+
+TEST_CASE("A floor patch that is not the reference keeps the last usable frame's light",
+          "[room_awareness][histogram][light]") {
+  const NaoScene<double> s;
+  const Pose2<double> pose(0.3, -0.2, 0.4);
+  PerceptionParams<double> floor;
+  floor.histogram.normalise.emplace().floor.emplace();
+  const FloorReferenceParams<double>& ref = *floor.histogram.normalise->floor;
+  Image444 carpet(640, 480), grey(640, 480);
+  // The carpet 20 % darker than nominal; a grey hall floor beyond it.
+  carpet.fill({static_cast<std::uint8_t>(0.8 * ref.y), static_cast<std::uint8_t>(ref.cb), static_cast<std::uint8_t>(ref.cr)});
+  grey.fill({120, 128, 128});
+  Perception<double> seen;
+  perceive(carpet.view(), s.cylinder, pose, s.extrinsics, s.camera, floor, seen);
+  const double gain = seen.light.gain;
+  CHECK(gain == Approx(1 / 0.8).epsilon(0.02));
+  perceive(grey.view(), s.cylinder, pose, s.extrinsics, s.camera, floor, seen);
+  CHECK(seen.light.gain == gain);
+  Perception<double> fresh;
+  perceive(grey.view(), s.cylinder, pose, s.extrinsics, s.camera, floor, fresh);
+  CHECK(fresh.light.gain == 1);
+  CHECK(fresh.light.y_mean == 128);
+  // Looking up (the patch behind the image): not usable either.
+  const CameraExtrinsics<double> up = CameraExtrinsics<double>::nao_top_camera(0.0, -1.2);
+  CHECK_FALSE(floor_light(carpet.view(), up, s.camera, *floor.histogram.normalise));
+}
+
 TEST_CASE("Bad light normalisation parameters name the field", "[room_awareness][histogram][light]") {
   LightNormalisationParams<double> p;
   p.spread = 0;
@@ -843,4 +941,11 @@ TEST_CASE("Bad light normalisation parameters name the field", "[room_awareness]
   HistogramParams<double> h;
   h.normalise = LightNormalisationParams<double>{40, -1, 4};
   CHECK_THROWS_WITH(h.validate(), Catch::Contains("min_spread"));
+  LightNormalisationParams<double> f;
+  f.floor.emplace().far = 1.0;
+  CHECK_THROWS_WITH(f.validate(), Catch::Contains("far"));
+  f.floor.emplace().cb = 300;
+  CHECK_THROWS_WITH(f.validate(), Catch::Contains("cb"));
+  f.floor.emplace().max_chroma_offset = std::nan("");
+  CHECK_THROWS_WITH(f.validate(), Catch::Contains("max_chroma_offset"));
 }

@@ -44,6 +44,40 @@
 
 namespace reorient {
 
+/// The floor patch of LightNormalisationParams::floor, in the robot frame of the camera's heading.
+template <class Scalar>
+struct FloorReferenceParams {
+  Scalar near{1.3};        ///< m ahead of the optical centre along its heading, > 0: the patch's near edge
+  Scalar far{2.5};         ///< m, > near: its far edge
+  Scalar half_width{0.3};  ///< m, > 0: half its width across the heading
+  Scalar y{96}, cb{97}, cr{81};  ///< levels in (0, 255]: the floor's colour under the nominal light (SPL carpet)
+  int min_samples{30};     ///< sampled pixels, ≥ 1: with fewer the patch is not used
+  /// levels, > 0: a patch whose median chroma lies farther than this from (cb, cr) is not the floor of
+  /// reference (the hall's floor beyond the carpet, a robot in the way) and is not used
+  Scalar max_chroma_offset{24};
+
+  void validate() const {
+    using std::isfinite;
+    REORIENT_CHECK(isfinite(near) && near > 0, "FloorReferenceParams: near must be > 0 m, got ", near);
+    REORIENT_CHECK(isfinite(far) && far > near, "FloorReferenceParams: far must exceed near (", near, " m), got ", far);
+    REORIENT_CHECK(isfinite(half_width) && half_width > 0, "FloorReferenceParams: half_width must be > 0 m, got ",
+                   half_width);
+    const auto level = [](const char* name, Scalar v) {
+      REORIENT_CHECK(isfinite(v) && v > 0 && v <= 255, "FloorReferenceParams: ", name, " must be in (0, 255], got ", v);
+    };
+    level("y", y);
+    level("cb", cb);
+    level("cr", cr);
+    REORIENT_CHECK(min_samples >= 1, "FloorReferenceParams: min_samples must be >= 1, got ", min_samples);
+    REORIENT_CHECK(isfinite(max_chroma_offset) && max_chroma_offset > 0,
+                   "FloorReferenceParams: max_chroma_offset must be > 0 levels, got ", max_chroma_offset);
+  }
+  bool operator==(const FloorReferenceParams& o) const {
+    return near == o.near && far == o.far && half_width == o.half_width && y == o.y && cb == o.cb && cr == o.cr &&
+           min_samples == o.min_samples && max_chroma_offset == o.max_chroma_offset;
+  }
+};
+
 /// Per-frame light normalisation, an addition to Listing 3.1 (absent = the thesis' fixed thresholds on
 /// absolute YCbCr). A cloud, a switched lamp or the camera's auto exposure and white balance move every
 /// pixel of the frame; with fixed thresholds the pixels near them change bins and a tile stops looking
@@ -57,11 +91,27 @@ namespace reorient {
 /// Cr − 128 scaled by k) and a white-balance shift (Cb, Cr offset) leave the bins unchanged, up to
 /// clipping at 0 and 255 (grey-world colour constancy). The price: a tile's histogram depends a little on
 /// what else is in view, since the light is estimated from the whole band in the frame.
+///
+/// With a `floor` section the light comes instead from a reference surface: a patch of the floor ahead of
+/// the camera (FloorReferenceParams), whose colour is the same wherever the robot looks — the carpet of
+/// a field. Its median (Ỹ, C̃b, C̃r) in this frame against its colour under the nominal light (y, cb, cr)
+/// gives
+///
+///     g = y / Ỹ,  Y' = g Y,  Cb' = g (Cb − C̃b) + cb,  Cr' = g (Cr − C̃r) + cr,
+///
+/// binned with the thresholds of Listing 3.1 as they are: the floor always looks like its nominal self, so
+/// an exposure change and a white-balance shift cancel as with the grey world, while a tile's histogram
+/// no longer depends on what else is in view (the floor patch is the same in every view). A frame whose
+/// patch is not usable (off the image, too few pixels, not the reference's colour) keeps the light of the
+/// last frame whose patch was: perceive() holds it in its reused Perception.
 template <class Scalar>
 struct LightNormalisationParams {
   Scalar spread{40};     ///< luma levels, > 0: σ_Y is scaled to this (the thresholds c1, c2 = ∓40 then cut at ∓1 σ)
   Scalar min_spread{8};  ///< luma levels, > 0: a flatter frame is not amplified beyond spread / min_spread
   int sample_step{4};    ///< px, ≥ 1: the grid the light is estimated on
+  /// Present: the light of a floor patch instead of the visible band's grey world (spread and min_spread
+  /// then unused).
+  std::optional<FloorReferenceParams<Scalar>> floor;
 
   void validate() const {
     using std::isfinite;
@@ -69,9 +119,10 @@ struct LightNormalisationParams {
     REORIENT_CHECK(isfinite(min_spread) && min_spread > 0,
                    "LightNormalisationParams: min_spread must be finite and > 0, got ", min_spread);
     REORIENT_CHECK(sample_step >= 1, "LightNormalisationParams: sample_step must be >= 1 px, got ", sample_step);
+    if (floor) floor->validate();
   }
   bool operator==(const LightNormalisationParams& o) const {
-    return spread == o.spread && min_spread == o.min_spread && sample_step == o.sample_step;
+    return spread == o.spread && min_spread == o.min_spread && sample_step == o.sample_step && floor == o.floor;
   }
 };
 
@@ -307,7 +358,8 @@ struct Perception {
   std::vector<std::pair<int, ColourHistogram<Scalar>>> tiles;
   /// samples[i]: the sampled pixels behind tiles[i].
   std::vector<int> samples;
-  /// The frame's light the histograms were binned under (identity without normalisation).
+  /// The frame's light the histograms were binned under (identity without normalisation; with a floor
+  /// reference, the last usable patch's when this frame's is not).
   FrameLight<Scalar> light{};
 
   void reserve(int n) {
@@ -345,6 +397,63 @@ FrameLight<Scalar> frame_light(const ImageView& image, const std::vector<Project
   return out;
 }
 
+/// The light of a frame from the floor patch ahead of the camera (FloorReferenceParams): the per-channel
+/// medians of its pixels, sampled every p.sample_step px. Empty when the patch is behind the camera, holds
+/// fewer than min_samples pixels (looking up, the patch off the image) or its median chroma is more than
+/// max_chroma_offset from the reference's.
+template <class Scalar>
+std::optional<FrameLight<Scalar>> floor_light(const ImageView& image, const CameraExtrinsics<Scalar>& extrinsics,
+                               const PinholeCamera<Scalar>& camera, const LightNormalisationParams<Scalar>& p) {
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using Vector2 = Eigen::Matrix<Scalar, 2, 1>;
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  p.validate();
+  REORIENT_CHECK(p.floor.has_value(), "floor_light: the normalisation has no floor section");
+  const FloorReferenceParams<Scalar>& f = *p.floor;
+  FrameLight<Scalar> out;
+  const Vector3 c = extrinsics.center_in_robot();
+  const Vector3 axis = extrinsics.camera_to_robot().linear() * Vector3::UnitZ();
+  const Scalar heading = atan2(axis.y(), axis.x());
+  const Vector2 ahead(cos(heading), sin(heading)), left(-ahead.y(), ahead.x());
+  const std::array<Vector2, 4> ground{c.template head<2>() + f.near * ahead - f.half_width * left,
+                                      c.template head<2>() + f.near * ahead + f.half_width * left,
+                                      c.template head<2>() + f.far * ahead + f.half_width * left,
+                                      c.template head<2>() + f.far * ahead - f.half_width * left};
+  std::array<Vector2, 4> quad;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto uv = camera.project(extrinsics.robot_to_camera() * Vector3(ground[k].x(), ground[k].y(), Scalar(0)));
+    if (!uv) return std::nullopt;
+    quad[k] = *uv;
+  }
+  std::array<int, 256> hy{}, hcb{}, hcr{};
+  int n = 0;
+  detail::scan_quad(image, quad, p.sample_step, [&](const std::uint8_t* row, int x0, int x1) {
+    detail::for_each_pixel(image.format(), row, x0, x1, p.sample_step, [&](int y, int cb, int cr) {
+      ++hy[static_cast<std::size_t>(y)];
+      ++hcb[static_cast<std::size_t>(cb)];
+      ++hcr[static_cast<std::size_t>(cr)];
+      ++n;
+    });
+  });
+  if (n < f.min_samples) return std::nullopt;
+  const auto median = [n](const std::array<int, 256>& h) {
+    int below = 0;
+    for (int v = 0; v < 256; ++v)
+      if ((below += h[static_cast<std::size_t>(v)]) * 2 >= n) return Scalar(v);
+    return Scalar(255);
+  };
+  const Scalar my = std::max(Scalar(1), median(hy)), mcb = median(hcb), mcr = median(hcr);
+  if (std::hypot(mcb - f.cb, mcr - f.cr) > f.max_chroma_offset) return std::nullopt;
+  // In the form g (v − mean) of FrameLight, with the thresholds' 128 offset folded in (file comment).
+  out.gain = f.y / my;
+  out.y_mean = Scalar(128) / out.gain;
+  out.cb_mean = mcb - (f.cb - Scalar(128)) / out.gain;
+  out.cr_mean = mcr - (f.cr - Scalar(128)) / out.gain;
+  return out;
+}
+
 /// Projects the cylinder's tiles for a robot at `robot_pose` and computes the histogram of every visible
 /// tile in `image`, which must have the camera's size. `obstacles` are in the robot frame (ObstacleDisc).
 /// A non-finite pose cannot reach here: Pose2 rejects it when it is constructed.
@@ -361,7 +470,12 @@ void perceive(const ImageView& image, const Cylinder<Scalar>& cylinder, const Po
   out.samples.clear();
   project_tiles(cylinder, robot_pose, extrinsics, camera, params.projection, obstacles, out.projection);
   const auto& normalise = params.histogram.normalise;
-  out.light = normalise ? frame_light(image, out.projection.visible, *normalise) : FrameLight<Scalar>{};
+  if (!normalise)
+    out.light = FrameLight<Scalar>{};
+  else if (!normalise->floor)
+    out.light = frame_light(image, out.projection.visible, *normalise);
+  else if (auto l = floor_light(image, extrinsics, camera, *normalise))
+    out.light = *l;  // otherwise the last usable patch's light stays (LightNormalisationParams)
   ColourHistogram<Scalar> h;
   for (const auto& pt : out.projection.visible) {
     const int n = tile_histogram(image, pt.corners, params.histogram, h, normalise ? &out.light : nullptr);

@@ -214,6 +214,16 @@ void perception_fields(V& v, P&... p) {
       n.field("spread", q.spread...);
       n.field("min_spread", q.min_spread...);
       n.field("sample_step", q.sample_step...);
+      n.component("floor", [](auto& f, auto&... r) {
+        f.field("near", r.near...);
+        f.field("far", r.far...);
+        f.field("half_width", r.half_width...);
+        f.field("y", r.y...);
+        f.field("cb", r.cb...);
+        f.field("cr", r.cr...);
+        f.field("min_samples", r.min_samples...);
+        f.field("max_chroma_offset", r.max_chroma_offset...);
+      }, q.floor...);
     }, p.histogram.normalise...);
   });
 }
