@@ -24,3 +24,10 @@ add_executable(reorient_spl_nao spl_nao/main.cpp)
 target_link_libraries(reorient_spl_nao PRIVATE reorient::plots reorient::config reorient::sim reorient::sim_percepts
   reorient::vision reorient::data CLI11::CLI11 ${OpenCV_LIBS})
 target_compile_options(reorient_spl_nao PRIVATE ${REORIENT_WARNINGS})
+
+# How alike a tile looks to itself over a scenario's trials (docs/room-awareness.md, "Light normalisation").
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(reorient_tile_spread tile_spread/main.cpp)
+target_link_libraries(reorient_tile_spread PRIVATE reorient::trials reorient::config CLI11::CLI11
+  nlohmann_json::nlohmann_json)
+target_compile_options(reorient_tile_spread PRIVATE ${REORIENT_WARNINGS})

@@ -136,8 +136,7 @@ RobotConfig random_valid_config() {
   c.perception.histogram.thresholds.c3 = in(0, 10000);
   c.perception.histogram.step = in(1, 8);
   c.perception.histogram.blur = in(0.0, 1.0);
-  if (*rc::gen::arbitrary<bool>())
-  {
+  if (*rc::gen::arbitrary<bool>()) {
     auto& n = c.perception.histogram.normalise.emplace();
     n.spread = in(1.0, 100.0);
     n.min_spread = in(1.0, 50.0);
