@@ -5,6 +5,7 @@
 //
 //   reorient_tile_spread --config FILE [--scenario NAME|FILE] [--room-image FILE|DIR] [--seed S]
 //                        [--trials N] [--against training|trial] [--conditions C] [--without PART,...]
+//                        [--normalise none|band|floor]
 #include <algorithm>
 #include <cstdint>
 #include <iostream>
@@ -31,6 +32,7 @@ namespace {
 struct Options {
   std::string config, scenario{"wrong-side-head"}, room_image, against{"training"}, conditions;
   std::vector<std::string> without;
+  std::string normalise;
   std::uint64_t seed{1};
   int trials{3};
 };
@@ -64,6 +66,12 @@ void spread_of_trial(const Scenario& s, const Halls& halls, std::uint64_t seed, 
 int run(const Options& opt) {
   Scenario s = resolve_scenario(opt.scenario);
   s.robot = load_robot_config(opt.config);
+  // The light normalisation to compare (the configuration's own when not given).
+  auto& norm = s.robot->perception.histogram.normalise;
+  if (opt.normalise == "none") norm.reset();
+  else if (opt.normalise == "band") norm.emplace();
+  else if (opt.normalise == "floor") norm.emplace().floor.emplace();
+  else REORIENT_CHECK(opt.normalise.empty(), "--normalise must be none, band or floor, got '", opt.normalise, "'");
   if (!opt.room_image.empty()) s.room_image = opt.room_image;
   if (!opt.conditions.empty()) {
     const auto c = enum_from_string<sim::Conditions>(opt.conditions);
@@ -109,6 +117,8 @@ int main(int argc, char** argv) {
   app.add_option("--against", opt.against, "training: training frames; trial: trial frames before the first command")
       ->capture_default_str();
   app.add_option("--conditions", opt.conditions, "ideal|realistic|harsh (default: the scenario's)");
+  app.add_option("--normalise", opt.normalise,
+                 "none|band|floor: the light normalisation instead of the configuration's (docs/room-awareness.md)");
   app.add_option("--without", opt.without, "Parts of the conditions turned off (docs/simulator.md)")->delimiter(',');
   CLI11_PARSE(app, argc, argv);
   try {

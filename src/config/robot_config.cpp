@@ -205,6 +205,7 @@ void validate_robot_config(const RobotConfig& config, const std::string& source)
   check(config.perception, source, "perception");
   check(config.combine, source, "combine");
   check(config.team_ball, source, "team_ball");
+  check(config.mount, source, "mount");
 }
 
 RobotConfig parse_robot_config(const std::string& yaml_text, const std::string& source) {

@@ -65,13 +65,12 @@ TorsoSway vision_residual(const ConditionLevels& l, bool walking, std::mt19937& 
 
 CameraExtrinsicsd true_extrinsics(const CameraMount<double>& mount, const CameraOffsets& o, const TorsoSway& sway,
                                   double head_yaw, double head_pitch) {
-  const CameraExtrinsicsd head =
-      CameraExtrinsicsd::from_head(mount.neck_height + o.neck_height + sway.bob, mount.forward, mount.up, head_yaw,
-                                   head_pitch, mount.camera_pitch + o.pitch);
-  Eigen::Isometry3d t = head.camera_to_robot();
-  // In the camera frame (x right, y down, z forward): yaw left is a turn about −y, roll about z.
-  t.linear() = t.linear() * (Eigen::AngleAxisd(-o.yaw, Vector3::UnitY()) * Eigen::AngleAxisd(o.roll, Vector3::UnitZ()))
-                                .toRotationMatrix();
+  CameraMount<double> off = mount;
+  off.neck_height = mount.neck_height + o.neck_height + sway.bob;
+  off.camera_pitch += o.pitch;
+  off.camera_yaw += o.yaw;
+  off.camera_roll += o.roll;
+  const Eigen::Isometry3d t = head_extrinsics(off, head_yaw, head_pitch).camera_to_robot();
   // The torso pitches forward (+y turns x towards −z) and rolls right (about x) about the ground point.
   const Eigen::Matrix3d torso =
       (Eigen::AngleAxisd(sway.pitch, Vector3::UnitY()) * Eigen::AngleAxisd(sway.roll, Vector3::UnitX()))

@@ -292,7 +292,8 @@ class Run {
   cv::Mat see_real(const Pose2d& truth, double t, double true_yaw, double true_pitch, bool trial_phase,
                    LocalizationFrame<double>& in) {
     const double dt = 1.0 / s_.frame_rate;
-    const CameraMount<double>& mount = robot_.params().mount;
+    // The world's camera is the nominal mount with this trial's offsets, whatever the robot believes.
+    const CameraMount<double> mount{};
     site_.simulate(truth, true_yaw, percept_rng_, percepts_);
     const TorsoSway residual = vision_residual(levels_, walking(), reading_rng_);
     reproject(percepts_, true_extrinsics(mount, CameraOffsets{}, residual, in.head_yaw, in.head_pitch),

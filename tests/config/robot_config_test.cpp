@@ -157,6 +157,10 @@ RobotConfig random_valid_config() {
   c.combine.floor = in(0.001, 1.0);
   c.team_ball.sigma = in(0.01, 3.0);
   c.team_ball.outlier_floor = in(0.0, 1.0);
+  c.mount.neck_height = in(0.2, 0.6);
+  c.mount.camera_pitch = in(-0.1, 0.1);
+  c.mount.camera_yaw = in(-0.1, 0.1);
+  c.mount.camera_roll = in(-0.1, 0.1);
   return c;
 }
 

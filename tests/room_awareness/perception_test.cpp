@@ -939,7 +939,7 @@ TEST_CASE("Bad light normalisation parameters name the field", "[room_awareness]
   p.sample_step = 0;
   CHECK_THROWS_WITH(p.validate(), Catch::Contains("sample_step"));
   HistogramParams<double> h;
-  h.normalise = LightNormalisationParams<double>{40, -1, 4};
+  h.normalise.emplace().min_spread = -1;
   CHECK_THROWS_WITH(h.validate(), Catch::Contains("min_spread"));
   LightNormalisationParams<double> f;
   f.floor.emplace().far = 1.0;

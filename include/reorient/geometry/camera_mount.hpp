@@ -25,12 +25,23 @@ struct CameraMount {
   Scalar forward{0.05871};                                        ///< m, optical centre ahead of the joint, head frame
   Scalar up{0.06364};                                             ///< m, optical centre above the joint, head frame
   Scalar camera_pitch{Scalar(1.2) * pi_v<Scalar> / Scalar(180)};  ///< rad, axis pitched down in the head
+  /// rad, the camera turned left in the head (about its own −y axis, after the pitch); 0 on the nominal
+  /// NAO, a calibration's estimate on a real one (docs/calibration.md)
+  Scalar camera_yaw{0};
+  /// rad, the camera rolled clockwise seen from behind (about its optical axis, after the yaw)
+  Scalar camera_roll{0};
 
   void validate() const {
     using std::isfinite;
-    REORIENT_CHECK(isfinite(neck_height) && isfinite(forward) && isfinite(up) && isfinite(camera_pitch),
+    REORIENT_CHECK(isfinite(neck_height) && isfinite(forward) && isfinite(up) && isfinite(camera_pitch) &&
+                       isfinite(camera_yaw) && isfinite(camera_roll),
                    "CameraMount: all fields must be finite, got neck_height ", neck_height, ", forward ", forward,
-                   ", up ", up, ", camera_pitch ", camera_pitch);
+                   ", up ", up, ", camera_pitch ", camera_pitch, ", camera_yaw ", camera_yaw, ", camera_roll ",
+                   camera_roll);
+  }
+  bool operator==(const CameraMount& o) const {
+    return neck_height == o.neck_height && forward == o.forward && up == o.up && camera_pitch == o.camera_pitch &&
+           camera_yaw == o.camera_yaw && camera_roll == o.camera_roll;
   }
 };
 
@@ -39,8 +50,16 @@ struct CameraMount {
 template <class Scalar>
 CameraExtrinsics<Scalar> head_extrinsics(const CameraMount<Scalar>& mount, Scalar head_yaw, Scalar head_pitch) {
   mount.validate();
-  return CameraExtrinsics<Scalar>::from_head(mount.neck_height, mount.forward, mount.up, head_yaw, head_pitch,
-                                             mount.camera_pitch);
+  const CameraExtrinsics<Scalar> head = CameraExtrinsics<Scalar>::from_head(mount.neck_height, mount.forward, mount.up,
+                                                                           head_yaw, head_pitch, mount.camera_pitch);
+  if (mount.camera_yaw == Scalar(0) && mount.camera_roll == Scalar(0)) return head;
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using AngleAxis = Eigen::AngleAxis<Scalar>;
+  typename CameraExtrinsics<Scalar>::Isometry3 t = head.camera_to_robot();
+  // In the camera frame (x right, y down, z forward): yaw left is a turn about −y, roll about z.
+  t.linear() = t.linear() * (AngleAxis(-mount.camera_yaw, Vector3::UnitY()) * AngleAxis(mount.camera_roll, Vector3::UnitZ()))
+                                .toRotationMatrix();
+  return CameraExtrinsics<Scalar>(t);
 }
 
 }  // namespace reorient

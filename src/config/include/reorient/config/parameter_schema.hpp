@@ -245,6 +245,14 @@ void robot_fields(V& v, P&... p) {
     s.field("sigma", p.team_ball.sigma...);
     s.field("outlier_floor", p.team_ball.outlier_floor...);
   });
+  v.section("mount", [&](auto& s) {
+    s.field("neck_height", p.mount.neck_height...);
+    s.field("forward", p.mount.forward...);
+    s.field("up", p.mount.up...);
+    s.field("camera_pitch", p.mount.camera_pitch...);
+    s.field("camera_yaw", p.mount.camera_yaw...);
+    s.field("camera_roll", p.mount.camera_roll...);
+  });
 }
 
 }  // namespace reorient::schema

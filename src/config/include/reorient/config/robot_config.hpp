@@ -3,7 +3,7 @@
 /// RobotConfig: every parameter of a robot's reorient stack, read from and written to one YAML file.
 ///
 /// Layout (docs/configuration.md lists every key; parameter_schema.hpp describes them): top-level
-/// sections `room_awareness`, `controller`, `mcl`, `sensor`, `perception`, `combine`, `team_ball`;
+/// sections `room_awareness`, `controller`, `mcl`, `sensor`, `perception`, `combine`, `team_ball`, `mount`;
 /// inside each, the C++ member names of the parameter struct, nested structs as nested mappings, enums
 /// as their enumerator names, the cylinder centre as `[x, y]`. Every key is optional: an absent key
 /// keeps the struct's default, so a file states only what differs. An optional component (e.g.
@@ -23,6 +23,7 @@
 #include "reorient/features/room_awareness/room_awareness.hpp"
 #include "reorient/features/symmetry_breaking_feature.hpp"
 #include "reorient/features/team_ball.hpp"
+#include "reorient/geometry/camera_mount.hpp"
 
 namespace reorient {
 
@@ -38,6 +39,8 @@ struct RobotConfig {
   PerceptionParams<double> perception{};
   CombineParams<double> combine{};
   TeamBallParams<double> team_ball{};
+  /// Where the camera sits on the head: the nominal NAO, or a calibration's result (docs/calibration.md).
+  CameraMount<double> mount{};
 };
 
 /// Parses a whole configuration document. `source` names it in messages (a path, or e.g. "<string>").
@@ -53,7 +56,7 @@ RobotConfig load_robot_config(const std::string& path);
 std::string to_yaml(const RobotConfig& config);
 
 /// The sections of `config` that ReorientingLocalization takes (room-awareness, controller, perception,
-/// combine; the mount keeps its default), with the injection gate on when the goal identity is known.
+/// combine, mount), with the injection gate on when the goal identity is known.
 /// The MCL, sensor and team-ball sections go to the localization and the features themselves.
 inline ReorientingLocalizationParams<double> reorienting_localization_params(const RobotConfig& config,
                                                                              bool gate_injection) {
@@ -62,11 +65,12 @@ inline ReorientingLocalizationParams<double> reorienting_localization_params(con
   p.controller = config.controller;
   p.perception = config.perception;
   p.combine = config.combine;
+  p.mount = config.mount;
   p.gate_injection = gate_injection;
   return p;
 }
 
-/// Reads the seven sections from `fields` into `config` (absent keys untouched), for documents that
+/// Reads the eight sections from `fields` into `config` (absent keys untouched), for documents that
 /// embed a robot configuration among other keys (e.g. a scenario file). Neither finish() nor validation
 /// is done here; call fields.finish() and validate_robot_config() afterwards.
 void read_robot_config(YamlFields& fields, RobotConfig& config);
