@@ -15,7 +15,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(reorient_sim STATIC room.cpp renderer.cpp panorama.cpp conditions.cpp true_camera.cpp)
 add_library(reorient::sim ALIAS reorient_sim)
 target_sources(reorient_sim PRIVATE camera_response.cpp)
-target_sources(reorient_sim PRIVATE people.cpp field_robots.cpp team_ball_world.cpp)
+target_sources(reorient_sim PRIVATE people.cpp field_robots.cpp team_ball_world.cpp line_pixels.cpp)
 target_include_directories(reorient_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 # The public header takes and returns cv::Mat, so users link OpenCV core too.

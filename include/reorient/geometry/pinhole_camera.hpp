@@ -197,7 +197,6 @@ class CameraExtrinsics {
     return robot_to_world(robot).linear() * camera_to_robot_.linear().col(2);
   }
 
- private:
   /// Columns: the camera's x (right), y (down), z (forward) axes in a forward-left-up frame.
   static Matrix3 optical_axes() {
     Matrix3 b;
@@ -205,6 +204,7 @@ class CameraExtrinsics {
     return b;
   }
 
+ private:
   Isometry3 camera_to_robot_;
   Isometry3 robot_to_camera_;
 };

@@ -1,0 +1,15 @@
+# The calibration wing: where the camera sits on the head (docs/calibration.md), solved with Ceres.
+find_package(Ceres REQUIRED)
+
+add_library(reorient_calibration STATIC camera_calibration.cpp)
+add_library(reorient::calibration ALIAS reorient_calibration)
+target_include_directories(reorient_calibration PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(reorient_calibration PUBLIC reorient::core PRIVATE Ceres::ceres)
+target_compile_options(reorient_calibration PRIVATE ${REORIENT_WARNINGS})
+set_target_properties(reorient_calibration PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME calibration)
+
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS reorient_calibration EXPORT reorient-calibration-targets)
+install(EXPORT reorient-calibration-targets FILE reorient-calibration-targets.cmake NAMESPACE reorient::
+  DESTINATION ${REORIENT_INSTALL_CMAKEDIR})

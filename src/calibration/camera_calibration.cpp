@@ -1,0 +1,239 @@
+#include "reorient/calibration/camera_calibration.hpp"
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include <ceres/ceres.h>
+
+#include "reorient/geometry/angle.hpp"
+
+namespace reorient::calibration {
+
+namespace {
+
+using Vector2 = Eigen::Vector2d;
+using Vector3 = Eigen::Vector3d;
+
+/// The mount with the offsets x = (yaw, pitch, roll, neck height) added.
+CameraMount<double> offset_mount(const CameraMount<double>& nominal, const double* x) {
+  CameraMount<double> m = nominal;
+  m.camera_yaw += x[0];
+  m.camera_pitch += x[1];
+  m.camera_roll += x[2];
+  m.neck_height += x[3];
+  return m;
+}
+
+template <class T>
+Eigen::Matrix<T, 3, 3> rot_y(const T& a) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<T, 3, 3> r;
+  r << cos(a), T(0), sin(a), T(0), T(1), T(0), -sin(a), T(0), cos(a);
+  return r;
+}
+
+template <class T>
+Eigen::Matrix<T, 3, 3> rot_z(const T& a) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<T, 3, 3> r;
+  r << cos(a), -sin(a), T(0), sin(a), cos(a), T(0), T(0), T(0), T(1);
+  return r;
+}
+
+/// One line pixel: its signed image distance to its field line, the line projected through the camera
+/// of the offset mount (head_extrinsics() written out for automatic differentiation). The line is given
+/// by two ground points on it near the pixel's own ground point, in the robot frame.
+struct LinePixelResidual {
+  Vector2 pixel;
+  Eigen::Matrix3d head;     // Rz(head yaw) · Ry(head pitch)
+  Vector3 joint_to_camera;  // head · (forward, 0, up)
+  CameraMount<double> nominal;
+  Vector3 q1, q2;           // on the line, robot frame, z = 0
+  double fx, fy, ox, oy;
+
+  template <class T>
+  bool operator()(const T* x, T* residual) const {
+    using M3 = Eigen::Matrix<T, 3, 3>;
+    using V3 = Eigen::Matrix<T, 3, 1>;
+    const M3 r = head.cast<T>() * rot_y(T(nominal.camera_pitch) + x[1]) *
+                 CameraExtrinsicsd::optical_axes().cast<T>() * rot_y(-(T(nominal.camera_yaw) + x[0])) *
+                 rot_z(T(nominal.camera_roll) + x[2]);
+    const V3 c = V3(T(0), T(0), T(nominal.neck_height) + x[3]) + joint_to_camera.cast<T>();
+    const auto project = [&](const Vector3& q, T& u, T& v) {
+      const V3 p = r.transpose() * (q.cast<T>() - c);
+      u = T(fx) * p.x() / p.z() + T(ox);
+      v = T(fy) * p.y() / p.z() + T(oy);
+    };
+    T u1, v1, u2, v2;
+    project(q1, u1, v1);
+    project(q2, u2, v2);
+    const T du = u2 - u1, dv = v2 - v1;
+    residual[0] = (du * (T(pixel.y()) - v1) - dv * (T(pixel.x()) - u1)) / ceres::sqrt(du * du + dv * dv);
+    return true;
+  }
+};
+
+struct Association {
+  std::size_t frame;
+  Vector2 pixel;
+  Vector3 q1, q2;  // robot frame
+  double distance_px;
+};
+
+/// The pixels of every frame on their nearest lines under the offsets x.
+std::vector<Association> associate(const std::vector<LineObservationFrame>& frames,
+                                   const std::vector<LineSegment<double>>& lines, const CameraMount<double>& mount,
+                                   const PinholeCamerad& camera, const CameraCalibrationParams& p) {
+  std::vector<Association> out;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const LineObservationFrame& fr = frames[f];
+    const CameraExtrinsicsd ext = head_extrinsics(mount, fr.head_yaw, fr.head_pitch);
+    const Vector3 c = ext.center_in_robot();
+    for (const Vector2& px : fr.pixels) {
+      const Vector3 d = ext.camera_to_robot().linear() * camera.ray(px);
+      if (d.z() >= -1e-6) continue;
+      const Vector3 g = c - c.z() / d.z() * d;
+      if ((g - c).head<2>().norm() > p.max_range_m) continue;
+      const Vector2 w = fr.pose * Vector2(g.x(), g.y());
+      const LineSegment<double>* best = nullptr;
+      double best_d = 0;
+      for (const auto& s : lines) {
+        const double dist = distance_to_segment(w, s);
+        if (!best || dist < best_d) best = &s, best_d = dist;
+      }
+      // Two points on the line either side of the pixel's foot, 0.3 m apart along it: the line as the
+      // camera sees it there.
+      const Vector2 dir = (best->b - best->a).normalized();
+      const Vector2 foot = best->a + dir * dir.dot(w - best->a);
+      const Vector2 r1 = fr.pose.inverse() * (foot - 0.15 * dir), r2 = fr.pose.inverse() * (foot + 0.15 * dir);
+      const Vector3 q1(r1.x(), r1.y(), 0.0), q2(r2.x(), r2.y(), 0.0);
+      const auto a = camera.project(ext.robot_to_camera() * q1), b = camera.project(ext.robot_to_camera() * q2);
+      if (!a || !b || (*b - *a).norm() < 1e-6) continue;
+      const Vector2 e = (*b - *a).normalized();
+      const double dist_px = std::abs(e.x() * (px.y() - a->y()) - e.y() * (px.x() - a->x()));
+      if (dist_px > p.max_association_px) continue;
+      out.push_back({f, px, q1, q2, dist_px});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void CameraCalibrationParams::validate() const {
+  using std::isfinite;
+  REORIENT_CHECK(isfinite(huber_px) && huber_px > 0, "CameraCalibrationParams: huber_px must be > 0, got ", huber_px);
+  REORIENT_CHECK(isfinite(max_association_px) && max_association_px > 0,
+                 "CameraCalibrationParams: max_association_px must be > 0, got ", max_association_px);
+  REORIENT_CHECK(isfinite(max_range_m) && max_range_m > 0, "CameraCalibrationParams: max_range_m must be > 0 m, got ",
+                 max_range_m);
+  REORIENT_CHECK(association_rounds >= 1, "CameraCalibrationParams: association_rounds must be >= 1, got ",
+                 association_rounds);
+  REORIENT_CHECK(min_frames >= 1, "CameraCalibrationParams: min_frames must be >= 1, got ", min_frames);
+  REORIENT_CHECK(min_points >= 1, "CameraCalibrationParams: min_points must be >= 1, got ", min_points);
+  REORIENT_CHECK(isfinite(max_std) && max_std > 0, "CameraCalibrationParams: max_std must be > 0, got ", max_std);
+}
+
+std::vector<LineSegment<double>> field_line_segments(const SplFieldModel<double>& field, int circle_segments) {
+  REORIENT_CHECK(circle_segments >= 3, "field_line_segments: circle_segments must be >= 3, got ", circle_segments);
+  std::vector<LineSegment<double>> out = field.lines();
+  const Circle<double>& c = field.center_circle();
+  for (int k = 0; k < circle_segments; ++k) {
+    const double a0 = 2 * pi_v<double> * k / circle_segments, a1 = 2 * pi_v<double> * (k + 1) / circle_segments;
+    out.push_back({c.center + c.radius * Vector2(std::cos(a0), std::sin(a0)),
+                   c.center + c.radius * Vector2(std::cos(a1), std::sin(a1))});
+  }
+  return out;
+}
+
+CameraCalibration calibrate_camera(const std::vector<LineObservationFrame>& frames,
+                                   const std::vector<LineSegment<double>>& lines, const CameraMount<double>& nominal,
+                                   const PinholeCamerad& camera, const CameraCalibrationParams& params) {
+  params.validate();
+  nominal.validate();
+  REORIENT_CHECK(!lines.empty(), "calibrate_camera: no field lines given");
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const auto& fr = frames[f];
+    REORIENT_CHECK(std::isfinite(fr.head_yaw) && std::isfinite(fr.head_pitch), "calibrate_camera: frame ", f,
+                   ": head joints must be finite, got ", fr.head_yaw, " and ", fr.head_pitch);
+    for (const auto& px : fr.pixels)
+      REORIENT_CHECK(px.allFinite(), "calibrate_camera: frame ", f, ": a line pixel is not finite");
+  }
+  int with_pixels = 0;
+  for (const auto& fr : frames) with_pixels += fr.pixels.empty() ? 0 : 1;
+  if (with_pixels < params.min_frames) {
+    std::ostringstream m;
+    m << "calibrate_camera: " << with_pixels << " of " << frames.size()
+      << " frames have line observations, at least " << params.min_frames << " needed";
+    throw CalibrationError(m.str());
+  }
+
+  double x[4] = {0, 0, 0, 0};
+  std::vector<Association> assoc;
+  ceres::Solver::Summary summary;
+  for (int round = 0; round < params.association_rounds; ++round) {
+    assoc = associate(frames, lines, offset_mount(nominal, x), camera, params);
+    if (static_cast<int>(assoc.size()) < params.min_points) {
+      std::ostringstream m;
+      m << "calibrate_camera: " << assoc.size() << " line pixels lie within " << params.max_association_px
+        << " px of a field line, at least " << params.min_points << " needed";
+      throw CalibrationError(m.str());
+    }
+    ceres::Problem problem;
+    for (const Association& a : assoc) {
+      const LineObservationFrame& fr = frames[a.frame];
+      const Eigen::Matrix3d head = (Eigen::AngleAxisd(fr.head_yaw, Vector3::UnitZ()) *
+                                    Eigen::AngleAxisd(fr.head_pitch, Vector3::UnitY()))
+                                       .toRotationMatrix();
+      auto* cost = new ceres::AutoDiffCostFunction<LinePixelResidual, 1, 4>(new LinePixelResidual{
+          a.pixel, head, head * Vector3(nominal.forward, 0, nominal.up), nominal, a.q1, a.q2, camera.fx(), camera.fy(),
+          camera.ox(), camera.oy()});
+      problem.AddResidualBlock(cost, new ceres::HuberLoss(params.huber_px), x);
+    }
+    ceres::Solver::Options options;
+    options.linear_solver_type = ceres::DENSE_QR;
+    options.max_num_iterations = 50;
+    ceres::Solve(options, &problem, &summary);
+    if (summary.termination_type != ceres::CONVERGENCE)
+      throw CalibrationError("calibrate_camera: the solve did not converge: " + summary.BriefReport());
+
+    if (round + 1 < params.association_rounds) continue;
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::DENSE_SVD;
+    ceres::Covariance covariance(co);
+    const std::vector<std::pair<const double*, const double*>> blocks{{x, x}};
+    double cov[16];
+    const bool ok = covariance.Compute(blocks, &problem) && covariance.GetCovarianceBlock(x, x, cov);
+    CameraCalibration out;
+    out.offsets = {x[0], x[1], x[2], x[3]};
+    out.mount = offset_mount(nominal, x);
+    out.points_used = static_cast<int>(assoc.size());
+    std::vector<bool> used(frames.size(), false);
+    for (const Association& a : assoc) used[a.frame] = true;
+    for (bool u : used) out.frames_used += u ? 1 : 0;
+    out.summary = summary.BriefReport();
+    // The final residuals, re-evaluated without the loss.
+    double sq = 0;
+    for (const Association& a : associate(frames, lines, out.mount, camera, params)) sq += a.distance_px * a.distance_px;
+    out.rms_px = std::sqrt(sq / double(assoc.size()));
+    const double stds[4] = {ok ? std::sqrt(std::max(0.0, cov[0])) : INFINITY, ok ? std::sqrt(std::max(0.0, cov[5])) : INFINITY,
+                            ok ? std::sqrt(std::max(0.0, cov[10])) : INFINITY, ok ? std::sqrt(std::max(0.0, cov[15])) : INFINITY};
+    out.std = {stds[0], stds[1], stds[2], stds[3]};
+    const char* names[4] = {"camera yaw", "camera pitch", "camera roll", "neck height"};
+    for (int k = 0; k < 4; ++k)
+      if (!(stds[k] <= params.max_std)) {
+        std::ostringstream m;
+        m << "calibrate_camera: the " << out.frames_used << " usable frames (" << out.points_used
+          << " line pixels) do not determine the " << names[k] << " (standard deviation " << stds[k]
+          << "): the views show too few differently oriented lines";
+        throw CalibrationError(m.str());
+      }
+    return out;
+  }
+  throw CalibrationError("calibrate_camera: no solve ran");
+}
+
+}  // namespace reorient::calibration

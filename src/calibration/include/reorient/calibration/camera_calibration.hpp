@@ -1,0 +1,87 @@
+#pragma once
+/// @file
+/// calibrate_camera(): where the camera really sits on the head, from field lines seen at poses the
+/// localization is sure of (docs/calibration.md).
+///
+/// The estimate is four offsets from a nominal CameraMount — the camera's yaw, pitch and roll in the head
+/// and the neck height — found by minimising, over every observed line pixel, its distance to the field
+/// line it lies on, as the pixel's ray meets the ground under the offsets. Each residual is the signed
+/// ground distance of the back-projected pixel to the infinite line through its nearest segment, scaled
+/// to pixels by how far a step across that line moves in the image (so far and near points count by
+/// their image error, as a reprojection error does), under a Huber loss that keeps false line points
+/// from pulling. The association of pixels to segments is refreshed between solves (iterated closest
+/// line); a pixel whose ray misses the ground or that lies farther than max_association_px from every
+/// line is left out of that solve. The standard deviations come from ceres::Covariance at the solution.
+///
+/// Refused (CalibrationError, with the counts): fewer than min_frames frames or min_points associated
+/// pixels, a geometry that does not determine all four offsets (the covariance is rank deficient, e.g.
+/// every frame looking at the same line), a solve that does not converge (with Ceres' summary line).
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "reorient/error.hpp"
+#include "reorient/geometry/camera_mount.hpp"
+#include "reorient/geometry/pinhole_camera.hpp"
+#include "reorient/geometry/pose2.hpp"
+#include "reorient/world/spl_field.hpp"
+
+namespace reorient::calibration {
+
+/// One frame: where the robot stood (a pose the localization is sure of, world frame), its head joint
+/// readings, and the image points its vision found on field lines (pixel coordinates, any order).
+struct LineObservationFrame {
+  Pose2d pose;
+  double head_yaw{0}, head_pitch{0};  ///< rad, the readings
+  std::vector<Eigen::Vector2d> pixels;
+};
+
+struct CameraCalibrationParams {
+  double huber_px{2.0};           ///< px, > 0: residuals beyond it count linearly (false line points)
+  double max_association_px{25};  ///< px, > 0: farther from every line a pixel is not used in a solve
+  double max_range_m{7.0};        ///< m, > 0: pixels whose ground point is farther are not used (grazing rays)
+  int association_rounds{6};      ///< ≥ 1: solves, each after re-associating pixels to lines
+  int min_frames{20};             ///< ≥ 1
+  int min_points{300};            ///< ≥ 1: associated pixels over all frames in the last round
+  /// rad (m for the neck): a standard deviation above this means the data do not determine the offset
+  double max_std{0.02};
+
+  /// Throws InvalidArgument naming the first bad field and its value.
+  void validate() const;
+};
+
+/// Offsets from a nominal mount: rad (yaw left, pitch down, roll clockwise seen from behind), m.
+struct MountOffsets {
+  double yaw{0}, pitch{0}, roll{0}, neck_height{0};
+};
+
+struct CameraCalibration {
+  CameraMount<double> mount;  ///< the nominal mount with `offsets` added
+  MountOffsets offsets;       ///< the estimate
+  MountOffsets std;           ///< its standard deviations (ceres::Covariance)
+  int frames_used{0};         ///< frames with at least one associated pixel in the last round
+  int points_used{0};         ///< associated pixels in the last round
+  double rms_px{0};           ///< RMS of the final residuals over the associated pixels
+  std::string summary;        ///< Ceres' one-line report of the last solve
+};
+
+/// A calibration that cannot be trusted or cannot be computed; the message says why, with the counts.
+class CalibrationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The straight field lines and the centre circle (as `circle_segments` chords) of `field`.
+std::vector<LineSegment<double>> field_line_segments(const SplFieldModel<double>& field, int circle_segments = 32);
+
+/// The mount of the frames' camera: `nominal` plus the estimated offsets. `lines` in the world frame.
+/// Throws InvalidArgument for bad params, a bad camera or nominal mount, no lines, or non-finite input
+/// (naming the frame); CalibrationError as in the file comment.
+CameraCalibration calibrate_camera(const std::vector<LineObservationFrame>& frames,
+                                   const std::vector<LineSegment<double>>& lines, const CameraMount<double>& nominal,
+                                   const PinholeCamerad& camera, const CameraCalibrationParams& params = {});
+
+}  // namespace reorient::calibration

@@ -1,0 +1,137 @@
+// The camera calibration recovers where the camera sits on the head from line pixels of a head sweep,
+// refuses data that cannot determine it, and names what is wrong.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "reorient/calibration/camera_calibration.hpp"
+#include "reorient/error.hpp"
+#include "reorient/sim/line_pixels.hpp"
+#include "reorient/sim/random_draws.hpp"
+#include "reorient/sim/true_camera.hpp"
+
+using namespace reorient;
+using namespace reorient::calibration;
+using Catch::Contains;
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180;
+
+/// `frames` frames of a robot standing at the sideline start of the trials, sweeping its head ±90° in
+/// 8 s at 10 Hz, seen by a camera with `offsets`.
+std::vector<LineObservationFrame> sweep(const sim::CameraOffsets& offsets, int frames, const sim::LinePixelParams& lp,
+                                        std::uint32_t seed, double amplitude = 1.5707963267948966) {
+  const SplFieldModel<double> field;
+  const auto lines = field_line_segments(field);
+  const PinholeCamerad camera = PinholeCamerad::nao_v4(160, 120);
+  std::mt19937 rng(seed);
+  std::vector<LineObservationFrame> out;
+  for (int k = 0; k < frames; ++k) {
+    LineObservationFrame f;
+    f.pose = Pose2d(-1.5, -2.0, 1.5707963267948966);
+    f.head_yaw = amplitude * std::sin(2 * 3.14159265358979323846 * (k / 10.0) / 8.0);
+    f.head_pitch = 0.0;
+    const CameraExtrinsicsd truth = sim::true_extrinsics(CameraMount<double>{}, offsets, {}, f.head_yaw, f.head_pitch);
+    f.pixels = sim::line_pixels(lines, f.pose, truth, camera, lp, rng);
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+sim::CameraOffsets draw(std::mt19937& rng) {
+  sim::CameraOffsets o;
+  o.yaw = (6 * sim::unit(rng) - 3) * kDeg;
+  o.pitch = (6 * sim::unit(rng) - 3) * kDeg;
+  o.roll = (6 * sim::unit(rng) - 3) * kDeg;
+  o.neck_height = (0.02 * sim::unit(rng) - 0.01);
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("Exact line pixels give the camera's offsets back", "[calibration]") {
+  sim::LinePixelParams exact;
+  exact.noise_px = 0;
+  exact.false_fraction = 0;
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 3; ++trial) {
+    const sim::CameraOffsets o = draw(rng);
+    const auto frames = sweep(o, 120, exact, 10 + trial);
+    const SplFieldModel<double> field;
+    const CameraCalibration c = calibrate_camera(frames, field_line_segments(field), CameraMount<double>{},
+                                                 PinholeCamerad::nao_v4(160, 120));
+    CHECK(c.offsets.yaw == Approx(o.yaw).margin(2e-4));
+    CHECK(c.offsets.pitch == Approx(o.pitch).margin(2e-4));
+    CHECK(c.offsets.roll == Approx(o.roll).margin(2e-4));
+    CHECK(c.offsets.neck_height == Approx(o.neck_height).margin(5e-4));
+    CHECK(c.mount.camera_pitch == Approx(CameraMount<double>{}.camera_pitch + c.offsets.pitch));
+    CHECK(c.rms_px < 0.2);
+    CHECK(c.frames_used > 100);
+    CHECK_FALSE(c.summary.empty());
+  }
+}
+
+TEST_CASE("From a noisy head sweep with false points the offsets are recovered within 0.2 degrees RMS",
+          "[calibration]") {
+  // 200 frames, 1 px detection noise, 5 % false points, offsets drawn in ±3° and ±10 mm.
+  std::mt19937 rng(21);
+  double se[4] = {0, 0, 0, 0};
+  const int seeds = 10;
+  const SplFieldModel<double> field;
+  for (int s = 0; s < seeds; ++s) {
+    const sim::CameraOffsets o = draw(rng);
+    const CameraCalibration c = calibrate_camera(sweep(o, 200, {}, 100 + s), field_line_segments(field),
+                                                 CameraMount<double>{}, PinholeCamerad::nao_v4(160, 120));
+    se[0] += std::pow(c.offsets.yaw - o.yaw, 2);
+    se[1] += std::pow(c.offsets.pitch - o.pitch, 2);
+    se[2] += std::pow(c.offsets.roll - o.roll, 2);
+    se[3] += std::pow(c.offsets.neck_height - o.neck_height, 2);
+    // The reported standard deviations are of the size of the errors, not orders below them.
+    CHECK(c.std.pitch > 0);
+    CHECK(std::abs(c.offsets.pitch - o.pitch) < 6 * c.std.pitch + 0.05 * kDeg);
+  }
+  CHECK(std::sqrt(se[0] / seeds) < 0.2 * kDeg);
+  CHECK(std::sqrt(se[1] / seeds) < 0.2 * kDeg);
+  CHECK(std::sqrt(se[2] / seeds) < 0.2 * kDeg);
+  CHECK(std::sqrt(se[3] / seeds) < 0.005);
+}
+
+TEST_CASE("Data that cannot determine the mount are refused with the counts", "[calibration]") {
+  const SplFieldModel<double> field;
+  const auto lines = field_line_segments(field);
+  const PinholeCamerad camera = PinholeCamerad::nao_v4(160, 120);
+  sim::LinePixelParams exact;
+  exact.false_fraction = 0;
+  // Too few frames.
+  const auto few = sweep({}, 10, exact, 1);
+  CHECK_THROWS_AS(calibrate_camera(few, lines, CameraMount<double>{}, camera), CalibrationError);
+  CHECK_THROWS_WITH(calibrate_camera(few, lines, CameraMount<double>{}, camera), Contains("10 of 10 frames") && Contains("20 needed"));
+  // No line pixels at all.
+  std::vector<LineObservationFrame> empty(30);
+  CHECK_THROWS_AS(calibrate_camera(empty, lines, CameraMount<double>{}, camera), CalibrationError);
+  CHECK_THROWS_WITH(calibrate_camera(empty, lines, CameraMount<double>{}, camera), Contains("0 of 30 frames"));
+  // The head held still on one straight line: its pixels do not fix all four offsets.
+  std::vector<LineObservationFrame> one_line;
+  std::mt19937 rng(3);
+  const std::vector<LineSegment<double>> sideline{{Eigen::Vector2d(-4.5, -2.0), Eigen::Vector2d(4.5, -2.0)}};
+  for (int k = 0; k < 60; ++k) {
+    LineObservationFrame f;
+    f.pose = Pose2d(-1.5, -1.0, 0.0);  // beside the line, looking along it
+    f.pixels = sim::line_pixels(sideline, f.pose, head_extrinsics(CameraMount<double>{}, 0.0, 0.0), camera, exact, rng);
+    one_line.push_back(f);
+  }
+  CHECK_THROWS_AS(calibrate_camera(one_line, sideline, CameraMount<double>{}, camera), CalibrationError);
+  CHECK_THROWS_WITH(calibrate_camera(one_line, sideline, CameraMount<double>{}, camera), Contains("do not determine"));
+  // Bad input names what is wrong.
+  auto nan = sweep({}, 30, exact, 2);
+  nan[4].head_yaw = NAN;
+  CHECK_THROWS_WITH(calibrate_camera(nan, lines, CameraMount<double>{}, camera), Contains("frame 4"));
+  CHECK_THROWS_WITH(calibrate_camera(few, {}, CameraMount<double>{}, camera), Contains("no field lines"));
+  CameraCalibrationParams bad;
+  bad.huber_px = 0;
+  CHECK_THROWS_WITH(calibrate_camera(few, lines, CameraMount<double>{}, camera, bad), Contains("huber_px"));
+}
+
