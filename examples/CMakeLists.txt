@@ -31,3 +31,9 @@ add_executable(reorient_tile_spread tile_spread/main.cpp)
 target_link_libraries(reorient_tile_spread PRIVATE reorient::trials reorient::config CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_compile_options(reorient_tile_spread PRIVATE ${REORIENT_WARNINGS})
+
+# The camera calibration on simulated head sweeps (docs/calibration.md).
+add_executable(reorient_calibration_sweep calibration_sweep/main.cpp)
+target_link_libraries(reorient_calibration_sweep PRIVATE reorient::calibration reorient::sim CLI11::CLI11
+  nlohmann_json::nlohmann_json)
+target_compile_options(reorient_calibration_sweep PRIVATE ${REORIENT_WARNINGS})
