@@ -73,7 +73,7 @@ target_sources(sim_tests PRIVATE sim/camera_response_test.cpp)
 
 # The trials wing: closed-loop reorientation trials and their batches.
 reorient_test(trials_tests LIBS reorient::trials SOURCES trials/trials_test.cpp trials/stream_tests.cpp trials/scenario_tests.cpp
-  trials/halls_test.cpp trials/conditions_test.cpp trials/team_ball_trial_test.cpp)
+  trials/halls_test.cpp trials/conditions_test.cpp trials/team_ball_trial_test.cpp trials/calibrate_trial_test.cpp)
 
 # Finding the bundled data (source tree, installed share directory, REORIENT_DATA_DIR).
 reorient_test(data_tests LIBS reorient::data SOURCES data/data_path_test.cpp)

@@ -38,6 +38,21 @@ nlohmann::json without_json(const std::vector<sim::ConditionPart>& parts) {
   return out;
 }
 
+/// With --calibrate: how many trials calibrated and the RMS of the calibrated minus the true offsets;
+/// null without it.
+nlohmann::json calibration_json(const trials::BatchStats& s) {
+  if (s.calibrated == 0 && s.calibration_failed == 0) return nullptr;
+  nlohmann::json j{{"calibrated", s.calibrated}, {"refused", s.calibration_failed}};
+  if (const auto& e = s.calibration_rms_error) {
+    const double deg = 180 / pi_v<double>;
+    j["rms_error"] = {{"camera_yaw_deg", e->yaw * deg},
+                      {"camera_pitch_deg", e->pitch * deg},
+                      {"camera_roll_deg", e->roll * deg},
+                      {"neck_height_m", e->neck_height}};
+  }
+  return j;
+}
+
 nlohmann::json to_json(const trials::BatchStats& s) {
   return {{"scenario", s.scenario},
           {"trials", s.trials},
@@ -60,6 +75,7 @@ nlohmann::json to_json(const trials::BatchStats& s) {
           {"conditions_without", without_json(s.conditions_without)},
           {"head", to_string(s.head)},
           {"features", s.team_ball ? nlohmann::json::array({"room", "ball"}) : nlohmann::json::array({"room"})},
+          {"calibration", calibration_json(s)},
           {"wall_s", s.wall_s}};
 }
 

@@ -38,6 +38,9 @@ void WorldOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--head", head,
                  "sweep|active: the head in the trial phase sweeps, or looks where the feature says the twins differ "
                  "most (docs/trials.md); default: the scenario's (sweep)");
+  cmd.add_flag("--calibrate", calibrate,
+               "The robot calibrates its camera on the head at the end of training from its vision's line pixels "
+               "and uses the result (docs/calibration.md); the scenario's calibrate section, or its defaults");
   cmd.add_option("--features", features,
                  "The symmetry-breaking features the robot fuses, comma-separated: room (the room-awareness, always "
                  "on) and ball (the teammates' ball: a ball on the field that one teammate reports; the scenario's "
@@ -50,6 +53,7 @@ void WorldOptions::apply(trials::Scenario& scenario) const {
   if (!room_image.empty()) scenario.room_image = room_image;
   if (!conditions.empty()) scenario.conditions = enum_option<sim::Conditions>("--conditions", conditions);
   if (!head.empty()) scenario.head = enum_option<trials::HeadMotion>("--head", head);
+  if (calibrate && !scenario.calibrate) scenario.calibrate = sim::LinePixelParams{};
   if (!features.empty()) {
     bool room = false, ball = false;
     for (const std::string& f : features) {

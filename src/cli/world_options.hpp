@@ -21,8 +21,9 @@ struct WorldOptions {
   std::vector<std::string> without;
   std::string head;
   std::vector<std::string> features;
+  bool calibrate{false};
 
-  /// Registers --config, --room-seed, --room-image, --conditions, --without, --head and --features on `cmd`.
+  /// Registers --config, --room-seed, --room-image, --conditions, --without, --head, --features and --calibrate on `cmd`.
   void add_to(CLI::App& cmd);
   /// The options given, applied to `scenario` (config, room image, conditions, head, features); the room seed is the
   /// caller's. InputError / InvalidArgument for a bad file or value.

@@ -9,7 +9,7 @@ add_library(reorient_trials STATIC scenario.cpp scenario_file.cpp world.cpp body
 add_library(reorient::trials ALIAS reorient_trials)
 target_include_directories(reorient_trials PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(reorient_trials PUBLIC reorient::plots reorient::sim reorient::vision reorient::config reorient::core
+target_link_libraries(reorient_trials PUBLIC reorient::calibration reorient::plots reorient::sim reorient::vision reorient::config reorient::core
   PRIVATE reorient::data reorient::sim_map reorient::sim_percepts reorient::symmetry Threads::Threads)
 target_compile_options(reorient_trials PRIVATE ${REORIENT_WARNINGS})
 set_target_properties(reorient_trials PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME trials)

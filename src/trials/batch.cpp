@@ -27,7 +27,8 @@ Summary Summary::of(std::vector<double> v) {
 bool BatchStats::same_outcome(const BatchStats& o) const {
   return scenario == o.scenario && trials == o.trials && correct == o.correct && flip == o.flip && purge == o.purge &&
          none == o.none && failed == o.failed && wrong_command == o.wrong_command && false_flip == o.false_flip &&
-         later_wrong_command == o.later_wrong_command &&
+         later_wrong_command == o.later_wrong_command && calibrated == o.calibrated &&
+         calibration_failed == o.calibration_failed &&
          time_to_command_s == o.time_to_command_s && final_pose_error_m == o.final_pose_error_m &&
          per_room == o.per_room;
 }
@@ -92,6 +93,7 @@ BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, 
   if (error) std::rethrow_exception(error);
 
   std::vector<double> times, errors;
+  calibration::MountOffsets rms;  // sums of squares first
   for (const TrialResult& r : out.results) {
     out.correct += r.correct;
     out.flip += r.first_command == ReorientationCommand::flip;
@@ -101,6 +103,14 @@ BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, 
     out.wrong_command += r.wrong_command;
     out.false_flip += r.false_flip;
     out.later_wrong_command += r.later_wrong_command;
+    out.calibration_failed += r.calibration_failed;
+    if (r.calibration_error) {
+      ++out.calibrated;
+      rms.yaw += r.calibration_error->yaw * r.calibration_error->yaw;
+      rms.pitch += r.calibration_error->pitch * r.calibration_error->pitch;
+      rms.roll += r.calibration_error->roll * r.calibration_error->roll;
+      rms.neck_height += r.calibration_error->neck_height * r.calibration_error->neck_height;
+    }
     if (r.time_to_command_s) times.push_back(*r.time_to_command_s);
     errors.push_back(r.final_pose_error_m);
     auto room = std::find_if(out.per_room.begin(), out.per_room.end(),
@@ -111,6 +121,11 @@ BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, 
     room->failed += r.failed;
     room->wrong_command += r.wrong_command;
     room->false_flip += r.false_flip;
+  }
+  if (out.calibrated > 0) {
+    const double n = out.calibrated;
+    out.calibration_rms_error = calibration::MountOffsets{std::sqrt(rms.yaw / n), std::sqrt(rms.pitch / n),
+                                                          std::sqrt(rms.roll / n), std::sqrt(rms.neck_height / n)};
   }
   out.time_to_command_s = Summary::of(times);
   out.final_pose_error_m = Summary::of(errors);

@@ -62,6 +62,15 @@ void Scenario::validate() const {
       throw InvalidArgument("Scenario '" + name + "': trial_light: " + e.what());
     }
   }
+  if (calibrate) {
+    REORIENT_CHECK(world == "spl_2012", "Scenario '", name, "': calibrate needs the SPL field's lines, got world '",
+                   world, "'");
+    try {
+      calibrate->validate();
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument("Scenario '" + name + "': calibrate: " + e.what());
+    }
+  }
   if (team_ball) {
     try {
       team_ball->validate();

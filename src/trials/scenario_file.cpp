@@ -79,6 +79,16 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     l.white_balance = sim::FrameLight::ChromaShift{wb[0], wb[1]};
     s.trial_light = l;
   }
+  if (f.has("calibrate")) {
+    YamlFields c = f.sub("calibrate");
+    sim::LinePixelParams v;
+    c.get("spacing_m", v.spacing_m)
+        .get("max_range_m", v.max_range_m)
+        .get("noise_px", v.noise_px)
+        .get("max_points", v.max_points)
+        .get("false_fraction", v.false_fraction);
+    s.calibrate = v;
+  }
   if (f.has("team_ball")) {
     YamlFields ball = f.sub("team_ball");
     sim::TeamBallWorldParams b;

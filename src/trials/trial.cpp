@@ -14,6 +14,7 @@
 #include "reorient/plots/frame.hpp"
 #include "reorient/trials/body.hpp"
 #include "reorient/sim/camera_response.hpp"
+#include "reorient/sim/line_pixels.hpp"
 #include "reorient/sim/field_robots.hpp"
 #include "reorient/vision/opencv_image.hpp"
 #include "draws.hpp"
@@ -52,7 +53,8 @@ class Run {
         observer_(observer && observer->on_frame ? observer : nullptr),
         training_frames_(std::lround(s.training_s * s.frame_rate)),
         offsets_(draw_camera_offsets(levels_, stream_seed(seed, 7))),
-        reading_rng_(stream_seed(seed, 8)) {
+        reading_rng_(stream_seed(seed, 8)),
+        line_rng_(stream_seed(seed, 14)) {
     if (levels_.camera) response_.emplace(*levels_.camera, stream_seed(seed, 9));
     std::mt19937 phases(stream_seed(seed, 10));
     light_phase_ = 2 * pi_v<double> * unit(phases);
@@ -65,6 +67,7 @@ class Run {
       const Eigen::Vector2d center = w.arena_geometry ? w.arena_geometry->center() : Eigen::Vector2d::Zero();
       crowd_.emplace(w.room, half, center, *levels_.crowd, stream_seed(seed, 11));
     }
+    if (s.calibrate) lines_ = calibration::field_line_segments(world.world.field);
     if (s.team_ball) {
       const sim::World& w = world.world;
       const Eigen::Vector2d half = w.arena_geometry ? w.arena_geometry->half_extent()
@@ -140,6 +143,7 @@ class Run {
 
   /// The event that starts the trial phase.
   void start_trial() {
+    if (s_.calibrate) calibrate();
     const SymmetryGroupd& g = world_.group;
     // After a training walk the robot is put at the start, its localization told (a kick-off placement).
     if (body_.end_training()) robot_.localization().initialize_around(body_.truth(), 0.05, 0.03, mcl_rng_);
@@ -219,7 +223,10 @@ class Run {
     if (observer_ && feature_fresh_) feature_start = std::make_shared<const RoomAwarenessd>(robot_.feature());
     feature_fresh_ = false;
 
+    if (s_.calibrate && !trial_time && !away) observe_lines(truth, t, yaw, pitch, true_yaw, true_pitch);
     const LocalizationCycle<double>& c = see_ball(truth, true_yaw, t, away, in);
+    // The pose the localization holds for this frame, once it has seen it.
+    if (s_.calibrate && !trial_time && !away) line_frames_.back().pose = c.estimate.pose;
     if (active) {
       const LookSuggestion<double> look = robot_.suggest_look(yaw, pitch);
       look_target_ = look.train_here ? std::nullopt : std::optional<double>(look.head_yaw);
@@ -262,6 +269,39 @@ class Run {
   }
 
   bool ideal() const { return s_.conditions == Conditions::ideal; }
+
+  /// The training frame's line pixels, seen by the true camera, with the head readings (what a robot's
+  /// calibration gets); frame() sets the pose the localization holds for the frame after its cycle.
+  void observe_lines(const Pose2d& truth, double t, double yaw, double pitch, double true_yaw, double true_pitch) {
+    const CameraExtrinsicsd camera =
+        ideal() ? head_extrinsics(robot_.params().mount, true_yaw, true_pitch)
+                : true_extrinsics(CameraMount<double>{}, offsets_, sway_at(levels_, t, walking()), true_yaw, true_pitch);
+    calibration::LineObservationFrame f;
+    f.head_yaw = yaw;
+    f.head_pitch = pitch;
+    f.pixels = sim::line_pixels(lines_, truth, camera, camera_, *s_.calibrate, line_rng_);
+    line_frames_.push_back(std::move(f));
+  }
+
+  /// The end of training: the mount from the training's line pixels, or the nominal one when the data
+  /// are refused.
+  void calibrate() {
+    const CameraMount<double> nominal = robot_.params().mount;
+    try {
+      const calibration::CameraCalibration c = calibration::calibrate_camera(line_frames_, lines_, nominal, camera_);
+      robot_.set_mount(c.mount);
+      // Against the world's camera: the nominal NAO with this trial's offsets.
+      const CameraMount<double> world{};
+      calibration::MountOffsets e;
+      e.yaw = c.mount.camera_yaw - world.camera_yaw - (ideal() ? 0.0 : offsets_.yaw);
+      e.pitch = c.mount.camera_pitch - world.camera_pitch - (ideal() ? 0.0 : offsets_.pitch);
+      e.roll = c.mount.camera_roll - world.camera_roll - (ideal() ? 0.0 : offsets_.roll);
+      e.neck_height = c.mount.neck_height - world.neck_height - (ideal() ? 0.0 : offsets_.neck_height);
+      calibration_error_ = e;
+    } catch (const calibration::CalibrationError&) {
+      calibration_failed_ = true;
+    }
+  }
 
   /// The cycle, with the teammates' ball fused in when the scenario has one: the robot's own sighting
   /// (none while it is away) and the teammate's latest report.
@@ -340,6 +380,8 @@ class Run {
   Pose2d estimate() const { return robot_.localization().estimate().pose; }
   const Pose2d& truth() const { return body_.truth(); }
   int start_twin() const { return start_twin_; }
+  const std::optional<calibration::MountOffsets>& calibration_error() const { return calibration_error_; }
+  bool calibration_failed() const { return calibration_failed_; }
 
  private:
   const Scenario& s_;
@@ -366,6 +408,11 @@ class Run {
   std::optional<double> look_target_;  ///< the active head's target (empty: follow the sweep)
   std::optional<sim::Crowd> crowd_;  ///< absent in an empty hall
   std::optional<sim::FieldRobots> field_robots_;  ///< absent when the robot is alone on the field
+  std::vector<LineSegment<double>> lines_;                  ///< the field lines, with calibrate
+  std::vector<calibration::LineObservationFrame> line_frames_;
+  std::mt19937 line_rng_;
+  std::optional<calibration::MountOffsets> calibration_error_;
+  bool calibration_failed_{false};
   std::optional<sim::TeamBallWorld> ball_world_;  ///< absent without the teammates' ball
   std::optional<TeamBalld> ball_;                 ///< the robot's feature for it
   SymmetryEvidence<double> ball_evidence_;
@@ -391,6 +438,8 @@ TrialResult run_with(const Scenario& scenario, const TrialWorld& world, std::uin
   r.seed = trial_seed;
   r.room = world.room;
   r.start_twin = run.start_twin();
+  r.calibration_error = run.calibration_error();
+  r.calibration_failed = run.calibration_failed();
   const double dt = 1.0 / scenario.frame_rate;
   const long frames = std::lround(scenario.timeout_s * scenario.frame_rate);
   std::optional<long> stop_at;

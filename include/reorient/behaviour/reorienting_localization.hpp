@@ -228,6 +228,14 @@ class ReorientingLocalization {
     gate_evidence_.set_neutral(mcl_.symmetry_group().order());
   }
 
+  /// Uses `mount` for the camera from now on, e.g. a calibration's result after the training phase
+  /// (docs/calibration.md). Throws InvalidArgument for a non-finite mount.
+  void set_mount(const CameraMount<Scalar>& mount) {
+    mount.validate();
+    params_.mount = mount;
+    last_view_.reset();  // the last view was of the old camera
+  }
+
   /// Where the head should look next (look_direction.hpp): the yaw whose view best separates the two
   /// twins the last cycle's fused evidence finds most likely, for the last cycle's estimate, or "train
   /// here". `current_yaw` and `head_pitch` are the head's now.

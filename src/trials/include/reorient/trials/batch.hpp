@@ -39,6 +39,10 @@ struct BatchStats {
   int wrong_command{0};
   int false_flip{0};
   int later_wrong_command{0};  ///< trials with a wrong command after their first
+  /// With Scenario::calibrate: trials whose calibration succeeded or was refused, and the RMS of the
+  /// calibrated minus the true offsets over the former (rad, m).
+  int calibrated{0}, calibration_failed{0};
+  std::optional<calibration::MountOffsets> calibration_rms_error;
   Summary time_to_command_s;   ///< over the trials with a command
   Summary final_pose_error_m;  ///< over all trials (max unused in the JSON)
   /// The outcome counts of the trials in one hall.

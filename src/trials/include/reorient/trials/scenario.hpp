@@ -17,6 +17,7 @@
 #include "reorient/geometry/pose2.hpp"
 #include "reorient/sim/camera_response.hpp"
 #include "reorient/sim/conditions.hpp"
+#include "reorient/sim/line_pixels.hpp"
 #include "reorient/sim/team_ball_world.hpp"
 
 namespace reorient::trials {
@@ -170,6 +171,10 @@ struct Scenario {
   /// reports, fused into the robot's evidence by a TeamBall feature with the robot's `team_ball`
   /// parameters. Absent: no ball, the room-awareness alone.
   std::optional<sim::TeamBallWorldParams> team_ball;
+  /// The robot calibrates its camera at the end of training (calibration::calibrate_camera, docs/
+  /// calibration.md) from the line pixels its vision reports during training (these levels) at the poses
+  /// its localization then holds, and uses the result in the trial. Absent: the nominal mount.
+  std::optional<sim::LinePixelParams> calibrate;
   /// Goal identity known: the MCL's sensor resetting goes through the controller's injection gate
   /// (§3.6.2, the "known" rows of Table 4.1). Otherwise injection is ungated.
   bool goal_known{false};

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "reorient/calibration/camera_calibration.hpp"
 #include "reorient/behaviour/reorientation_controller.hpp"
 #include "reorient/trials/frame_record.hpp"
 #include "reorient/trials/scenario.hpp"
@@ -43,6 +44,10 @@ struct TrialResult {
   bool false_flip{false};
   /// A command after the first one was not right (a flip undone, a purge of a wrong estimate, ...).
   bool later_wrong_command{false};
+  /// With Scenario::calibrate: the calibrated offsets minus the trial's true ones (rad, m), or empty
+  /// when the calibration refused the training's data (calibration_failed, the nominal mount kept).
+  std::optional<calibration::MountOffsets> calibration_error;
+  bool calibration_failed{false};
   /// Frames of the trial phase that were run.
   int frames{0};
   /// The hall the trial stood in (TrialWorld::room).

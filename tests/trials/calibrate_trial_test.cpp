@@ -1,0 +1,48 @@
+// The trials' camera calibration: scenario files and --calibrate turn it on, the robot calibrates at the
+// end of training and its error against the world's camera is reported.
+#include <catch2/catch.hpp>
+
+#include "reorient/error.hpp"
+#include "reorient/trials/batch.hpp"
+#include "reorient/trials/scenario_file.hpp"
+#include "support/trial_fixtures.hpp"
+
+using namespace reorient;
+using namespace reorient::trials;
+using Catch::Contains;
+
+TEST_CASE("Scenario files turn the camera calibration on with their vision's levels", "[trials][calibration][scenario]") {
+  CHECK_FALSE(parse_scenario("base: wrong-side-head\n", "x.yaml").calibrate);
+  const Scenario s = parse_scenario("calibrate: {noise_px: 2, max_points: 40}\n", "x.yaml");
+  REQUIRE(s.calibrate);
+  CHECK(s.calibrate->noise_px == 2);
+  CHECK(s.calibrate->max_points == 40);
+  CHECK_THROWS_WITH(parse_scenario("calibrate: {false_fraction: 1}\n", "x.yaml"),
+                    Contains("calibrate") && Contains("false_fraction"));
+  CHECK_THROWS_WITH(parse_scenario("world: hexagon_arena\ncalibrate: {}\n", "x.yaml"), Contains("calibrate"));
+}
+
+TEST_CASE("A trial that calibrates finds the world's camera", "[trials][calibration]") {
+  // The realistic world's camera offsets, without the parts that move the camera per frame or the pose:
+  // the calibration must find the trial's offsets.
+  Scenario s = testing::shortened_scenario("wrong-side-head", 5.0, 1.0);
+  s.conditions = Conditions::realistic;
+  s.conditions_without = {sim::ConditionPart::body_motion, sim::ConditionPart::head_readings,
+                          sim::ConditionPart::percept_residual, sim::ConditionPart::percept_errors,
+                          sim::ConditionPart::crowd, sim::ConditionPart::field_robots};
+  s.calibrate = sim::LinePixelParams{};
+  const BatchStats b = run_trials(s, 2, 3, 4u, 1);
+  CHECK(b.calibrated == 2);
+  CHECK(b.calibration_failed == 0);
+  REQUIRE(b.calibration_rms_error);
+  const double deg = 3.14159265358979323846 / 180;
+  CHECK(b.calibration_rms_error->pitch < 0.2 * deg);
+  CHECK(b.calibration_rms_error->yaw < 0.2 * deg);
+  CHECK(b.calibration_rms_error->roll < 0.2 * deg);
+  CHECK(b.calibration_rms_error->neck_height < 0.005);
+  for (const TrialResult& r : b.results) REQUIRE(r.calibration_error);
+  s.calibrate.reset();
+  const BatchStats none = run_trials(s, 1, 3, 4u, 1);
+  CHECK(none.calibrated == 0);
+  CHECK_FALSE(none.calibration_rms_error);
+}
