@@ -1,5 +1,6 @@
 #include "reorient/calibration/camera_calibration.hpp"
 
+#include <array>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -35,6 +36,15 @@ Eigen::Matrix<T, 3, 3> rot_y(const T& a) {
 }
 
 template <class T>
+Eigen::Matrix<T, 3, 3> rot_x(const T& a) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<T, 3, 3> r;
+  r << T(1), T(0), T(0), T(0), cos(a), -sin(a), T(0), sin(a), cos(a);
+  return r;
+}
+
+template <class T>
 Eigen::Matrix<T, 3, 3> rot_z(const T& a) {
   using std::cos;
   using std::sin;
@@ -54,14 +64,16 @@ struct LinePixelResidual {
   Vector3 q1, q2;           // on the line, robot frame, z = 0
   double fx, fy, ox, oy;
 
+  /// x: the offsets; b: this frame's body turn (yaw, pitch, roll about the robot's ground point).
   template <class T>
-  bool operator()(const T* x, T* residual) const {
+  bool operator()(const T* x, const T* b, T* residual) const {
     using M3 = Eigen::Matrix<T, 3, 3>;
     using V3 = Eigen::Matrix<T, 3, 1>;
-    const M3 r = head.cast<T>() * rot_y(T(nominal.camera_pitch) + x[1]) *
+    const M3 body = rot_z(b[0]) * rot_y(b[1]) * rot_x(b[2]);
+    const M3 r = body * head.cast<T>() * rot_y(T(nominal.camera_pitch) + x[1]) *
                  CameraExtrinsicsd::optical_axes().cast<T>() * rot_y(-(T(nominal.camera_yaw) + x[0])) *
                  rot_z(T(nominal.camera_roll) + x[2]);
-    const V3 c = V3(T(0), T(0), T(nominal.neck_height) + x[3]) + joint_to_camera.cast<T>();
+    const V3 c = body * (V3(T(0), T(0), T(nominal.neck_height) + x[3]) + joint_to_camera.cast<T>());
     const auto project = [&](const Vector3& q, T& u, T& v) {
       const V3 p = r.transpose() * (q.cast<T>() - c);
       u = T(fx) * p.x() / p.z() + T(ox);
@@ -76,6 +88,18 @@ struct LinePixelResidual {
   }
 };
 
+/// The prior of a frame's body turn: zero mean, σ per axis.
+struct BodyTurnPrior {
+  double yaw_sigma, tilt_sigma;
+  template <class T>
+  bool operator()(const T* b, T* residual) const {
+    residual[0] = b[0] / T(yaw_sigma);
+    residual[1] = b[1] / T(tilt_sigma);
+    residual[2] = b[2] / T(tilt_sigma);
+    return true;
+  }
+};
+
 struct Association {
   std::size_t frame;
   Vector2 pixel;
@@ -83,14 +107,22 @@ struct Association {
   double distance_px;
 };
 
-/// The pixels of every frame on their nearest lines under the offsets x.
+/// The camera of a frame: the mount's on the head, the body turned by b (yaw, pitch, roll).
+CameraExtrinsicsd frame_camera(const CameraMount<double>& mount, const LineObservationFrame& fr, const double* b) {
+  Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
+  body.linear() = rot_z(b[0]) * rot_y(b[1]) * rot_x(b[2]);
+  return CameraExtrinsicsd(body * head_extrinsics(mount, fr.head_yaw, fr.head_pitch).camera_to_robot());
+}
+
+/// The pixels of every frame on their nearest lines under the offsets x and the body turns.
 std::vector<Association> associate(const std::vector<LineObservationFrame>& frames,
                                    const std::vector<LineSegment<double>>& lines, const CameraMount<double>& mount,
-                                   const PinholeCamerad& camera, const CameraCalibrationParams& p) {
+                                   const std::vector<std::array<double, 3>>& body, const PinholeCamerad& camera,
+                                   const CameraCalibrationParams& p) {
   std::vector<Association> out;
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const LineObservationFrame& fr = frames[f];
-    const CameraExtrinsicsd ext = head_extrinsics(mount, fr.head_yaw, fr.head_pitch);
+    const CameraExtrinsicsd ext = frame_camera(mount, fr, body[f].data());
     const Vector3 c = ext.center_in_robot();
     for (const Vector2& px : fr.pixels) {
       const Vector3 d = ext.camera_to_robot().linear() * camera.ray(px);
@@ -135,6 +167,12 @@ void CameraCalibrationParams::validate() const {
   REORIENT_CHECK(min_frames >= 1, "CameraCalibrationParams: min_frames must be >= 1, got ", min_frames);
   REORIENT_CHECK(min_points >= 1, "CameraCalibrationParams: min_points must be >= 1, got ", min_points);
   REORIENT_CHECK(isfinite(max_std) && max_std > 0, "CameraCalibrationParams: max_std must be > 0, got ", max_std);
+  if (body_turn) {
+    REORIENT_CHECK(isfinite(body_turn->yaw_sigma) && body_turn->yaw_sigma > 0,
+                   "CameraCalibrationParams: body_turn.yaw_sigma must be > 0 rad, got ", body_turn->yaw_sigma);
+    REORIENT_CHECK(isfinite(body_turn->tilt_sigma) && body_turn->tilt_sigma > 0,
+                   "CameraCalibrationParams: body_turn.tilt_sigma must be > 0 rad, got ", body_turn->tilt_sigma);
+  }
 }
 
 std::vector<LineSegment<double>> field_line_segments(const SplFieldModel<double>& field, int circle_segments) {
@@ -172,10 +210,11 @@ CameraCalibration calibrate_camera(const std::vector<LineObservationFrame>& fram
   }
 
   double x[4] = {0, 0, 0, 0};
+  std::vector<std::array<double, 3>> body(frames.size(), {0.0, 0.0, 0.0});
   std::vector<Association> assoc;
   ceres::Solver::Summary summary;
   for (int round = 0; round < params.association_rounds; ++round) {
-    assoc = associate(frames, lines, offset_mount(nominal, x), camera, params);
+    assoc = associate(frames, lines, offset_mount(nominal, x), body, camera, params);
     if (static_cast<int>(assoc.size()) < params.min_points) {
       std::ostringstream m;
       m << "calibrate_camera: " << assoc.size() << " line pixels lie within " << params.max_association_px
@@ -188,13 +227,25 @@ CameraCalibration calibrate_camera(const std::vector<LineObservationFrame>& fram
       const Eigen::Matrix3d head = (Eigen::AngleAxisd(fr.head_yaw, Vector3::UnitZ()) *
                                     Eigen::AngleAxisd(fr.head_pitch, Vector3::UnitY()))
                                        .toRotationMatrix();
-      auto* cost = new ceres::AutoDiffCostFunction<LinePixelResidual, 1, 4>(new LinePixelResidual{
+      auto* cost = new ceres::AutoDiffCostFunction<LinePixelResidual, 1, 4, 3>(new LinePixelResidual{
           a.pixel, head, head * Vector3(nominal.forward, 0, nominal.up), nominal, a.q1, a.q2, camera.fx(), camera.fy(),
           camera.ox(), camera.oy()});
-      problem.AddResidualBlock(cost, new ceres::HuberLoss(params.huber_px), x);
+      problem.AddResidualBlock(cost, new ceres::HuberLoss(params.huber_px), x, body[a.frame].data());
+    }
+    // The body turns: free under their prior when the frames may move (BodyTurnParams), else fixed at 0.
+    std::vector<bool> in_problem(frames.size(), false);
+    for (const Association& a : assoc) in_problem[a.frame] = true;
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+      if (!in_problem[f]) continue;
+      if (params.body_turn)
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BodyTurnPrior, 3, 3>(new BodyTurnPrior{
+                                     params.body_turn->yaw_sigma, params.body_turn->tilt_sigma}),
+                                 nullptr, body[f].data());
+      else
+        problem.SetParameterBlockConstant(body[f].data());
     }
     ceres::Solver::Options options;
-    options.linear_solver_type = ceres::DENSE_QR;
+    options.linear_solver_type = params.body_turn ? ceres::DENSE_SCHUR : ceres::DENSE_QR;
     options.max_num_iterations = 50;
     ceres::Solve(options, &problem, &summary);
     if (summary.termination_type != ceres::CONVERGENCE)
@@ -202,7 +253,7 @@ CameraCalibration calibrate_camera(const std::vector<LineObservationFrame>& fram
 
     if (round + 1 < params.association_rounds) continue;
     ceres::Covariance::Options co;
-    co.algorithm_type = ceres::DENSE_SVD;
+    co.algorithm_type = params.body_turn ? ceres::SPARSE_QR : ceres::DENSE_SVD;
     ceres::Covariance covariance(co);
     const std::vector<std::pair<const double*, const double*>> blocks{{x, x}};
     double cov[16];
@@ -217,7 +268,7 @@ CameraCalibration calibrate_camera(const std::vector<LineObservationFrame>& fram
     out.summary = summary.BriefReport();
     // The final residuals, re-evaluated without the loss.
     double sq = 0;
-    for (const Association& a : associate(frames, lines, out.mount, camera, params)) sq += a.distance_px * a.distance_px;
+    for (const Association& a : associate(frames, lines, out.mount, body, camera, params)) sq += a.distance_px * a.distance_px;
     out.rms_px = std::sqrt(sq / double(assoc.size()));
     const double stds[4] = {ok ? std::sqrt(std::max(0.0, cov[0])) : INFINITY, ok ? std::sqrt(std::max(0.0, cov[5])) : INFINITY,
                             ok ? std::sqrt(std::max(0.0, cov[10])) : INFINITY, ok ? std::sqrt(std::max(0.0, cov[15])) : INFINITY};

@@ -288,7 +288,10 @@ class Run {
   void calibrate() {
     const CameraMount<double> nominal = robot_.params().mount;
     try {
-      const calibration::CameraCalibration c = calibration::calibrate_camera(line_frames_, lines_, nominal, camera_);
+      // The training walks: each frame's body may be turned by the sway and the localization's error.
+      calibration::CameraCalibrationParams p;
+      p.body_turn.emplace();
+      const calibration::CameraCalibration c = calibration::calibrate_camera(line_frames_, lines_, nominal, camera_, p);
       robot_.set_mount(c.mount);
       // Against the world's camera: the nominal NAO with this trial's offsets.
       const CameraMount<double> world{};

@@ -135,3 +135,25 @@ TEST_CASE("Data that cannot determine the mount are refused with the counts", "[
   CHECK_THROWS_WITH(calibrate_camera(few, lines, CameraMount<double>{}, camera, bad), Contains("huber_px"));
 }
 
+
+TEST_CASE("With body turns per frame, a localization's heading errors do not bias the offsets", "[calibration]") {
+  // The frames' poses are off by a heading error of σ 1.5° per frame, as a walking localization's are.
+  const SplFieldModel<double> field;
+  const auto lines = field_line_segments(field);
+  const PinholeCamerad camera = PinholeCamerad::nao_v4(160, 120);
+  std::mt19937 rng(8);
+  const sim::CameraOffsets o = draw(rng);
+  std::vector<LineObservationFrame> frames = sweep(o, 200, {}, 44);
+  for (auto& f : frames) f.pose = Pose2d(f.pose.x(), f.pose.y(), f.pose.heading() + 1.5 * kDeg * sim::normal(rng));
+  CameraCalibrationParams with;
+  with.body_turn.emplace();
+  const CameraCalibration c = calibrate_camera(frames, lines, CameraMount<double>{}, camera, with);
+  CHECK(std::abs(c.offsets.yaw - o.yaw) < 0.3 * kDeg);
+  CHECK(std::abs(c.offsets.pitch - o.pitch) < 0.2 * kDeg);
+  CHECK(std::abs(c.offsets.roll - o.roll) < 0.2 * kDeg);
+  const CameraCalibration without = calibrate_camera(frames, lines, CameraMount<double>{}, camera);
+  CHECK(c.rms_px < without.rms_px);  // the turns explain what the shared offsets cannot
+  CameraCalibrationParams bad;
+  bad.body_turn.emplace().yaw_sigma = 0;
+  CHECK_THROWS_WITH(calibrate_camera(frames, lines, CameraMount<double>{}, camera, bad), Contains("yaw_sigma"));
+}

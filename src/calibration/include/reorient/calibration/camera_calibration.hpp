@@ -17,6 +17,7 @@
 /// pixels, a geometry that does not determine all four offsets (the covariance is rank deficient, e.g.
 /// every frame looking at the same line), a solve that does not converge (with Ceres' summary line).
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -39,6 +40,17 @@ struct LineObservationFrame {
   std::vector<Eigen::Vector2d> pixels;
 };
 
+/// Each frame's body may stand turned from where the frame says: the localization's heading error and the
+/// head reading's (yaw), the torso's sway while walking (pitch, roll). With this section every frame gets
+/// its own turn about the robot's ground point, estimated with the offsets under a zero-mean prior of
+/// these σ; the offsets are what all frames share.
+struct BodyTurnParams {
+  double yaw_sigma{0.03};    ///< rad, > 0: a localization's heading error and a lagging head reading
+  /// rad, > 0: small, since a free tilt per frame trades the shared pitch for the neck height
+  /// (docs/calibration.md, "In the trials")
+  double tilt_sigma{0.005};
+};
+
 struct CameraCalibrationParams {
   double huber_px{2.0};           ///< px, > 0: residuals beyond it count linearly (false line points)
   double max_association_px{25};  ///< px, > 0: farther from every line a pixel is not used in a solve
@@ -48,6 +60,8 @@ struct CameraCalibrationParams {
   int min_points{300};            ///< ≥ 1: associated pixels over all frames in the last round
   /// rad (m for the neck): a standard deviation above this means the data do not determine the offset
   double max_std{0.02};
+  /// Absent: the frames' bodies stand as the frames say (a standing robot with a good localization).
+  std::optional<BodyTurnParams> body_turn;
 
   /// Throws InvalidArgument naming the first bad field and its value.
   void validate() const;
