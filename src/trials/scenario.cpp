@@ -62,6 +62,17 @@ void Scenario::validate() const {
       throw InvalidArgument("Scenario '" + name + "': trial_light: " + e.what());
     }
   }
+  REORIENT_CHECK(!(calibrate && known_mount), "Scenario '", name,
+                 "': calibrate and known_mount exclude each other (the robot either calibrates or is told)");
+  if (camera_offsets) {
+    const auto& o = *camera_offsets;
+    REORIENT_CHECK(std::isfinite(o.yaw_deg) && std::isfinite(o.pitch_deg) && std::isfinite(o.roll_deg) &&
+                       std::abs(o.yaw_deg) <= 30 && std::abs(o.pitch_deg) <= 30 && std::abs(o.roll_deg) <= 30,
+                   "Scenario '", name, "': camera_offsets angles must be finite and within ±30°, got ", o.yaw_deg, ", ",
+                   o.pitch_deg, ", ", o.roll_deg);
+    REORIENT_CHECK(std::isfinite(o.neck_height_m) && std::abs(o.neck_height_m) <= 0.2, "Scenario '", name,
+                   "': camera_offsets.neck_height_m must be within ±0.2 m, got ", o.neck_height_m);
+  }
   if (calibrate) {
     REORIENT_CHECK(world == "spl_2012", "Scenario '", name, "': calibrate needs the SPL field's lines, got world '",
                    world, "'");

@@ -79,6 +79,13 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     l.white_balance = sim::FrameLight::ChromaShift{wb[0], wb[1]};
     s.trial_light = l;
   }
+  if (f.has("camera_offsets")) {
+    YamlFields c = f.sub("camera_offsets");
+    Scenario::FixedCameraOffsets o;
+    c.get("yaw_deg", o.yaw_deg).get("pitch_deg", o.pitch_deg).get("roll_deg", o.roll_deg).get("neck_height_m", o.neck_height_m);
+    s.camera_offsets = o;
+  }
+  f.get("known_mount", s.known_mount);
   if (f.has("calibrate")) {
     YamlFields c = f.sub("calibrate");
     sim::LinePixelParams v;

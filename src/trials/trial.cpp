@@ -52,7 +52,7 @@ class Run {
         body_(s, stream_seed(seed, 6)),
         observer_(observer && observer->on_frame ? observer : nullptr),
         training_frames_(std::lround(s.training_s * s.frame_rate)),
-        offsets_(draw_camera_offsets(levels_, stream_seed(seed, 7))),
+        offsets_(trial_offsets(s, levels_, stream_seed(seed, 7))),
         reading_rng_(stream_seed(seed, 8)),
         line_rng_(stream_seed(seed, 14)) {
     if (levels_.camera) response_.emplace(*levels_.camera, stream_seed(seed, 9));
@@ -68,6 +68,14 @@ class Run {
       crowd_.emplace(w.room, half, center, *levels_.crowd, stream_seed(seed, 11));
     }
     if (s.calibrate) lines_ = calibration::field_line_segments(world.world.field);
+    if (s.known_mount && !ideal()) {
+      CameraMount<double> m{};
+      m.camera_yaw += offsets_.yaw;
+      m.camera_pitch += offsets_.pitch;
+      m.camera_roll += offsets_.roll;
+      m.neck_height += offsets_.neck_height;
+      robot_.set_mount(m);
+    }
     if (s.team_ball) {
       const sim::World& w = world.world;
       const Eigen::Vector2d half = w.arena_geometry ? w.arena_geometry->half_extent()
@@ -89,6 +97,18 @@ class Run {
     if (observer_)
       for (double t : observer_->image_times)
         image_frames_.push_back(training_frames_ + std::lround(t * s.frame_rate));
+  }
+
+  /// The scenario's fixed offsets, or the conditions' draw for this trial (drawn either way, so that the
+  /// other streams stay as they are).
+  static CameraOffsets trial_offsets(const Scenario& s, const ConditionLevels& levels, std::uint32_t seed) {
+    CameraOffsets o = draw_camera_offsets(levels, seed);
+    if (s.camera_offsets) {
+      const double deg = pi_v<double> / 180;
+      o = CameraOffsets{s.camera_offsets->yaw_deg * deg, s.camera_offsets->pitch_deg * deg,
+                        s.camera_offsets->roll_deg * deg, s.camera_offsets->neck_height_m};
+    }
+    return o;
   }
 
   static ReorientingLocalizationParams<double> robot_params(const Scenario& s, const TrialWorld& w,

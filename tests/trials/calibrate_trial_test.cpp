@@ -2,6 +2,8 @@
 // end of training and its error against the world's camera is reported.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "reorient/error.hpp"
 #include "reorient/trials/batch.hpp"
 #include "reorient/trials/scenario_file.hpp"
@@ -20,6 +22,14 @@ TEST_CASE("Scenario files turn the camera calibration on with their vision's lev
   CHECK_THROWS_WITH(parse_scenario("calibrate: {false_fraction: 1}\n", "x.yaml"),
                     Contains("calibrate") && Contains("false_fraction"));
   CHECK_THROWS_WITH(parse_scenario("world: hexagon_arena\ncalibrate: {}\n", "x.yaml"), Contains("calibrate"));
+  const Scenario fixed =
+      parse_scenario("camera_offsets: {yaw_deg: 1, pitch_deg: -2, roll_deg: 0.5, neck_height_m: 0.01}\nknown_mount: true\n",
+                     "x.yaml");
+  REQUIRE(fixed.camera_offsets);
+  CHECK(fixed.camera_offsets->pitch_deg == -2);
+  CHECK(fixed.known_mount);
+  CHECK_THROWS_WITH(parse_scenario("camera_offsets: {pitch_deg: 45}\n", "x.yaml"), Contains("camera_offsets"));
+  CHECK_THROWS_WITH(parse_scenario("calibrate: {}\nknown_mount: true\n", "x.yaml"), Contains("known_mount"));
 }
 
 TEST_CASE("A trial that calibrates finds the world's camera", "[trials][calibration]") {
@@ -41,6 +51,11 @@ TEST_CASE("A trial that calibrates finds the world's camera", "[trials][calibrat
   CHECK(b.calibration_rms_error->roll < 0.2 * deg);
   CHECK(b.calibration_rms_error->neck_height < 0.005);
   for (const TrialResult& r : b.results) REQUIRE(r.calibration_error);
+  // Fixed offsets are the ones the calibration finds.
+  s.camera_offsets = Scenario::FixedCameraOffsets{1.5, -2.0, 0.5, 0.008};
+  const BatchStats fixed = run_trials(s, 1, 3, 4u, 1);
+  REQUIRE(fixed.results.at(0).calibration_error);
+  CHECK(std::abs(fixed.results[0].calibration_error->pitch) < 0.2 * deg);
   s.calibrate.reset();
   const BatchStats none = run_trials(s, 1, 3, 4u, 1);
   CHECK(none.calibrated == 0);

@@ -175,6 +175,16 @@ struct Scenario {
   /// calibration.md) from the line pixels its vision reports during training (these levels) at the poses
   /// its localization then holds, and uses the result in the trial. Absent: the nominal mount.
   std::optional<sim::LinePixelParams> calibrate;
+  /// The world's camera offsets for every trial instead of the conditions' per-trial draw: degrees
+  /// (yaw left, pitch down, roll clockwise seen from behind) and metres, as sim::CameraOffsets in
+  /// those units. Absent: drawn from the trial's seed.
+  struct FixedCameraOffsets {
+    double yaw_deg{0}, pitch_deg{0}, roll_deg{0}, neck_height_m{0};
+  };
+  std::optional<FixedCameraOffsets> camera_offsets;
+  /// The robot is given the world's true mount (the nominal one with the trial's offsets): the bound a
+  /// calibration can reach. Not with calibrate.
+  bool known_mount{false};
   /// Goal identity known: the MCL's sensor resetting goes through the controller's injection gate
   /// (§3.6.2, the "known" rows of Table 4.1). Otherwise injection is ungated.
   bool goal_known{false};
