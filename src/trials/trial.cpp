@@ -294,8 +294,7 @@ class Run {
   /// calibration gets); frame() sets the pose the localization holds for the frame after its cycle.
   void observe_lines(const Pose2d& truth, double t, double yaw, double pitch, double true_yaw, double true_pitch) {
     const CameraExtrinsicsd camera =
-        ideal() ? head_extrinsics(robot_.params().mount, true_yaw, true_pitch)
-                : true_extrinsics(CameraMount<double>{}, offsets_, sway_at(levels_, t, walking()), true_yaw, true_pitch);
+        ideal() ? head_extrinsics(robot_.params().mount, true_yaw, true_pitch) : world_camera(t, true_yaw, true_pitch);
     calibration::LineObservationFrame f;
     f.head_yaw = yaw;
     f.head_pitch = pitch;
@@ -372,7 +371,7 @@ class Run {
     }
     static const std::vector<sim::Person> nobody;
     const std::vector<sim::Person>& people = crowd_ ? crowd_->people() : nobody;
-    const CameraExtrinsicsd seen = true_extrinsics(mount, offsets_, sway_at(levels_, t, walking()), true_yaw, true_pitch);
+    const CameraExtrinsicsd seen = world_camera(t, true_yaw, true_pitch);
     if (field_robots_) {
       const auto& others = field_robots_->robots();
       std::copy(others.begin(), others.end(), scene_->robots.end() - static_cast<std::ptrdiff_t>(others.size()));
@@ -387,6 +386,12 @@ class Run {
 
 
   bool walking() const { return body_.walking(); }
+
+  /// The camera that takes the images outside the ideal world: the nominal mount with the trial's
+  /// offsets, the torso's sway at run time t, the true head joints.
+  CameraExtrinsicsd world_camera(double t, double true_yaw, double true_pitch) const {
+    return true_extrinsics(CameraMount<double>{}, offsets_, sway_at(levels_, t, walking()), true_yaw, true_pitch);
+  }
 
   /// The hall's light at run time t: the conditions' slow drift, and from the trial's start the
   /// scenario's trial light.
