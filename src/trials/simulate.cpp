@@ -110,6 +110,18 @@ SimulateResult simulate(const SimulateOptions& opt, std::ostream* progress) {
   }
   out.written.push_back(csv);
   out.written.push_back(stream_path);
+  // What a calibration should find: the world's camera offsets from the nominal mount (docs/calibration.md).
+  const std::string truth = (dir / "truth.json").string();
+  {
+    std::ofstream f(truth);
+    if (!f) throw InputError("simulate: cannot write '" + truth + "'");
+    const sim::CameraOffsets& o = out.trial.camera_offsets;
+    const double deg = 180 / pi_v<double>;
+    f << std::setprecision(17) << "{\"camera_yaw_deg\": " << o.yaw * deg << ", \"camera_pitch_deg\": " << o.pitch * deg
+      << ", \"camera_roll_deg\": " << o.roll * deg << ", \"neck_height_m\": " << o.neck_height << "}\n";
+    if (!f) throw InputError("simulate: writing '" + truth + "' failed");
+  }
+  out.written.push_back(truth);
   return out;
 }
 

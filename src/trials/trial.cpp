@@ -410,6 +410,8 @@ class Run {
   int start_twin() const { return start_twin_; }
   const std::optional<calibration::MountOffsets>& calibration_error() const { return calibration_error_; }
   bool calibration_failed() const { return calibration_failed_; }
+  /// The world's camera offsets (none in the ideal world, whose camera is the robot's).
+  CameraOffsets camera_offsets() const { return ideal() ? CameraOffsets{} : offsets_; }
 
  private:
   const Scenario& s_;
@@ -468,6 +470,7 @@ TrialResult run_with(const Scenario& scenario, const TrialWorld& world, std::uin
   r.start_twin = run.start_twin();
   r.calibration_error = run.calibration_error();
   r.calibration_failed = run.calibration_failed();
+  r.camera_offsets = run.camera_offsets();
   const double dt = 1.0 / scenario.frame_rate;
   const long frames = std::lround(scenario.timeout_s * scenario.frame_rate);
   std::optional<long> stop_at;

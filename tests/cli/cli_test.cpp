@@ -237,7 +237,15 @@ TEST_CASE("replay reruns the stream simulate recorded bit for bit and reads othe
   fs::remove_all(dir);
   const Run sim = run("simulate --scenario wrong-side-head --out '" + dir.string() + "' --seed 2 --frames-at 0", false);
   REQUIRE(sim.status == 0);
-  CHECK_THAT(sim.out, Catch::Contains("stream.bin"));
+  CHECK_THAT(sim.out, Catch::Contains("stream.bin") && Catch::Contains("truth.json"));
+  {
+    // The world's camera offsets of this realistic trial, for a calibration to be checked against.
+    std::ifstream f(dir / "truth.json");
+    const auto truth = nlohmann::json::parse(f);
+    for (const char* key : {"camera_yaw_deg", "camera_pitch_deg", "camera_roll_deg", "neck_height_m"})
+      CHECK(truth.at(key).get<double>() != 0);
+    CHECK(std::abs(truth.at("camera_pitch_deg").get<double>()) < 15);
+  }
   const std::string stream = (dir / "stream.bin").string();
   int history_lines = -1;  // without the header
   {

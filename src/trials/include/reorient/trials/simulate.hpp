@@ -32,12 +32,13 @@ struct SimulateResult {
   std::string scenario;  ///< Scenario::name
   TrialResult trial;
   /// Every file written, in order: confidence.png, per drawn frame field_/cylinder_/camera_t±T.Ts.png,
-  /// history.csv, stream.bin.
+  /// history.csv, stream.bin, truth.json.
   std::vector<std::string> written;
 };
 
 /// Runs the trial of `options` and writes into options.out: confidence.png, field/cylinder/camera PNGs of
-/// the frames at options.frames_at, history.csv and stream.bin. Progress lines go to `progress` (null:
+/// the frames at options.frames_at, history.csv, stream.bin and truth.json (the world's camera offsets:
+/// camera_yaw_deg, camera_pitch_deg, camera_roll_deg, neck_height_m). Progress lines go to `progress` (null:
 /// none). InvalidArgument for a bad scenario, an empty output directory or a time outside the run;
 /// InputError when a file cannot be written.
 SimulateResult simulate(const SimulateOptions& options, std::ostream* progress);

@@ -11,6 +11,7 @@
 #include "reorient/calibration/camera_calibration.hpp"
 #include "reorient/behaviour/reorientation_controller.hpp"
 #include "reorient/trials/frame_record.hpp"
+#include "reorient/sim/conditions.hpp"
 #include "reorient/trials/scenario.hpp"
 #include "reorient/trials/world.hpp"
 
@@ -47,6 +48,8 @@ struct TrialResult {
   /// With Scenario::calibrate: the calibrated offsets minus the trial's true ones (rad, m), or empty
   /// when the calibration refused the training's data (calibration_failed, the nominal mount kept).
   std::optional<calibration::MountOffsets> calibration_error;
+  /// The world's camera offsets from the nominal mount in this trial (zero in the ideal world).
+  sim::CameraOffsets camera_offsets;
   bool calibration_failed{false};
   /// Frames of the trial phase that were run.
   int frames{0};
