@@ -16,41 +16,19 @@ namespace {
 using Vector2 = Eigen::Vector2d;
 using Vector3 = Eigen::Vector3d;
 
-/// The mount with the offsets x = (yaw, pitch, roll, neck height) added.
-CameraMount<double> offset_mount(const CameraMount<double>& nominal, const double* x) {
-  CameraMount<double> m = nominal;
-  m.camera_yaw += x[0];
-  m.camera_pitch += x[1];
-  m.camera_roll += x[2];
-  m.neck_height += x[3];
-  return m;
+/// The offsets x = (yaw, pitch, roll, neck height) as a struct.
+MountOffsets offsets_of(const double* x) { return MountOffsets{x[0], x[1], x[2], x[3]}; }
+
+/// A turn by `a` about `axis` (0: x, 1: y, 2: z), for doubles and Ceres' jets alike.
+template <class T>
+Eigen::Matrix<T, 3, 3> turn(int axis, const T& a) {
+  return Eigen::AngleAxis<T>(a, Eigen::Matrix<T, 3, 1>::Unit(axis)).toRotationMatrix();
 }
 
+/// The body turn b = (yaw, pitch, roll) of a frame about the robot's ground point.
 template <class T>
-Eigen::Matrix<T, 3, 3> rot_y(const T& a) {
-  using std::cos;
-  using std::sin;
-  Eigen::Matrix<T, 3, 3> r;
-  r << cos(a), T(0), sin(a), T(0), T(1), T(0), -sin(a), T(0), cos(a);
-  return r;
-}
-
-template <class T>
-Eigen::Matrix<T, 3, 3> rot_x(const T& a) {
-  using std::cos;
-  using std::sin;
-  Eigen::Matrix<T, 3, 3> r;
-  r << T(1), T(0), T(0), T(0), cos(a), -sin(a), T(0), sin(a), cos(a);
-  return r;
-}
-
-template <class T>
-Eigen::Matrix<T, 3, 3> rot_z(const T& a) {
-  using std::cos;
-  using std::sin;
-  Eigen::Matrix<T, 3, 3> r;
-  r << cos(a), -sin(a), T(0), sin(a), cos(a), T(0), T(0), T(0), T(1);
-  return r;
+Eigen::Matrix<T, 3, 3> body_turn(const T* b) {
+  return turn(2, b[0]) * turn(1, b[1]) * turn(0, b[2]);
 }
 
 /// One line pixel: its signed image distance to its field line, the line projected through the camera
@@ -69,10 +47,10 @@ struct LinePixelResidual {
   bool operator()(const T* x, const T* b, T* residual) const {
     using M3 = Eigen::Matrix<T, 3, 3>;
     using V3 = Eigen::Matrix<T, 3, 1>;
-    const M3 body = rot_z(b[0]) * rot_y(b[1]) * rot_x(b[2]);
-    const M3 r = body * head.cast<T>() * rot_y(T(nominal.camera_pitch) + x[1]) *
-                 CameraExtrinsicsd::optical_axes().cast<T>() * rot_y(-(T(nominal.camera_yaw) + x[0])) *
-                 rot_z(T(nominal.camera_roll) + x[2]);
+    const M3 body = body_turn(b);
+    const M3 r = body * head.cast<T>() * turn(1, T(nominal.camera_pitch) + x[1]) *
+                 CameraExtrinsicsd::optical_axes().cast<T>() * turn(1, -(T(nominal.camera_yaw) + x[0])) *
+                 turn(2, T(nominal.camera_roll) + x[2]);
     const V3 c = body * (V3(T(0), T(0), T(nominal.neck_height) + x[3]) + joint_to_camera.cast<T>());
     const auto project = [&](const Vector3& q, T& u, T& v) {
       const V3 p = r.transpose() * (q.cast<T>() - c);
@@ -110,7 +88,7 @@ struct Association {
 /// The camera of a frame: the mount's on the head, the body turned by b (yaw, pitch, roll).
 CameraExtrinsicsd frame_camera(const CameraMount<double>& mount, const LineObservationFrame& fr, const double* b) {
   Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
-  body.linear() = rot_z(b[0]) * rot_y(b[1]) * rot_x(b[2]);
+  body.linear() = body_turn(b);
   return CameraExtrinsicsd(body * head_extrinsics(mount, fr.head_yaw, fr.head_pitch).camera_to_robot());
 }
 
@@ -214,7 +192,7 @@ CameraCalibration calibrate_camera(const std::vector<LineObservationFrame>& fram
   std::vector<Association> assoc;
   ceres::Solver::Summary summary;
   for (int round = 0; round < params.association_rounds; ++round) {
-    assoc = associate(frames, lines, offset_mount(nominal, x), body, camera, params);
+    assoc = associate(frames, lines, offset_mount(nominal, offsets_of(x)), body, camera, params);
     if (static_cast<int>(assoc.size()) < params.min_points) {
       std::ostringstream m;
       m << "calibrate_camera: " << assoc.size() << " line pixels lie within " << params.max_association_px
@@ -224,9 +202,7 @@ CameraCalibration calibrate_camera(const std::vector<LineObservationFrame>& fram
     ceres::Problem problem;
     for (const Association& a : assoc) {
       const LineObservationFrame& fr = frames[a.frame];
-      const Eigen::Matrix3d head = (Eigen::AngleAxisd(fr.head_yaw, Vector3::UnitZ()) *
-                                    Eigen::AngleAxisd(fr.head_pitch, Vector3::UnitY()))
-                                       .toRotationMatrix();
+      const Eigen::Matrix3d head = turn(2, fr.head_yaw) * turn(1, fr.head_pitch);
       auto* cost = new ceres::AutoDiffCostFunction<LinePixelResidual, 1, 4, 3>(new LinePixelResidual{
           a.pixel, head, head * Vector3(nominal.forward, 0, nominal.up), nominal, a.q1, a.q2, camera.fx(), camera.fy(),
           camera.ox(), camera.oy()});
@@ -259,20 +235,19 @@ CameraCalibration calibrate_camera(const std::vector<LineObservationFrame>& fram
     double cov[16];
     const bool ok = covariance.Compute(blocks, &problem) && covariance.GetCovarianceBlock(x, x, cov);
     CameraCalibration out;
-    out.offsets = {x[0], x[1], x[2], x[3]};
-    out.mount = offset_mount(nominal, x);
+    out.offsets = offsets_of(x);
+    out.mount = offset_mount(nominal, out.offsets);
     out.points_used = static_cast<int>(assoc.size());
-    std::vector<bool> used(frames.size(), false);
-    for (const Association& a : assoc) used[a.frame] = true;
-    for (bool u : used) out.frames_used += u ? 1 : 0;
+    for (bool u : in_problem) out.frames_used += u ? 1 : 0;
     out.summary = summary.BriefReport();
-    // The final residuals, re-evaluated without the loss.
+    // The final residuals, re-evaluated without the loss on the association of the solution.
+    const std::vector<Association> last = associate(frames, lines, out.mount, body, camera, params);
     double sq = 0;
-    for (const Association& a : associate(frames, lines, out.mount, body, camera, params)) sq += a.distance_px * a.distance_px;
-    out.rms_px = std::sqrt(sq / double(assoc.size()));
-    const double stds[4] = {ok ? std::sqrt(std::max(0.0, cov[0])) : INFINITY, ok ? std::sqrt(std::max(0.0, cov[5])) : INFINITY,
-                            ok ? std::sqrt(std::max(0.0, cov[10])) : INFINITY, ok ? std::sqrt(std::max(0.0, cov[15])) : INFINITY};
-    out.std = {stds[0], stds[1], stds[2], stds[3]};
+    for (const Association& a : last) sq += a.distance_px * a.distance_px;
+    out.rms_px = std::sqrt(sq / double(std::max<std::size_t>(1, last.size())));
+    double stds[4];
+    for (int k = 0; k < 4; ++k) stds[k] = ok ? std::sqrt(std::max(0.0, cov[5 * k])) : INFINITY;
+    out.std = offsets_of(stds);
     const char* names[4] = {"camera yaw", "camera pitch", "camera roll", "neck height"};
     for (int k = 0; k < 4; ++k)
       if (!(stds[k] <= params.max_std)) {

@@ -65,11 +65,8 @@ TorsoSway vision_residual(const ConditionLevels& l, bool walking, std::mt19937& 
 
 CameraExtrinsicsd true_extrinsics(const CameraMount<double>& mount, const CameraOffsets& o, const TorsoSway& sway,
                                   double head_yaw, double head_pitch) {
-  CameraMount<double> off = mount;
-  off.neck_height = mount.neck_height + o.neck_height + sway.bob;
-  off.camera_pitch += o.pitch;
-  off.camera_yaw += o.yaw;
-  off.camera_roll += o.roll;
+  CameraMount<double> off = offset_mount(mount, o);
+  off.neck_height += sway.bob;
   const Eigen::Isometry3d t = head_extrinsics(off, head_yaw, head_pitch).camera_to_robot();
   // The torso pitches forward (+y turns x towards −z) and rolls right (about x) about the ground point.
   const Eigen::Matrix3d torso =

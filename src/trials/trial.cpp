@@ -68,14 +68,7 @@ class Run {
       crowd_.emplace(w.room, half, center, *levels_.crowd, stream_seed(seed, 11));
     }
     if (s.calibrate) lines_ = calibration::field_line_segments(world.world.field);
-    if (s.known_mount && !ideal()) {
-      CameraMount<double> m{};
-      m.camera_yaw += offsets_.yaw;
-      m.camera_pitch += offsets_.pitch;
-      m.camera_roll += offsets_.roll;
-      m.neck_height += offsets_.neck_height;
-      robot_.set_mount(m);
-    }
+    if (s.known_mount && !ideal()) robot_.set_mount(offset_mount(CameraMount<double>{}, offsets_));
     if (s.team_ball) {
       const sim::World& w = world.world;
       const Eigen::Vector2d half = w.arena_geometry ? w.arena_geometry->half_extent()
@@ -99,10 +92,11 @@ class Run {
         image_frames_.push_back(training_frames_ + std::lround(t * s.frame_rate));
   }
 
-  /// The scenario's fixed offsets, or the conditions' draw for this trial (drawn either way, so that the
-  /// other streams stay as they are).
+  /// The scenario's fixed offsets, or the conditions' draw for this trial; none in the ideal world, whose
+  /// camera is the robot's.
   static CameraOffsets trial_offsets(const Scenario& s, const ConditionLevels& levels, std::uint32_t seed) {
     CameraOffsets o = draw_camera_offsets(levels, seed);
+    if (s.conditions == Conditions::ideal) return CameraOffsets{};
     if (s.camera_offsets) {
       const double deg = pi_v<double> / 180;
       o = CameraOffsets{s.camera_offsets->yaw_deg * deg, s.camera_offsets->pitch_deg * deg,
@@ -313,13 +307,11 @@ class Run {
       const calibration::CameraCalibration c = calibration::calibrate_camera(line_frames_, lines_, nominal, camera_, p);
       robot_.set_mount(c.mount);
       // Against the world's camera: the nominal NAO with this trial's offsets.
-      const CameraMount<double> world{};
-      calibration::MountOffsets e;
-      e.yaw = c.mount.camera_yaw - world.camera_yaw - (ideal() ? 0.0 : offsets_.yaw);
-      e.pitch = c.mount.camera_pitch - world.camera_pitch - (ideal() ? 0.0 : offsets_.pitch);
-      e.roll = c.mount.camera_roll - world.camera_roll - (ideal() ? 0.0 : offsets_.roll);
-      e.neck_height = c.mount.neck_height - world.neck_height - (ideal() ? 0.0 : offsets_.neck_height);
-      calibration_error_ = e;
+      const CameraMount<double> world = offset_mount(CameraMount<double>{}, offsets_);
+      calibration_error_ = calibration::MountOffsets{c.mount.camera_yaw - world.camera_yaw,
+                                                     c.mount.camera_pitch - world.camera_pitch,
+                                                     c.mount.camera_roll - world.camera_roll,
+                                                     c.mount.neck_height - world.neck_height};
     } catch (const calibration::CalibrationError&) {
       calibration_failed_ = true;
     }
@@ -330,8 +322,8 @@ class Run {
   const LocalizationCycle<double>& see_ball(const Pose2d& truth, double true_yaw, double t, bool away,
                                             const LocalizationFrame<double>& in) {
     if (!ball_world_) return robot_.cycle(in, percepts_, mcl_rng_);
-    const double half_fov = std::atan(0.5 * camera_.width() / camera_.fx());
-    const std::optional<Eigen::Vector2d> own = away ? std::nullopt : ball_world_->seen_by(truth, true_yaw, half_fov);
+    const std::optional<Eigen::Vector2d> own =
+        away ? std::nullopt : ball_world_->seen_by(truth, true_yaw, std::atan(camera_.ox() / camera_.fx()));
     ball_->update(own, ball_world_->teammates(t));
     return robot_.cycle(in, percepts_, mcl_rng_, [this](const Pose2d& estimate) {
       ball_->evidence(world_.group, estimate, ball_evidence_);
@@ -411,7 +403,7 @@ class Run {
   const std::optional<calibration::MountOffsets>& calibration_error() const { return calibration_error_; }
   bool calibration_failed() const { return calibration_failed_; }
   /// The world's camera offsets (none in the ideal world, whose camera is the robot's).
-  CameraOffsets camera_offsets() const { return ideal() ? CameraOffsets{} : offsets_; }
+  const CameraOffsets& camera_offsets() const { return offsets_; }
 
  private:
   const Scenario& s_;

@@ -168,6 +168,44 @@ struct NaoScene {
   CameraExtrinsics<Scalar> extrinsics = CameraExtrinsics<Scalar>::nao_top_camera();
 };
 
+/// Each visible tile of `proj` painted as a textured patch: pixels spread over the Y, Cb, Cr thresholds
+/// about a colour of its own.
+void paint_textured_tiles(Image444& img, const TileProjection<double>& proj, std::mt19937& rng) {
+  const auto clamp8 = [](double v) { return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L)); };
+  for (const auto& t : proj.visible) {
+    std::normal_distribution<double> y(std::uniform_real_distribution<double>(70, 180)(rng), 30);
+    std::normal_distribution<double> cb(128 + std::uniform_real_distribution<double>(-30, 30)(rng), 15);
+    std::normal_distribution<double> cr(128 + std::uniform_real_distribution<double>(-30, 30)(rng), 15);
+    for (int py = 0; py < 480; ++py)
+      for (int px = 0; px < 640; ++px)
+        if (inside_quad(t.corners, px + 0.5, py + 0.5)) img.set(px, py, {clamp8(y(rng)), clamp8(cb(rng)), clamp8(cr(rng))});
+  }
+}
+
+/// `in` relit: linear light times k (Y and the chroma offsets scale), chroma shifted by dcb, dcr levels.
+Image444 relit(const Image444& in, double k, double dcb, double dcr) {
+  const auto clamp8 = [](double v) { return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L)); };
+  Image444 out(640, 480);
+  for (int py = 0; py < 480; ++py)
+    for (int px = 0; px < 640; ++px) {
+      const YCbCr c = in.get(px, py);
+      out.set(px, py, {clamp8(k * c.y), clamp8(128 + k * (c.cb - 128) + dcb), clamp8(128 + k * (c.cr - 128) + dcr)});
+    }
+  return out;
+}
+
+/// The mean SSD between the tile histograms perceived in two 640 × 480 frames of the same view.
+double mean_tile_ssd(const NaoScene<double>& s, const Pose2<double>& pose, const Image444& a_img, const Image444& b_img,
+                     const PerceptionParams<double>& p) {
+  Perception<double> a, b;
+  perceive(a_img.view(), s.cylinder, pose, s.extrinsics, s.camera, p, a);
+  perceive(b_img.view(), s.cylinder, pose, s.extrinsics, s.camera, p, b);
+  REQUIRE(a.tiles.size() == b.tiles.size());
+  double sum = 0;
+  for (std::size_t i = 0; i < a.tiles.size(); ++i) sum += (a.tiles[i].second - b.tiles[i].second).squaredNorm();
+  return sum / double(a.tiles.size());
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------------------
@@ -784,43 +822,15 @@ TEST_CASE("With light normalisation an exposure change and a white-balance shift
   TileProjection<double> proj;
   project_tiles(s.cylinder, pose, s.extrinsics, s.camera, TileProjectionParams<double>{}, proj);
   REQUIRE(proj.visible.size() >= 4u);
-  // Each visible tile a textured patch: pixels spread over the Y, Cb, Cr thresholds about a tile colour.
   std::mt19937 rng(42);
   Image444 img(640, 480);
   img.fill({128, 128, 128});
-  const auto clamp8 = [](double v) { return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L)); };
-  for (const auto& t : proj.visible) {
-    std::normal_distribution<double> y(std::uniform_real_distribution<double>(70, 180)(rng), 30);
-    std::normal_distribution<double> cb(128 + std::uniform_real_distribution<double>(-30, 30)(rng), 15);
-    std::normal_distribution<double> cr(128 + std::uniform_real_distribution<double>(-30, 30)(rng), 15);
-    for (int py = 0; py < 480; ++py)
-      for (int px = 0; px < 640; ++px)
-        if (inside_quad(t.corners, px + 0.5, py + 0.5)) img.set(px, py, {clamp8(y(rng)), clamp8(cb(rng)), clamp8(cr(rng))});
-  }
-  // Relit: linear light times k (Y and the chroma offsets scale), chroma shifted by ±6 levels.
-  const auto relit = [&](double k, double dcb, double dcr) {
-    Image444 out(640, 480);
-    for (int py = 0; py < 480; ++py)
-      for (int px = 0; px < 640; ++px) {
-        const YCbCr c = img.get(px, py);
-        out.set(px, py, {clamp8(k * c.y), clamp8(128 + k * (c.cb - 128) + dcb), clamp8(128 + k * (c.cr - 128) + dcr)});
-      }
-    return out;
-  };
-  const auto mean_ssd = [&](const Image444& other, const PerceptionParams<double>& p) {
-    Perception<double> a, b;
-    perceive(img.view(), s.cylinder, pose, s.extrinsics, s.camera, p, a);
-    perceive(other.view(), s.cylinder, pose, s.extrinsics, s.camera, p, b);
-    REQUIRE(a.tiles.size() == b.tiles.size());
-    double sum = 0;
-    for (std::size_t i = 0; i < a.tiles.size(); ++i) sum += (a.tiles[i].second - b.tiles[i].second).squaredNorm();
-    return sum / double(a.tiles.size());
-  };
+  paint_textured_tiles(img, proj, rng);
   PerceptionParams<double> fixed, normalised;
   normalised.histogram.normalise.emplace();
   for (const auto& [k, dcb, dcr] : {std::tuple{0.75, 6.0, -6.0}, std::tuple{1.25, -6.0, 6.0}}) {
-    const Image444 other = relit(k, dcb, dcr);
-    const double with = mean_ssd(other, normalised), without = mean_ssd(other, fixed);
+    const Image444 other = relit(img, k, dcb, dcr);
+    const double with = mean_tile_ssd(s, pose, img, other, normalised), without = mean_tile_ssd(s, pose, img, other, fixed);
     INFO("exposure " << k << ": SSD " << with << " normalised, " << without << " fixed thresholds");
     CHECK(with < 0.01);
     CHECK(without > 5 * with);
@@ -852,31 +862,9 @@ TEST_CASE("With a floor reference an exposure change and a white-balance shift l
   for (int py = 0; py < 480; ++py)
     for (int px = 0; px < 640; ++px)
       img.set(px, py, {clamp8(ref.y + noise(rng)), clamp8(ref.cb + noise(rng)), clamp8(ref.cr + noise(rng))});
-  for (const auto& t : proj.visible) {
-    std::normal_distribution<double> y(std::uniform_real_distribution<double>(70, 180)(rng), 30);
-    std::normal_distribution<double> cb(128 + std::uniform_real_distribution<double>(-30, 30)(rng), 15);
-    std::normal_distribution<double> cr(128 + std::uniform_real_distribution<double>(-30, 30)(rng), 15);
-    for (int py = 0; py < 480; ++py)
-      for (int px = 0; px < 640; ++px)
-        if (inside_quad(t.corners, px + 0.5, py + 0.5)) img.set(px, py, {clamp8(y(rng)), clamp8(cb(rng)), clamp8(cr(rng))});
-  }
-  const auto relit = [&](const Image444& in, double k, double dcb, double dcr) {
-    Image444 out(640, 480);
-    for (int py = 0; py < 480; ++py)
-      for (int px = 0; px < 640; ++px) {
-        const YCbCr c = in.get(px, py);
-        out.set(px, py, {clamp8(k * c.y), clamp8(128 + k * (c.cb - 128) + dcb), clamp8(128 + k * (c.cr - 128) + dcr)});
-      }
-    return out;
-  };
+  paint_textured_tiles(img, proj, rng);
   const auto mean_ssd = [&](const Image444& a_img, const Image444& b_img, const PerceptionParams<double>& p) {
-    Perception<double> a, b;
-    perceive(a_img.view(), s.cylinder, pose, s.extrinsics, s.camera, p, a);
-    perceive(b_img.view(), s.cylinder, pose, s.extrinsics, s.camera, p, b);
-    REQUIRE(a.tiles.size() == b.tiles.size());
-    double sum = 0;
-    for (std::size_t i = 0; i < a.tiles.size(); ++i) sum += (a.tiles[i].second - b.tiles[i].second).squaredNorm();
-    return sum / double(a.tiles.size());
+    return mean_tile_ssd(s, pose, a_img, b_img, p);
   };
   // Under the nominal light the floor is its reference colour: the transform is the identity.
   Perception<double> nominal;

@@ -45,21 +45,31 @@ struct CameraMount {
   }
 };
 
+/// How far a camera sits from a mount: its yaw, pitch and roll in the head (rad; yaw left, pitch down,
+/// roll clockwise seen from behind) and the neck height (m). A calibration's estimate, or the simulated
+/// world's calibration errors.
+template <class Scalar>
+struct CameraMountOffsets {
+  Scalar yaw{0}, pitch{0}, roll{0}, neck_height{0};
+};
+
+/// `mount` moved by `o`.
+template <class Scalar>
+CameraMount<Scalar> offset_mount(CameraMount<Scalar> mount, const CameraMountOffsets<Scalar>& o) {
+  mount.camera_yaw += o.yaw;
+  mount.camera_pitch += o.pitch;
+  mount.camera_roll += o.roll;
+  mount.neck_height += o.neck_height;
+  return mount;
+}
+
 /// The extrinsics (M_ext, thesis eq. 3.8–3.9) of the camera on `mount` for the head joints: the same
 /// camera camera_view() describes, for projecting tiles into the image.
 template <class Scalar>
 CameraExtrinsics<Scalar> head_extrinsics(const CameraMount<Scalar>& mount, Scalar head_yaw, Scalar head_pitch) {
   mount.validate();
-  const CameraExtrinsics<Scalar> head = CameraExtrinsics<Scalar>::from_head(mount.neck_height, mount.forward, mount.up,
-                                                                           head_yaw, head_pitch, mount.camera_pitch);
-  if (mount.camera_yaw == Scalar(0) && mount.camera_roll == Scalar(0)) return head;
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  using AngleAxis = Eigen::AngleAxis<Scalar>;
-  typename CameraExtrinsics<Scalar>::Isometry3 t = head.camera_to_robot();
-  // In the camera frame (x right, y down, z forward): yaw left is a turn about −y, roll about z.
-  t.linear() = t.linear() * (AngleAxis(-mount.camera_yaw, Vector3::UnitY()) * AngleAxis(mount.camera_roll, Vector3::UnitZ()))
-                                .toRotationMatrix();
-  return CameraExtrinsics<Scalar>(t);
+  return CameraExtrinsics<Scalar>::from_head(mount.neck_height, mount.forward, mount.up, head_yaw, head_pitch,
+                                             mount.camera_pitch, mount.camera_yaw, mount.camera_roll);
 }
 
 }  // namespace reorient

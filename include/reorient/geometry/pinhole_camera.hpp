@@ -136,25 +136,31 @@ class CameraExtrinsics {
 
   /// A camera on a pan-tilt head: the head joint (yaw about the robot's z, then pitch about the turned y)
   /// sits `neck_height` above the ground on the robot's z axis; the optical centre is `forward` ahead of
-  /// and `up` above the joint in the head frame; the camera is pitched a further `camera_pitch` in the head.
+  /// and `up` above the joint in the head frame; the camera is pitched a further `camera_pitch` in the head,
+  /// then turned by `camera_yaw` about its own −y axis and rolled by `camera_roll` about its optical axis.
   /// Positive pitch looks down, positive yaw looks left (the NAO's HeadPitch/HeadYaw signs).
   static CameraExtrinsics from_head(Scalar neck_height, Scalar forward, Scalar up, Scalar head_yaw, Scalar head_pitch,
-                                    Scalar camera_pitch = Scalar(0)) {
+                                    Scalar camera_pitch = Scalar(0), Scalar camera_yaw = Scalar(0),
+                                    Scalar camera_roll = Scalar(0)) {
     using std::isfinite;
     REORIENT_CHECK(isfinite(neck_height), "CameraExtrinsics::from_head: neck_height must be finite, got ", neck_height);
     REORIENT_CHECK(isfinite(forward) && isfinite(up),
                    "CameraExtrinsics::from_head: camera offset must be finite, got (", forward, ", ", up, ")");
     REORIENT_CHECK(isfinite(head_yaw), "CameraExtrinsics::from_head: head_yaw must be finite, got ", head_yaw);
     REORIENT_CHECK(isfinite(head_pitch), "CameraExtrinsics::from_head: head_pitch must be finite, got ", head_pitch);
-    REORIENT_CHECK(isfinite(camera_pitch), "CameraExtrinsics::from_head: camera_pitch must be finite, got ",
-                   camera_pitch);
+    REORIENT_CHECK(isfinite(camera_pitch) && isfinite(camera_yaw) && isfinite(camera_roll),
+                   "CameraExtrinsics::from_head: camera pitch, yaw and roll must be finite, got ", camera_pitch, ", ",
+                   camera_yaw, ", ", camera_roll);
     using AngleAxis = Eigen::AngleAxis<Scalar>;
     // A rotation by +pitch about y turns x (forward) towards −z: looking down.
     const Matrix3 head =
         (AngleAxis(head_yaw, Vector3::UnitZ()) * AngleAxis(head_pitch, Vector3::UnitY())).toRotationMatrix();
     const Matrix3 tilt = AngleAxis(camera_pitch, Vector3::UnitY()).toRotationMatrix();
     Isometry3 t = Isometry3::Identity();
-    t.linear() = head * tilt * optical_axes();
+    // In the camera frame (x right, y down, z forward): yaw left is a turn about −y, roll about z.
+    const Matrix3 turn =
+        (AngleAxis(-camera_yaw, Vector3::UnitY()) * AngleAxis(camera_roll, Vector3::UnitZ())).toRotationMatrix();
+    t.linear() = head * tilt * optical_axes() * turn;
     t.translation() = Vector3(0, 0, neck_height) + head * Vector3(forward, 0, up);
     return CameraExtrinsics(t);
   }

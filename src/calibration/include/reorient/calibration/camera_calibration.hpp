@@ -67,10 +67,8 @@ struct CameraCalibrationParams {
   void validate() const;
 };
 
-/// Offsets from a nominal mount: rad (yaw left, pitch down, roll clockwise seen from behind), m.
-struct MountOffsets {
-  double yaw{0}, pitch{0}, roll{0}, neck_height{0};
-};
+/// Offsets from a nominal mount (CameraMountOffsets: rad, m).
+using MountOffsets = CameraMountOffsets<double>;
 
 struct CameraCalibration {
   CameraMount<double> mount;  ///< the nominal mount with `offsets` added

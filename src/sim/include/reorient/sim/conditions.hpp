@@ -24,6 +24,7 @@
 #include <optional>
 #include <utility>
 
+#include "reorient/geometry/camera_mount.hpp"
 #include "reorient/enum_names.hpp"
 #include "reorient/sim/camera_response.hpp"
 #include "reorient/sim/field_robots.hpp"
@@ -121,10 +122,7 @@ struct ConditionLevels {
 };
 
 /// The camera calibration errors of one trial, drawn from its seed: offsets from the nominal mount.
-struct CameraOffsets {
-  double yaw{0}, pitch{0}, roll{0};  ///< rad; yaw left, pitch down, roll clockwise seen from behind
-  double neck_height{0};             ///< m
-};
+using CameraOffsets = CameraMountOffsets<double>;
 
 /// The per-trial draws of `levels` from a seed of the trial's own.
 CameraOffsets draw_camera_offsets(const ConditionLevels& levels, std::uint32_t seed);
