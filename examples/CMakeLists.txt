@@ -37,3 +37,9 @@ add_executable(reorient_calibration_sweep calibration_sweep/main.cpp)
 target_link_libraries(reorient_calibration_sweep PRIVATE reorient::calibration reorient::sim CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_compile_options(reorient_calibration_sweep PRIVATE ${REORIENT_WARNINGS})
+
+# The cylinder calibration in generated halls (docs/calibration.md, "The cylinder").
+add_executable(reorient_cylinder_fit cylinder_fit/main.cpp)
+target_link_libraries(reorient_cylinder_fit PRIVATE reorient::calibration reorient::sim CLI11::CLI11
+  nlohmann_json::nlohmann_json)
+target_compile_options(reorient_cylinder_fit PRIVATE ${REORIENT_WARNINGS})

@@ -3,7 +3,11 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(reorient cli/main.cpp cli/analyze_command.cpp cli/trials_command.cpp cli/simulate_command.cpp cli/replay_command.cpp
-  cli/world_options.cpp)
+  cli/world_options.cpp
+  cli/calibrate_command.cpp
+  cli/calibrate_camera_command.cpp
+  cli/calibrate_cylinder_command.cpp
+  cli/calibrate_confidences_command.cpp)
 target_include_directories(reorient PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reorient PRIVATE reorient::symmetry reorient::trials CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(reorient PRIVATE ${REORIENT_WARNINGS})

@@ -113,4 +113,5 @@ add_test(NAME spl_nao_demo_thesis_no_ball COMMAND reorient_spl_nao --no-ball --c
 # Twin similarity of generated rooms (a hall that looks alike from the field's twin poses).
 target_sources(sim_tests PRIVATE sim/room_twin_test.cpp sim/panorama_test.cpp)
 target_sources(sim_tests PRIVATE sim/people_test.cpp sim/field_robots_test.cpp sim/team_ball_world_test.cpp)
-reorient_test(calibration_tests LIBS reorient::calibration reorient::sim SOURCES calibration/camera_calibration_test.cpp)
+reorient_test(calibration_tests LIBS reorient::calibration reorient::sim SOURCES calibration/camera_calibration_test.cpp
+  calibration/confidence_calibration_test.cpp calibration/cylinder_calibration_test.cpp)

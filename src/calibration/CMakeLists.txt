@@ -1,7 +1,8 @@
-# The calibration wing: where the camera sits on the head (docs/calibration.md), solved with Ceres.
+# The calibration wing (docs/calibration.md), solved with Ceres: where the camera sits on the head, and the
+# histogram cylinder fitted to the hall.
 find_package(Ceres REQUIRED)
 
-add_library(reorient_calibration STATIC camera_calibration.cpp)
+add_library(reorient_calibration STATIC camera_calibration.cpp confidence_calibration.cpp cylinder_calibration.cpp)
 add_library(reorient::calibration ALIAS reorient_calibration)
 target_include_directories(reorient_calibration PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -78,6 +78,17 @@ struct BodyTurnPrior {
   }
 };
 
+/// The neck height's offset under a zero-mean prior (NeckHeightPrior), in the units the line residuals'
+/// Huber loss treats as one standard deviation.
+struct NeckHeightResidual {
+  double sigma;
+  template <class T>
+  bool operator()(const T* x, T* residual) const {
+    residual[0] = x[3] / T(sigma);
+    return true;
+  }
+};
+
 struct Association {
   std::size_t frame;
   Vector2 pixel;
@@ -151,6 +162,9 @@ void CameraCalibrationParams::validate() const {
     REORIENT_CHECK(isfinite(body_turn->tilt_sigma) && body_turn->tilt_sigma > 0,
                    "CameraCalibrationParams: body_turn.tilt_sigma must be > 0 rad, got ", body_turn->tilt_sigma);
   }
+  if (neck_height_prior)
+    REORIENT_CHECK(isfinite(neck_height_prior->sigma) && neck_height_prior->sigma > 0,
+                   "CameraCalibrationParams: neck_height_prior.sigma must be > 0 m, got ", neck_height_prior->sigma);
 }
 
 std::vector<LineSegment<double>> field_line_segments(const SplFieldModel<double>& field, int circle_segments) {
@@ -208,6 +222,10 @@ CameraCalibration calibrate_camera(const std::vector<LineObservationFrame>& fram
           camera.ox(), camera.oy()});
       problem.AddResidualBlock(cost, new ceres::HuberLoss(params.huber_px), x, body[a.frame].data());
     }
+    if (params.neck_height_prior)
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<NeckHeightResidual, 1, 4>(
+                                   new NeckHeightResidual{params.neck_height_prior->sigma}),
+                               nullptr, x);
     // The body turns: free under their prior when the frames may move (BodyTurnParams), else fixed at 0.
     std::vector<bool> in_problem(frames.size(), false);
     for (const Association& a : assoc) in_problem[a.frame] = true;

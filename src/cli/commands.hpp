@@ -25,4 +25,19 @@ std::function<int()> add_simulate_command(CLI::App& app);
 /// Adds `reorient replay` (the room-awareness rerun offline on a stream recorded by simulate) to `app`.
 std::function<int()> add_replay_command(CLI::App& app);
 
+/// Adds `reorient calibrate` with its subcommands (docs/calibration.md): `camera`, `cylinder`,
+/// `confidences`, each registered by its own function below on the `calibrate` app.
+std::function<int()> add_calibrate_command(CLI::App& app);
+
+/// `reorient calibrate camera STREAM`: the camera's mount on the head from the stream's line pixels.
+std::function<int()> add_calibrate_camera_command(CLI::App& calibrate);
+
+/// `reorient calibrate cylinder STREAM`: the histogram cylinder's radius, band and wall offset from the
+/// stream's training views.
+std::function<int()> add_calibrate_cylinder_command(CLI::App& calibrate);
+
+/// `reorient calibrate confidences --train STREAM... --test STREAM...`: the fused evidence's confidences as
+/// probabilities of being at each twin.
+std::function<int()> add_calibrate_confidences_command(CLI::App& calibrate);
+
 }  // namespace reorient::cli

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   const auto trials = add_trials_command(app);
   const auto simulate = add_simulate_command(app);
   const auto replay = add_replay_command(app);
+  const auto calibrate = add_calibrate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("trials")) return trials();
     if (app.got_subcommand("simulate")) return simulate();
     if (app.got_subcommand("replay")) return replay();
+    if (app.got_subcommand("calibrate")) return calibrate();
   } catch (const reorient::InputError& e) {
     std::cerr << "reorient: " << e.what() << "\n";
     return kBadInput;

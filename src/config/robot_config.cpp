@@ -174,6 +174,30 @@ struct Section<CombineParams<double>> {
     combine_fields(v, p...);
   }
 };
+template <>
+struct Section<CameraMount<double>> {
+  static constexpr const char* key = "mount";
+  template <class V, class... P>
+  static void fields(V& v, P&... p) {
+    mount_fields(v, p...);
+  }
+};
+template <>
+struct Section<CylinderParams<double>> {
+  static constexpr const char* key = "cylinder";
+  template <class V, class... P>
+  static void fields(V& v, P&... p) {
+    cylinder_fields(v, p...);
+  }
+};
+template <>
+struct Section<ConfidenceCalibrationParams<double>> {
+  static constexpr const char* key = "confidence_calibration";
+  template <class V, class... P>
+  static void fields(V& v, P&... p) {
+    confidence_calibration_fields(v, p...);
+  }
+};
 
 template <class Params>
 void check(const Params& params, const std::string& source, const char* section) {
@@ -254,6 +278,12 @@ template std::string section_to_yaml(const RoomAwarenessParams<double>&);
 template std::string section_to_yaml(const CombineParams<double>&);
 template RoomAwarenessParams<double> parse_section(const std::string&, const std::string&);
 template CombineParams<double> parse_section(const std::string&, const std::string&);
+template std::string section_to_yaml(const CameraMount<double>&);
+template CameraMount<double> parse_section(const std::string&, const std::string&);
+template std::string section_to_yaml(const CylinderParams<double>&);
+template CylinderParams<double> parse_section(const std::string&, const std::string&);
+template std::string section_to_yaml(const ConfidenceCalibrationParams<double>&);
+template ConfidenceCalibrationParams<double> parse_section(const std::string&, const std::string&);
 
 std::string to_yaml(const RobotConfig& config) {
   std::ostringstream out;

@@ -67,6 +67,10 @@ SimulateResult simulate(const SimulateOptions& opt, std::ostream* progress) {
   std::vector<FrameRecord> snapshots;
   TrialObserver obs;
   obs.image_times = *times;
+  // What the calibrations read from the stream (docs/calibration.md): every training frame's line pixels,
+  // every third training image.
+  obs.record_lines = true;
+  obs.view_stride = 3;
   const long total = std::lround((scenario.training_s + scenario.timeout_s) * scenario.frame_rate);
   obs.on_frame = [&](const FrameRecord& r) {
     stream.record(r);

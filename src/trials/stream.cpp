@@ -36,6 +36,12 @@ constexpr std::uint64_t kMaxSectionBytes = std::uint64_t(1) << 20;
 constexpr char kSegmentTag = 'S';
 constexpr char kFrameTag = 'F';
 constexpr char kEndTag = 'E';
+constexpr char kCameraTag = 'C';
+constexpr char kLinesTag = 'L';
+constexpr char kViewTag = 'V';
+constexpr std::uint32_t kMaxFieldLines = 4096;
+constexpr std::uint32_t kMaxLinePixels = std::uint32_t(1) << 22;
+constexpr int kMaxImageSide = 1 << 14;
 
 // ---- writing ---------------------------------------------------------------------------------------
 
@@ -123,6 +129,53 @@ void put_frame(std::ostream& out, const StreamFrame& f) {
     put_i32(out, tile);
     for (int b = 0; b < kColourBins; ++b) put_f64(out, h[b]);
   }
+}
+
+void put_recorded_camera(std::ostream& out, const RecordedCamera& c) {
+  put_u8(out, static_cast<std::uint8_t>(kCameraTag));
+  put_f64(out, c.camera.fx());
+  put_f64(out, c.camera.fy());
+  put_f64(out, c.camera.ox());
+  put_f64(out, c.camera.oy());
+  put_u32(out, static_cast<std::uint32_t>(c.camera.width()));
+  put_u32(out, static_cast<std::uint32_t>(c.camera.height()));
+  const CameraMount<double>& m = c.mount;
+  for (double v : {m.neck_height, m.forward, m.up, m.camera_pitch, m.camera_yaw, m.camera_roll}) put_f64(out, v);
+  put_u32(out, static_cast<std::uint32_t>(c.lines.size()));
+  for (const LineSegment<double>& l : c.lines)
+    for (double v : {l.a.x(), l.a.y(), l.b.x(), l.b.y()}) put_f64(out, v);
+}
+
+void put_lines(std::ostream& out, const calibration::LineObservationFrame& f) {
+  put_u8(out, static_cast<std::uint8_t>(kLinesTag));
+  put_pose(out, f.pose);
+  put_f64(out, f.head_yaw);
+  put_f64(out, f.head_pitch);
+  put_u32(out, static_cast<std::uint32_t>(f.pixels.size()));
+  for (const Eigen::Vector2d& p : f.pixels) {
+    put_f64(out, p.x());
+    put_f64(out, p.y());
+  }
+}
+
+void put_view(std::ostream& out, const calibration::ViewFrame& v) {
+  put_u8(out, static_cast<std::uint8_t>(kViewTag));
+  put_pose(out, v.pose);
+  put_f64(out, v.head_yaw);
+  put_f64(out, v.head_pitch);
+  put_u32(out, static_cast<std::uint32_t>(v.width));
+  put_u32(out, static_cast<std::uint32_t>(v.height));
+  out.write(reinterpret_cast<const char*>(v.yuyv.data()), static_cast<std::streamsize>(v.yuyv.size()));
+}
+
+/// What the writer and the reader both require of a view: the camera's size, 2 bytes per pixel.
+std::optional<std::string> view_defect(const calibration::ViewFrame& v, const PinholeCamerad& camera) {
+  if (v.width != camera.width() || v.height != camera.height())
+    return detail::concat("view of ", v.width, " x ", v.height, " px, the camera's images are ", camera.width(), " x ",
+                          camera.height());
+  const std::size_t bytes = 2 * static_cast<std::size_t>(v.width) * static_cast<std::size_t>(v.height);
+  if (v.yuyv.size() != bytes) return detail::concat("view holds ", v.yuyv.size(), " bytes, YUYV needs ", bytes);
+  return std::nullopt;
 }
 
 void put_header(std::ostream& out, const SymmetryGroupd& g) {
@@ -426,6 +479,60 @@ StreamFrame read_frame(Reader& r, int order, int tiles) {
   return f;
 }
 
+RecordedCamera read_recorded_camera(Reader& r) {
+  const std::uint64_t at = r.offset();
+  const double fx = r.f64("camera fx"), fy = r.f64("camera fy"), ox = r.f64("camera ox"), oy = r.f64("camera oy");
+  const std::uint32_t width = r.count("camera width", kMaxImageSide), height = r.count("camera height", kMaxImageSide);
+  RecordedCamera c;
+  CameraMount<double>& m = c.mount;
+  for (double* v : {&m.neck_height, &m.forward, &m.up, &m.camera_pitch, &m.camera_yaw, &m.camera_roll})
+    *v = r.f64("camera mount");
+  try {
+    c.camera = PinholeCamerad(fx, fy, ox, oy, static_cast<int>(width), static_cast<int>(height));
+  } catch (const InvalidArgument& e) {
+    r.fail(at, detail::concat("camera record: ", e.what()));
+  }
+  const std::uint32_t n = r.count("field line count", kMaxFieldLines);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    LineSegment<double> l;
+    l.a.x() = r.f64("field line");
+    l.a.y() = r.f64("field line");
+    l.b.x() = r.f64("field line");
+    l.b.y() = r.f64("field line");
+    c.lines.push_back(l);
+  }
+  return c;
+}
+
+calibration::LineObservationFrame read_lines(Reader& r) {
+  calibration::LineObservationFrame f;
+  f.pose = read_pose(r, "line frame pose");
+  f.head_yaw = r.f64("line frame head yaw");
+  f.head_pitch = r.f64("line frame head pitch");
+  const std::uint32_t n = r.count("line pixel count", kMaxLinePixels);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const double u = r.f64("line pixel u"), v = r.f64("line pixel v");
+    f.pixels.emplace_back(u, v);
+  }
+  return f;
+}
+
+calibration::ViewFrame read_view(Reader& r, const PinholeCamerad& camera) {
+  calibration::ViewFrame v;
+  v.pose = read_pose(r, "view pose");
+  v.head_yaw = r.f64("view head yaw");
+  v.head_pitch = r.f64("view head pitch");
+  const std::uint64_t size_at = r.offset();
+  v.width = static_cast<int>(r.count("view width", kMaxImageSide));
+  v.height = static_cast<int>(r.count("view height", kMaxImageSide));
+  if (v.width != camera.width() || v.height != camera.height())
+    r.fail(size_at, detail::concat("view of ", v.width, " x ", v.height, " px, the camera's images are ",
+                                   camera.width(), " x ", camera.height()));
+  const std::string bytes = r.text(2 * static_cast<std::uint64_t>(v.width) * static_cast<std::uint64_t>(v.height), "view image");
+  v.yuyv.assign(bytes.begin(), bytes.end());
+  return v;
+}
+
 }  // namespace
 
 std::size_t Stream::frames() const {
@@ -506,6 +613,31 @@ void StreamWriter::frame(const FrameRecord& r) {
 void StreamWriter::record(const FrameRecord& r) {
   if (r.feature_start) begin_segment(*r.feature_start);
   frame(r);
+  if (r.camera) camera(*r.camera);
+  if (r.lines) lines(*r.lines);
+  if (r.view) view(*r.view);
+}
+
+void StreamWriter::camera(const RecordedCamera& c) {
+  REORIENT_CHECK(!finished_, "StreamWriter::camera: the stream is finished");
+  REORIENT_CHECK(segments_ > 0, "StreamWriter::camera: before the first segment (the header needs the group)");
+  REORIENT_CHECK(!camera_, "StreamWriter::camera: the stream has its camera record already");
+  c.mount.validate();
+  camera_ = c;
+  put_recorded_camera(out_, c);
+}
+
+void StreamWriter::lines(const calibration::LineObservationFrame& f) {
+  REORIENT_CHECK(!finished_, "StreamWriter::lines: the stream is finished");
+  REORIENT_CHECK(camera_, "StreamWriter::lines: line pixels before the camera record");
+  put_lines(out_, f);
+}
+
+void StreamWriter::view(const calibration::ViewFrame& v) {
+  REORIENT_CHECK(!finished_, "StreamWriter::view: the stream is finished");
+  REORIENT_CHECK(camera_, "StreamWriter::view: a view before the camera record");
+  if (const auto defect = view_defect(v, camera_->camera)) throw InvalidArgument("StreamWriter::view: " + *defect);
+  put_view(out_, v);
 }
 
 void StreamWriter::finish() {
@@ -519,6 +651,11 @@ void StreamWriter::finish() {
 }
 
 void write_stream(std::ostream& out, const Stream& stream) {
+  REORIENT_CHECK(stream.camera || (stream.lines.empty() && stream.views.empty()),
+                 "write_stream: line pixels or views without a camera");
+  if (stream.camera)
+    for (const auto& v : stream.views)
+      if (const auto defect = view_defect(v, stream.camera->camera)) throw InvalidArgument("write_stream: " + *defect);
   put_header(out, stream.group);
   std::uint64_t frames = 0;
   for (const auto& s : stream.segments) {
@@ -528,6 +665,9 @@ void write_stream(std::ostream& out, const Stream& stream) {
       ++frames;
     }
   }
+  if (stream.camera) put_recorded_camera(out, *stream.camera);
+  for (const auto& f : stream.lines) put_lines(out, f);
+  for (const auto& v : stream.views) put_view(out, v);
   put_u8(out, static_cast<std::uint8_t>(kEndTag));
   put_u64(out, frames);
   if (!out) throw InputError("write_stream: writing the stream failed");
@@ -584,6 +724,13 @@ Stream read_stream(std::istream& in, const std::string& source) {
       StreamSegment& seg = s.segments.back();
       seg.frames.push_back(read_frame(r, order, seg.params.cylinder.rows * seg.params.cylinder.columns));
       ++frames;
+    } else if (version >= 6 && tag == kCameraTag) {
+      if (s.camera) r.fail(at, "a second camera record");
+      s.camera = read_recorded_camera(r);
+    } else if (version >= 6 && (tag == kLinesTag || tag == kViewTag)) {
+      if (!s.camera) r.fail(at, tag == kLinesTag ? "line pixels before the camera record" : "a view before the camera record");
+      if (tag == kLinesTag) s.lines.push_back(read_lines(r));
+      else s.views.push_back(read_view(r, s.camera->camera));
     } else {
       r.fail(at, detail::concat("unknown record tag ", int(static_cast<unsigned char>(tag))));
     }

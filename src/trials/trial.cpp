@@ -67,7 +67,7 @@ class Run {
       const Eigen::Vector2d center = w.arena_geometry ? w.arena_geometry->center() : Eigen::Vector2d::Zero();
       crowd_.emplace(w.room, half, center, *levels_.crowd, stream_seed(seed, 11));
     }
-    if (s.calibrate) lines_ = calibration::field_line_segments(world.world.field);
+    if (s.calibrate || records_lines()) lines_ = calibration::field_line_segments(world.world.field);
     if (s.known_mount && !ideal()) robot_.set_mount(offset_mount(CameraMount<double>{}, offsets_));
     if (s.team_ball) {
       const sim::World& w = world.world;
@@ -237,10 +237,11 @@ class Run {
     if (observer_ && feature_fresh_) feature_start = std::make_shared<const RoomAwarenessd>(robot_.feature());
     feature_fresh_ = false;
 
-    if (s_.calibrate && !trial_time && !away) observe_lines(truth, t, yaw, pitch, true_yaw, true_pitch);
+    const bool lines_seen = (s_.calibrate || records_lines()) && !trial_time && !away;
+    if (lines_seen) observe_lines(truth, t, yaw, pitch, true_yaw, true_pitch);
     const LocalizationCycle<double>& c = see_ball(truth, true_yaw, t, away, in);
     // The pose the localization holds for this frame, once it has seen it.
-    if (s_.calibrate && !trial_time && !away) line_frames_.back().pose = c.estimate.pose;
+    if (lines_seen) line_frames_.back().pose = c.estimate.pose;
     if (active) {
       const LookSuggestion<double> look = robot_.suggest_look(yaw, pitch);
       look_target_ = look.train_here ? std::nullopt : std::optional<double>(look.head_yaw);
@@ -253,15 +254,22 @@ class Run {
         c.decision.command == ReorientationCommand::none
             ? out.estimate_right
             : world_.group.closest_element(truth, robot_.localization().estimate().pose) == 0;
-    if (observer_) record(c, in, std::move(feature_start), bgr);
+    if (observer_) {
+      FrameRecord r;
+      if (lines_seen && records_lines()) r.lines = line_frames_.back();
+      if (!trial_time && !yuyv.empty() && observer_->view_stride && frame_ % *observer_->view_stride == 0)
+        r.view = view_frame(c.estimate.pose, yaw, pitch, yuyv);
+      if (frame_ == 0 && (records_lines() || observer_->view_stride))
+        r.camera = std::make_shared<const RecordedCamera>(RecordedCamera{camera_, robot_.params().mount, lines_});
+      record(std::move(r), c, in, std::move(feature_start), bgr);
+    }
     ++frame_;
     return out;
   }
 
   /// Hands the observer a copy of what this frame did; reads state only, draws no random numbers.
-  void record(const LocalizationCycle<double>& c, const LocalizationFrame<double>& in,
+  void record(FrameRecord r, const LocalizationCycle<double>& c, const LocalizationFrame<double>& in,
               std::shared_ptr<const RoomAwarenessd> feature_start, const cv::Mat& bgr) {
-    FrameRecord r;
     r.frame = static_cast<int>(frame_);
     r.phase = frame_ < training_frames_ ? TrialPhase::training : TrialPhase::trial;
     r.time = in.time;
@@ -284,6 +292,23 @@ class Run {
 
   bool ideal() const { return s_.conditions == Conditions::ideal; }
 
+  /// The observer asks for the training's line pixels and the world has the field's lines.
+  bool records_lines() const { return observer_ && observer_->record_lines && !world_.world.arena_geometry; }
+
+  /// A training frame's image as the cylinder's calibration takes it: the pose the localization holds,
+  /// the head readings, the YUYV bytes the vision got.
+  static calibration::ViewFrame view_frame(const Pose2d& pose, double yaw, double pitch, const cv::Mat& yuyv) {
+    calibration::ViewFrame v;
+    v.pose = pose;
+    v.head_yaw = yaw;
+    v.head_pitch = pitch;
+    v.width = yuyv.cols;
+    v.height = yuyv.rows;
+    const cv::Mat bytes = yuyv.isContinuous() ? yuyv : yuyv.clone();
+    v.yuyv.assign(bytes.data, bytes.data + bytes.total() * bytes.elemSize());
+    return v;
+  }
+
   /// The training frame's line pixels, seen by the true camera, with the head readings (what a robot's
   /// calibration gets); frame() sets the pose the localization holds for the frame after its cycle.
   void observe_lines(const Pose2d& truth, double t, double yaw, double pitch, double true_yaw, double true_pitch) {
@@ -292,7 +317,7 @@ class Run {
     calibration::LineObservationFrame f;
     f.head_yaw = yaw;
     f.head_pitch = pitch;
-    f.pixels = sim::line_pixels(lines_, truth, camera, camera_, *s_.calibrate, line_rng_);
+    f.pixels = sim::line_pixels(lines_, truth, camera, camera_, s_.calibrate.value_or(sim::LinePixelParams{}), line_rng_);
     line_frames_.push_back(std::move(f));
   }
 
@@ -513,6 +538,8 @@ TrialResult run_trial(const Scenario& scenario, const TrialWorld& world, std::ui
   REORIENT_CHECK(scenario.world == world.name, "run_trial: scenario '", scenario.name, "' is set in world '",
                  scenario.world, "', got a world of '", world.name, "'");
   check_start(scenario, world);
+  REORIENT_CHECK(!observer.view_stride || *observer.view_stride >= 1,
+                 "run_trial: the observer's view_stride must be >= 1, got ", observer.view_stride.value_or(0));
   if (world.name == "spl_2012") return run_with<SplSite>(scenario, world, trial_seed, observer);
   return run_with<ArenaSite>(scenario, world, trial_seed, observer);
 }

@@ -313,3 +313,57 @@ TEST_CASE("replay reruns the stream simulate recorded bit for bit and reads othe
   CHECK_THAT(help.out, Catch::Contains("STREAM") && Catch::Contains("--config") && Catch::Contains("--json"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("calibrate camera estimates the mount from the stream simulate recorded, near the truth it wrote",
+          "[cli][calibrate]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "reorient_cli_calibrate_camera";
+  fs::remove_all(dir);
+  const Run sim = run("simulate --scenario wrong-side-head --out '" + dir.string() + "' --seed 2 --frames-at 0", false);
+  REQUIRE(sim.status == 0);
+  const std::string stream = (dir / "stream.bin").string();
+  const fs::path mount = dir / "mount.yaml";
+  const Run cal = run("calibrate camera '" + stream + "' --body-turn --neck-sigma 0.005 --json --out '" +
+                          mount.string() + "'",
+                      false);
+  REQUIRE(cal.status == 0);
+  const auto j = nlohmann::json::parse(cal.out);
+  std::ifstream f(dir / "truth.json");
+  const auto truth = nlohmann::json::parse(f);
+  // The training walks and sways: the estimate is within a degree of the truth (docs/calibration.md has
+  // the figures); a sign or axis error would miss the pitch offset of this trial by several degrees.
+  for (const char* key : {"camera_yaw_deg", "camera_pitch_deg", "camera_roll_deg"}) {
+    INFO(key);
+    CHECK(std::abs(j.at(key).get<double>() - truth.at(key).get<double>()) < 1.0);
+    CHECK(j.at("std").at(key).get<double>() > 0);
+  }
+  // The walk lets the neck height trade against the pitch (docs/calibration.md): centimetres, not metres.
+  CHECK(std::abs(j.at("neck_height_m").get<double>() - truth.at("neck_height_m").get<double>()) < 0.1);
+  CHECK(j.at("frames_used").get<int>() >= 20);
+  CHECK(j.at("frames_used").get<int>() <= j.at("frames").get<int>());
+  CHECK_THAT(j.at("summary").get<std::string>(), Catch::Contains("CONVERGENCE"));
+  // The mount section loads as a robot configuration (replay reads --config strictly).
+  const Run loaded = run("replay '" + stream + "' --config '" + mount.string() + "' --json", false);
+  REQUIRE(loaded.status == 0);
+  CHECK(nlohmann::json::parse(loaded.out).at("bit_identical") == true);
+  const Run human = run("calibrate camera '" + stream + "'");
+  CHECK(human.status == 0);
+  CHECK_THAT(human.out, Catch::Contains("camera pitch") && Catch::Contains("frames"));
+
+  // A stream without line pixels (the hexagonal arena has no field lines), a missing file: refused.
+  const fs::path arena = dir / "arena";
+  const Run hex = run("simulate --scenario hexagon-wrong-twin --out '" + arena.string() + "' --frames-at 0", false);
+  REQUIRE(hex.status == 0);
+  const Run none = run("calibrate camera '" + (arena / "stream.bin").string() + "'");
+  CHECK(none.status == 2);
+  CHECK_THAT(none.out, Catch::Contains("no line observations") && Catch::Contains("0 frames"));
+  const Run missing = run("calibrate camera '" + (dir / "nope.bin").string() + "'");
+  CHECK(missing.status == 2);
+  CHECK_THAT(missing.out, Catch::Contains("nope.bin"));
+  const Run bad_sigma = run("calibrate camera '" + stream + "' --neck-sigma -1");
+  CHECK(bad_sigma.status == 2);
+  const Run help = run("calibrate --help");
+  CHECK(help.status == 0);
+  CHECK_THAT(help.out, Catch::Contains("camera"));
+  fs::remove_all(dir);
+}

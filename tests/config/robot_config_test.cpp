@@ -58,6 +58,7 @@ RobotConfig random_valid_config() {
   ra.cylinder.z_max = ra.cylinder.z_min + in(0.1, 2.0);
   ra.cylinder.first_column_angle = in(-kPi, kPi);
   ra.cylinder.center = Eigen::Vector2d(in(-5.0, 5.0), in(-5.0, 5.0));
+  ra.cylinder.wall_offset = Eigen::Vector2d(in(-0.3, 0.3), in(-0.3, 0.3));
   ra.model_window = in(1, 1000);
   ra.filter.particles = in(1, 5000);
   ra.filter.distance.kind =
@@ -110,6 +111,8 @@ RobotConfig random_valid_config() {
     ra.components.set(tl);
   }
   if (*rc::gen::arbitrary<bool>()) c.controller.ambiguity_pause.emplace();
+  if (*rc::gen::arbitrary<bool>())
+    c.controller.confidence_calibration = reorient::ConfidenceCalibrationParams<double>{in(0.05, 20.0), in(1e-6, 1.0)};
 
   c.controller.flip_threshold = in(0.01, 1.0);
   c.controller.margin = in(0.0, 0.99);
@@ -300,9 +303,25 @@ TEST_CASE("A section round-trips through its YAML text exactly", "[config][robot
     back.room_awareness =
         reorient::parse_section<reorient::RoomAwarenessParams<double>>(reorient::section_to_yaml(c.room_awareness), "s");
     back.combine = reorient::parse_section<reorient::CombineParams<double>>(reorient::section_to_yaml(c.combine), "s");
+    back.mount = reorient::parse_section<reorient::CameraMount<double>>(reorient::section_to_yaml(c.mount), "s");
+    // The calibrations' sections: the cylinder inside room_awareness, the confidences inside controller.
+    const auto cylinder =
+        reorient::parse_section<reorient::CylinderParams<double>>(reorient::section_to_yaml(c.room_awareness.cylinder), "s");
+    RC_ASSERT(cylinder.radius == c.room_awareness.cylinder.radius);
+    RC_ASSERT(cylinder.wall_offset == c.room_awareness.cylinder.wall_offset);
+    RC_ASSERT(cylinder.center == c.room_awareness.cylinder.center);
+    RC_ASSERT(cylinder.z_min == c.room_awareness.cylinder.z_min);
+    RC_ASSERT(cylinder.z_max == c.room_awareness.cylinder.z_max);
+    if (c.controller.confidence_calibration) {
+      const auto cc = reorient::parse_section<reorient::ConfidenceCalibrationParams<double>>(
+          reorient::section_to_yaml(*c.controller.confidence_calibration), "s");
+      RC_ASSERT(cc.temperature == c.controller.confidence_calibration->temperature);
+      RC_ASSERT(cc.floor == c.controller.confidence_calibration->floor);
+    }
     RobotConfig expected;
     expected.room_awareness = c.room_awareness;
     expected.combine = c.combine;
+    expected.mount = c.mount;
     RC_ASSERT(back == expected);
   });
 }

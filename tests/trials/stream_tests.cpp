@@ -3,6 +3,7 @@
 // differently with others; corrupted streams are rejected with the byte offset named.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -527,4 +528,115 @@ TEST_CASE("A stream writer refuses frames without a segment and features of anot
   const ReplayResult rr = replay(s, std::nullopt);
   CHECK(rr.bit_identical);
   CHECK(rr.view_error.count == 0);
+}
+
+TEST_CASE("A stream records the training's line pixels and views for the calibrations, and the trial runs the same",
+          "[trials][stream][calibration]") {
+  Scenario s = builtin_scenario("wrong-side-head");
+  s.training_s = 3.0;
+  s.timeout_s = 1.0;
+  const TrialWorld world = make_world(s, 1);
+  std::ostringstream out(std::ios::binary);
+  StreamWriter writer(out);
+  TrialObserver obs;
+  obs.record_lines = true;
+  obs.view_stride = 4;
+  int training = 0, with_lines = 0, with_view = 0;
+  obs.on_frame = [&](const FrameRecord& f) {
+    if (f.phase == TrialPhase::training) ++training;
+    if (f.lines) {
+      ++with_lines;
+      CHECK(f.phase == TrialPhase::training);
+      CHECK(f.lines->pose.translation() == f.estimate.translation());
+    }
+    if (f.view) ++with_view;
+    writer.record(f);
+  };
+  const TrialResult recorded = run_trial(s, world, 7, obs);
+  writer.finish();
+  // The line pixels come from their own random stream: the trial is the one run without an observer.
+  const TrialResult plain = run_trial(s, world, 7);
+  CHECK(recorded.final_pose_error_m == plain.final_pose_error_m);
+  CHECK(recorded.first_command == plain.first_command);
+
+  const Stream st = read(out.str());
+  REQUIRE(st.camera);
+  CHECK(st.camera->camera.width() == s.width);
+  CHECK(st.camera->mount == CameraMount<double>{});
+  CHECK(st.camera->lines.size() > 10);
+  CHECK(with_lines == training);
+  CHECK(static_cast<int>(st.lines.size()) == training);
+  CHECK(static_cast<int>(st.views.size()) == with_view);
+  CHECK(with_view == (training + 3) / 4);
+  std::size_t pixels = 0;
+  for (const auto& f : st.lines) pixels += f.pixels.size();
+  CHECK(pixels > 100u * st.lines.size() / 10);
+  REQUIRE_FALSE(st.views.empty());
+  CHECK(st.views[0].yuyv.size() == std::size_t(2 * s.width * s.height));
+  // The Y bytes are an image, not zeros.
+  CHECK(*std::max_element(st.views[0].yuyv.begin(), st.views[0].yuyv.end()) > 50);
+
+  // Re-encoded and read again: the same records (write_stream puts them after the frames).
+  std::ostringstream again(std::ios::binary);
+  write_stream(again, st);
+  const Stream back = read(again.str());
+  REQUIRE(back.camera);
+  REQUIRE(back.lines.size() == st.lines.size());
+  CHECK(back.lines.back().pixels == st.lines.back().pixels);
+  CHECK(back.lines.back().head_yaw == st.lines.back().head_yaw);
+  REQUIRE(back.views.size() == st.views.size());
+  CHECK(back.views.back().yuyv == st.views.back().yuyv);
+  CHECK(back.views.back().pose.heading() == st.views.back().pose.heading());
+}
+
+TEST_CASE("Line pixels or views without a camera record, or views of another size, are refused", "[trials][stream][errors]") {
+  std::ostringstream out(std::ios::binary);
+  StreamWriter w(out);
+  const SymmetryGroupd group(2, Eigen::Vector2d::Zero());
+  w.begin_segment(RoomAwarenessd(group));
+  calibration::LineObservationFrame lines;
+  lines.pixels = {Eigen::Vector2d(1, 2)};
+  CHECK_THROWS_AS(w.lines(lines), InvalidArgument);
+  calibration::ViewFrame view;
+  view.width = 4;
+  view.height = 2;
+  view.yuyv.assign(16, 128);
+  CHECK_THROWS_AS(w.view(view), InvalidArgument);
+  RecordedCamera camera;
+  camera.camera = PinholeCamerad::nao_v4(4, 2);
+  w.camera(camera);
+  CHECK_THROWS_AS(w.camera(camera), InvalidArgument);
+  w.lines(lines);
+  w.view(view);
+  view.yuyv.pop_back();
+  CHECK_THROWS_WITH(w.view(view), Contains("15 bytes") && Contains("16"));
+  view.width = 6;
+  view.yuyv.assign(24, 0);
+  CHECK_THROWS_WITH(w.view(view), Contains("6 x 2") && Contains("4 x 2"));
+  w.finish();
+  const std::string good = out.str();
+  const Stream s = read(good);
+  REQUIRE(s.lines.size() == 1);
+  CHECK(s.lines[0].pixels[0] == Eigen::Vector2d(1, 2));
+  REQUIRE(s.views.size() == 1);
+
+  // The line record moved in front of the camera record: refused with its offset. Sizes: the camera
+  // record 1 + 4·8 + 2·4 + 6·8 + 4 bytes (no lines), the line record 1 + 3·8 + 2·8 + 4 + 2·8, the view
+  // 1 + 3·8 + 2·8 + 2·4 + 16, the end 1 + 8.
+  const std::size_t camera_bytes = 93, line_bytes = 61, view_bytes = 65;
+  const std::size_t camera_at = good.size() - 9 - view_bytes - line_bytes - camera_bytes;
+  REQUIRE(good[camera_at] == 'C');
+  REQUIRE(good[camera_at + camera_bytes] == 'L');
+  const std::string swapped = good.substr(0, camera_at) + good.substr(camera_at + camera_bytes, line_bytes) +
+                              good.substr(camera_at, camera_bytes) + good.substr(camera_at + camera_bytes + line_bytes);
+  CHECK_THAT(read_error(swapped),
+             Contains("byte " + std::to_string(camera_at) + ":") && Contains("line pixels before the camera record"));
+  // A view whose size is not the camera's.
+  std::string wide = good;
+  put_u32_at(wide, camera_at + camera_bytes + line_bytes + 41, 6);
+  CHECK_THAT(read_error(wide), Contains("6 x 2") && Contains("4 x 2"));
+  Stream orphan = s;
+  orphan.camera.reset();
+  std::ostringstream ignored(std::ios::binary);
+  CHECK_THROWS_AS(write_stream(ignored, orphan), InvalidArgument);
 }

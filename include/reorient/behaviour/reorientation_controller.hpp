@@ -27,6 +27,7 @@
 #include "reorient/behaviour/ambiguity_pause.hpp"
 #include "reorient/enum_names.hpp"
 #include "reorient/error.hpp"
+#include "reorient/features/confidence_calibration.hpp"
 #include "reorient/features/symmetry_breaking_feature.hpp"
 
 namespace reorient {
@@ -82,6 +83,10 @@ struct ReorientationControllerParams {
   /// background is trained whenever the robot is up, in play and well localized — the thesis' policy
   /// (§3.4.3), which lets a robot standing on the wrong twin learn the wrong background (§4.3's failures).
   std::optional<AmbiguityPauseParams<Scalar>> ambiguity_pause;
+  /// Read the evidence as calibrated probabilities (confidence_calibration.hpp) before every rule below,
+  /// so that the thresholds are probabilities of being at the twin. Absent, the rules read the fused
+  /// evidence as it comes.
+  std::optional<ConfidenceCalibrationParams<Scalar>> confidence_calibration;
 
   /// Throws InvalidArgument naming the first bad field and its value.
   void validate() const {
@@ -113,6 +118,7 @@ struct ReorientationControllerParams {
     unit_open_closed("injection_min_confidence", injection_min_confidence);
     unit_open_closed("goal_min_fraction", goal_min_fraction);
     if (ambiguity_pause) ambiguity_pause->validate();
+    if (confidence_calibration) confidence_calibration->validate();
   }
 };
 
@@ -189,7 +195,8 @@ class ReorientationController {
   int order() const { return order_; }
   const Params& params() const { return params_; }
 
-  /// One behaviour cycle. Rules (defaults in ReorientationControllerParams):
+  /// One behaviour cycle. Rules (defaults in ReorientationControllerParams); with
+  /// confidence_calibration, every c_m below is the calibrated probability of twin m:
   ///  1. Fallen or penalised: the evidence is ignored (no command, streaks cleared), training paused.
   ///  2. Unavailable evidence: no command, streaks cleared; training by the other rules.
   ///  3. flip(m): c_m > flip_threshold and c_m − c_0 > margin (m = the most confident twin ≠ 0) for
@@ -219,7 +226,7 @@ class ReorientationController {
       d.reset_confidences = true;
     }
 
-    const SymmetryEvidence<Scalar>& e = in.evidence;
+    const SymmetryEvidence<Scalar>& e = calibrated(in.evidence);
     const bool considered = !in.fallen && !in.penalised && e.available;
     int flip_m = -1;
     bool purge_condition = false;
@@ -259,7 +266,7 @@ class ReorientationController {
     if (in.reset || d.command != ReorientationCommand::none) last_against_ = false;
     else if (considered && order_ > 1) last_against_ = against(e);
 
-    d.pause = training_pause(in);
+    d.pause = training_pause(in, e);
     d.train_background = d.pause == TrainingPause::none;
     return d;
   }
@@ -301,16 +308,22 @@ class ReorientationController {
                    *last_time_, " s to ", in.time, " s");
   }
 
-  TrainingPause training_pause(const Input& in) const {
+  TrainingPause training_pause(const Input& in, const SymmetryEvidence<Scalar>& e) const {
     if (in.fallen) return TrainingPause::fallen;
     if (in.penalised) return TrainingPause::penalised;
     if (last_event_ && in.time - *last_event_ < params_.settle_s) return TrainingPause::settling;
     if (in.cluster_weight < params_.min_cluster_weight || in.cluster_spread > params_.max_cluster_spread)
       return TrainingPause::poor_localization;
-    const SymmetryEvidence<Scalar>& e = in.evidence;
     if (params_.ambiguity_pause && order_ > 1 && (e.available ? against(e) : last_against_))
       return TrainingPause::ambiguous;
     return TrainingPause::none;
+  }
+
+  /// The evidence the rules read: `in` itself, or its calibration (kept in calibrated_, reused storage).
+  const SymmetryEvidence<Scalar>& calibrated(const SymmetryEvidence<Scalar>& in) {
+    if (!params_.confidence_calibration) return in;
+    ConfidenceCalibration<Scalar>(*params_.confidence_calibration).apply(in, calibrated_);
+    return calibrated_;
   }
 
   /// The evidence does not favour the estimate: c_0 < max_{m≠0} c_m + margin.
@@ -324,6 +337,7 @@ class ReorientationController {
   int flip_streak_{0}, flip_m_{-1}, purge_streak_{0};
   bool flip_armed_{true};
   bool last_against_{false};  ///< the last available evidence (since the last command/reset) was against the pose
+  SymmetryEvidence<Scalar> calibrated_;
 };
 
 using ReorientationControllerf = ReorientationController<float>;

@@ -9,6 +9,17 @@
 /// g_m of an n-fold map (α_m = 2πm/n) maps column c onto column c + m·columns/n when n divides
 /// `columns` — which is why the column count should be a multiple of the map's order (26 for the SPL
 /// field, n = 2, as in the thesis; 24 or 30 for a hexagonal arena).
+///
+/// Wall offset: a real hall is seldom centred on the field. `wall_offset` = o moves the wall, not the
+/// cylinder: the wall is the cylinder of radius r about c + o (c the symmetry centre), and the point of
+/// the wall at polar angle θ and height z is where the ray from c with heading θ meets it,
+///
+///     c + s(θ)·u(θ),  u = (cos θ, sin θ),  s = u·o + √((u·o)² + r² − |o|²)   (|o| < r, so s > 0),
+///
+/// so tiles keep being addressed by polar angle about c and the rotation g_m still maps column c onto
+/// column c + m·columns/n. This generalises the tile geometry of §3.4.1 (Fig. 3.7), which has o = 0; with
+/// o = 0 every formula below is the thesis' one, bit for bit. The offset is what the cylinder calibration
+/// estimates for an off-centre hall (docs/calibration.md, "The cylinder").
 
 #include <algorithm>
 #include <array>
@@ -30,6 +41,8 @@ struct CylinderParams {
   Scalar z_max{1.6};           ///< m, upper edge of the top row
   Scalar first_column_angle{0};  ///< rad, polar angle of column 0's left edge
   Eigen::Matrix<Scalar, 2, 1> center{Eigen::Matrix<Scalar, 2, 1>::Zero()};  ///< the map's rotation centre
+  /// m, the wall's centre relative to `center` (see the file comment); zero: the thesis' cylinder
+  Eigen::Matrix<Scalar, 2, 1> wall_offset{Eigen::Matrix<Scalar, 2, 1>::Zero()};
 
   /// Throws InvalidArgument naming the first bad field.
   void validate() const {
@@ -41,6 +54,10 @@ struct CylinderParams {
                    "CylinderParams: need z_min < z_max, got [", z_min, ", ", z_max, "]");
     REORIENT_CHECK(isfinite(first_column_angle), "CylinderParams: first_column_angle must be finite");
     REORIENT_CHECK(center.allFinite(), "CylinderParams: center must be finite");
+    REORIENT_CHECK(wall_offset.allFinite() && wall_offset.norm() < radius,
+                   "CylinderParams: wall_offset must be finite and shorter than the radius (", radius,
+                   " m) so that the symmetry centre stays inside the wall, got (", wall_offset.x(), ", ",
+                   wall_offset.y(), ")");
   }
 };
 
@@ -58,6 +75,10 @@ class Cylinder {
   int tiles() const { return p_.rows * p_.columns; }
   Scalar radius() const { return p_.radius; }
   const Vector2& center() const { return p_.center; }
+  /// Whether the wall is offset from the symmetry centre (CylinderParams::wall_offset non-zero).
+  bool has_wall_offset() const { return !(p_.wall_offset.array() == Scalar(0)).all(); }
+  /// The centre of the wall: center() + wall_offset, exactly center() without an offset.
+  Vector2 wall_center() const { return has_wall_offset() ? Vector2(p_.center + p_.wall_offset) : p_.center; }
   Scalar column_width() const { return Scalar(2) * pi_v<Scalar> / Scalar(p_.columns); }
   Scalar row_height() const { return (p_.z_max - p_.z_min) / Scalar(p_.rows); }
 
@@ -89,11 +110,23 @@ class Cylinder {
     return r < 0 ? -1 : tile(r, column_at(theta));
   }
 
-  /// World point on the wall at polar angle θ and height z (thesis eq. 3.7, about the centre).
+  /// World point on the wall at polar angle θ (about the centre) and height z: thesis eq. 3.7 without a
+  /// wall offset, the ray from the centre to the offset wall with one (file comment).
   Vector3 point(Scalar theta, Scalar z) const {
     using std::cos;
     using std::sin;
-    return Vector3(p_.center.x() + p_.radius * cos(theta), p_.center.y() + p_.radius * sin(theta), z);
+    using std::sqrt;
+    if (!has_wall_offset())
+      return Vector3(p_.center.x() + p_.radius * cos(theta), p_.center.y() + p_.radius * sin(theta), z);
+    const Scalar c = cos(theta), s = sin(theta);
+    const Scalar b = c * p_.wall_offset.x() + s * p_.wall_offset.y();
+    const Scalar d = b + sqrt(b * b + p_.radius * p_.radius - p_.wall_offset.squaredNorm());
+    return Vector3(p_.center.x() + d * c, p_.center.y() + d * s, z);
+  }
+  /// m, horizontal distance from the centre to the wall at polar angle θ (the radius without an offset).
+  Scalar distance_to_wall(Scalar theta) const {
+    const Vector3 q = point(theta, Scalar(0));
+    return has_wall_offset() ? (q.template head<2>() - p_.center).norm() : p_.radius;
   }
   /// Centre of a tile on the wall.
   Vector3 tile_center(int tile) const {

@@ -220,7 +220,9 @@ void project_tiles(const Cylinder<Scalar>& cylinder, const Pose2<Scalar>& robot_
 
     const Vector3 to_cam = cam_world - center;
     pt.distance = to_cam.norm();
-    Vector3 inward(cylinder.center().x() - center.x(), cylinder.center().y() - center.y(), Scalar(0));
+    // The normal of the wall itself: towards the wall's centre, the symmetry centre without an offset.
+    const Vector2 axis = cylinder.wall_center();
+    Vector3 inward(axis.x() - center.x(), axis.y() - center.y(), Scalar(0));
     inward /= inward.norm();  // the radius is > 0, so the tile centre is never on the axis
     pt.incidence = pt.distance > Scalar(0) ? acos(max(Scalar(-1), min(Scalar(1), inward.dot(to_cam) / pt.distance)))
                                            : pi_v<Scalar> / Scalar(2);

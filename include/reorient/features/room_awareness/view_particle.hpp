@@ -164,7 +164,7 @@ CameraView<Scalar> camera_view_from_axis(const Eigen::Matrix<Scalar, 3, 1>& cent
 /// Horizontal range t > 0 at which the ray from `origin` (xy) with heading ψ meets the wall, or nullopt
 /// when the origin is not strictly inside the cylinder (or not finite).
 ///
-/// Derivation (replaces thesis eq. 3.28–3.30). Let q = origin − centre and d = (cos ψ, sin ψ), |d| = 1.
+/// Derivation (replaces thesis eq. 3.28–3.30). Let q = origin − the wall's centre (Cylinder::wall_center) and d = (cos ψ, sin ψ), |d| = 1.
 /// The ray point origin + t·d is on the wall iff |q + t·d|² = r², i.e.
 ///
 ///     t² + 2 (q·d) t + (|q|² − r²) = 0.
@@ -183,7 +183,8 @@ std::optional<Scalar> intersect_wall(const Cylinder<Scalar>& cylinder, const Eig
   using std::sin;
   using std::sqrt;
   if (!origin.allFinite() || !isfinite(heading)) return std::nullopt;
-  const Eigen::Matrix<Scalar, 2, 1> q = origin - cylinder.center();
+  // The wall's own centre (cylinder.hpp, "Wall offset"); the polar angle of the hit stays about center().
+  const Eigen::Matrix<Scalar, 2, 1> q = origin - cylinder.wall_center();
   const Scalar r = cylinder.radius();
   const Scalar k = r * r - q.squaredNorm();
   if (!(k > Scalar(0))) return std::nullopt;

@@ -51,6 +51,13 @@ struct BodyTurnParams {
   double tilt_sigma{0.005};
 };
 
+/// The neck height as the robot's kinematics know it: the estimated offset from the nominal height under
+/// a zero-mean prior of this σ. For a walking training, whose stance and sway let the neck height trade
+/// against the shared pitch (docs/calibration.md, "In the trials"); a standing robot's lines determine it.
+struct NeckHeightPrior {
+  double sigma{0.005};  ///< m, > 0
+};
+
 struct CameraCalibrationParams {
   double huber_px{2.0};           ///< px, > 0: residuals beyond it count linearly (false line points)
   double max_association_px{25};  ///< px, > 0: farther from every line a pixel is not used in a solve
@@ -62,6 +69,8 @@ struct CameraCalibrationParams {
   double max_std{0.02};
   /// Absent: the frames' bodies stand as the frames say (a standing robot with a good localization).
   std::optional<BodyTurnParams> body_turn;
+  /// Absent: the neck height is estimated from the lines alone.
+  std::optional<NeckHeightPrior> neck_height_prior;
 
   /// Throws InvalidArgument naming the first bad field and its value.
   void validate() const;

@@ -66,6 +66,7 @@ void cylinder_fields(V& v, P&... p) {
   v.field("z_max", p.z_max...);
   v.field("first_column_angle", p.first_column_angle...);
   v.field("center", p.center...);
+  v.field("wall_offset", p.wall_offset...);
 }
 
 template <class V, class... P>
@@ -148,6 +149,12 @@ void room_awareness_fields(V& v, P&... p) {
 }
 
 template <class V, class... P>
+void confidence_calibration_fields(V& v, P&... p) {
+  v.field("temperature", p.temperature...);
+  v.field("floor", p.floor...);
+}
+
+template <class V, class... P>
 void controller_fields(V& v, P&... p) {
   v.field("flip_threshold", p.flip_threshold...);
   v.field("purge_threshold", p.purge_threshold...);
@@ -162,6 +169,8 @@ void controller_fields(V& v, P&... p) {
   v.choice("injection_gate", p.injection_gate...);
   v.field("goal_min_fraction", p.goal_min_fraction...);
   v.component("ambiguity_pause", [](auto&, auto&...) {}, p.ambiguity_pause...);
+  v.component("confidence_calibration", [](auto& s, auto&... c) { confidence_calibration_fields(s, c...); },
+              p.confidence_calibration...);
 }
 
 template <class V, class... P>
@@ -234,6 +243,16 @@ void combine_fields(V& v, P&... p) {
 }
 
 template <class V, class... P>
+void mount_fields(V& v, P&... p) {
+  v.field("neck_height", p.neck_height...);
+  v.field("forward", p.forward...);
+  v.field("up", p.up...);
+  v.field("camera_pitch", p.camera_pitch...);
+  v.field("camera_yaw", p.camera_yaw...);
+  v.field("camera_roll", p.camera_roll...);
+}
+
+template <class V, class... P>
 void robot_fields(V& v, P&... p) {
   v.section("room_awareness", [&](auto& s) { room_awareness_fields(s, p.room_awareness...); });
   v.section("controller", [&](auto& s) { controller_fields(s, p.controller...); });
@@ -245,14 +264,7 @@ void robot_fields(V& v, P&... p) {
     s.field("sigma", p.team_ball.sigma...);
     s.field("outlier_floor", p.team_ball.outlier_floor...);
   });
-  v.section("mount", [&](auto& s) {
-    s.field("neck_height", p.mount.neck_height...);
-    s.field("forward", p.mount.forward...);
-    s.field("up", p.mount.up...);
-    s.field("camera_pitch", p.mount.camera_pitch...);
-    s.field("camera_yaw", p.mount.camera_yaw...);
-    s.field("camera_roll", p.mount.camera_roll...);
-  });
+  v.section("mount", [&](auto& s) { mount_fields(s, p.mount...); });
 }
 
 }  // namespace reorient::schema

@@ -85,7 +85,8 @@ std::vector<std::string> parameter_keys();
 
 /// One section of a configuration as YAML text (its keys at the top level), written as to_yaml() writes
 /// it; defined for RoomAwarenessParams<double> and CombineParams<double>, the sections a recorded stream
-/// stores. parse_section<Params>(section_to_yaml(p), s) == p exactly.
+/// stores, and CameraMount<double>, CylinderParams<double> and ConfidenceCalibrationParams<double>, the
+/// sections the calibrations write. parse_section<Params>(section_to_yaml(p), s) == p exactly.
 template <class Params>
 std::string section_to_yaml(const Params& params);
 

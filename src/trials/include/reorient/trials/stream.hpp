@@ -6,7 +6,7 @@
 /// eq. 4.1–4.4). `reorient simulate` writes one (DIR/stream.bin), `reorient replay` reads it
 /// (replay.hpp). See docs/trials.md, "Recorded streams and replay".
 ///
-/// Binary layout, version 5. Every integer is little-endian two's complement of the stated width,
+/// Binary layout, version 6. Every integer is little-endian two's complement of the stated width,
 /// every real an IEEE-754 binary64 stored as its 64 bit pattern (little-endian), so a value read back is
 /// the value written, bit for bit; a bool is one byte, 0 or 1.
 ///
@@ -31,6 +31,15 @@
 ///               update, bit 4 fallen, bit 5 penalised),
 ///               u32 confidence count (= n), f64 fused confidences c_0 … c_{n−1},
 ///               u32 perceived tile count, per tile i32 tile id and `bins` f64 histogram bins
+///       'C' camera (at most one, before any 'L' or 'V'; FrameRecord::camera): the intrinsics f64 fx,
+///               fy, ox, oy, u32 width, height; the nominal mount f64 neck_height, forward, up,
+///               camera_pitch, camera_yaw, camera_roll; u32 line count, per field line f64 a x, a y,
+///               b x, b y (world frame)
+///       'L' a training frame's line pixels (FrameRecord::lines): pose the localization held (f64 x,
+///               y, heading), f64 head yaw, f64 head pitch (the readings), u32 pixel count, per pixel
+///               f64 u, v
+///       'V' a training view (FrameRecord::view): pose, f64 head yaw, f64 head pitch, u32 width,
+///               u32 height (the camera record's), 2 · width · height bytes of YUYV
 ///       'E' end: u64 number of frames written. A stream without it is truncated.
 ///
 /// Localization resets. Besides the controller's reset after acting (decision.reset_confidences), the
@@ -43,6 +52,9 @@
 /// The recorded confidences are the FUSED evidence (combine() of RoomAwareness::evidences(): the view
 /// confidences and each component's own evidence — what the controller saw); a replay fuses the same way
 /// and compares.
+///
+/// The 'C', 'L' and 'V' records (version 6 on) are what the calibrations of docs/calibration.md read
+/// (`reorient calibrate camera|cylinder`); a replay of the room-awareness ignores them.
 ///
 /// Versions. A parameter added to the schema is recorded without a new version. Versions 1–4 stored the
 /// parameters field by field, in the order of the RoomAwarenessParams of their day, followed (from
@@ -63,6 +75,7 @@
 
 #include <cstdint>
 #include <istream>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -79,7 +92,7 @@
 namespace reorient::trials {
 
 inline constexpr char kStreamMagic[8] = {'R', 'E', 'O', 'R', 'S', 'T', 'R', 'M'};
-inline constexpr std::uint32_t kStreamVersion = 5;
+inline constexpr std::uint32_t kStreamVersion = 6;
 /// The oldest version read_stream still reads.
 inline constexpr std::uint32_t kStreamOldestVersion = 1;
 
@@ -116,6 +129,11 @@ struct StreamSegment {
 struct Stream {
   SymmetryGroupd group;
   std::vector<StreamSegment> segments;
+  /// The camera the line pixels and views were seen with (absent: the run recorded neither).
+  std::optional<RecordedCamera> camera;
+  /// The training's line pixels and views, in the order recorded.
+  std::vector<calibration::LineObservationFrame> lines;
+  std::vector<calibration::ViewFrame> views;
 
   std::size_t frames() const;
 };
@@ -139,8 +157,15 @@ class StreamWriter {
   /// Appends one frame to the current segment (InvalidArgument before the first segment, or if the
   /// record's confidences are not one per twin).
   void frame(const FrameRecord& r);
-  /// Convenience for a TrialObserver: begin_segment when the record carries feature_start, then frame.
+  /// Convenience for a TrialObserver: begin_segment when the record carries feature_start, then frame,
+  /// then the record's camera, line pixels and view.
   void record(const FrameRecord& r);
+  /// The camera record; InvalidArgument before the first segment or when one was written already.
+  void camera(const RecordedCamera& c);
+  /// A training frame's line pixels; InvalidArgument before the camera record.
+  void lines(const calibration::LineObservationFrame& f);
+  /// A training view; InvalidArgument before the camera record or when its size is not the camera's.
+  void view(const calibration::ViewFrame& v);
   /// Writes the end record and flushes; InvalidArgument when no segment was begun, InputError if the
   /// output failed. Idempotent.
   void finish();
@@ -155,6 +180,7 @@ class StreamWriter {
   std::uint64_t frames_{0};
   std::uint64_t segments_{0};
   bool finished_{false};
+  std::optional<RecordedCamera> camera_;
   bool last_fallen_{false}, last_penalised_{false};  ///< the previous frame's, for localization_reset
 };
 

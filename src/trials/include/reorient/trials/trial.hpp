@@ -63,6 +63,11 @@ struct TrialResult {
 struct TrialObserver {
   std::function<void(const FrameRecord&)> on_frame;
   std::vector<double> image_times;
+  /// The training frames' line pixels in FrameRecord::lines (SPL field only; drawn from their own
+  /// random stream, so the trial runs the same with or without them).
+  bool record_lines{false};
+  /// Every n-th training frame's image in FrameRecord::view (n ≥ 1). Absent: none.
+  std::optional<int> view_stride;
 };
 
 /// Runs one trial of `scenario` in the room generated from `room_seed`; every random draw derives from

@@ -1,0 +1,545 @@
+#include "reorient/calibration/cylinder_calibration.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <memory>
+#include <numeric>
+#include <sstream>
+#include <utility>
+
+#include <ceres/ceres.h>
+
+#include "reorient/error.hpp"
+#include "reorient/features/room_awareness/image_view.hpp"
+
+namespace reorient::calibration {
+
+void CylinderCalibrationParams::validate() const {
+  using std::isfinite;
+  perception.validate();
+  REORIENT_CHECK(isfinite(radius_min) && radius_min > 0 && isfinite(radius_max) && radius_max > radius_min,
+                 "CylinderCalibrationParams: need 0 < radius_min < radius_max, got [", radius_min, ", ", radius_max,
+                 "] m");
+  REORIENT_CHECK(radius_steps >= 2, "CylinderCalibrationParams: radius_steps must be >= 2, got ", radius_steps);
+  REORIENT_CHECK(isfinite(max_offset) && max_offset >= 0, "CylinderCalibrationParams: max_offset must be >= 0 m, got ",
+                 max_offset);
+  REORIENT_CHECK(offset_steps >= 0 && offset_steps <= 10,
+                 "CylinderCalibrationParams: offset_steps must be in [0, 10], got ", offset_steps);
+  REORIENT_CHECK(isfinite(radius_step) && radius_step > 0 && radius_step < radius_min,
+                 "CylinderCalibrationParams: radius_step must be in (0, radius_min), got ", radius_step);
+  REORIENT_CHECK(isfinite(band_step) && band_step > 0, "CylinderCalibrationParams: band_step must be > 0 m, got ",
+                 band_step);
+  REORIENT_CHECK(isfinite(offset_step) && offset_step > 0,
+                 "CylinderCalibrationParams: offset_step must be > 0 m, got ", offset_step);
+  // Every cylinder the search or a difference step may ask for must keep the symmetry centre inside the
+  // wall (CylinderParams::validate).
+  REORIENT_CHECK(std::sqrt(2.0) * (max_offset + offset_step) < radius_min - radius_step,
+                 "CylinderCalibrationParams: max_offset (", max_offset, " m) plus offset_step (", offset_step,
+                 " m) must stay inside radius_min - radius_step (", radius_min - radius_step, " m) in both axes");
+  REORIENT_CHECK(isfinite(min_band_height) && min_band_height > band_step,
+                 "CylinderCalibrationParams: min_band_height must exceed band_step (", band_step, " m), got ",
+                 min_band_height);
+  REORIENT_CHECK(isfinite(band_floor) && isfinite(band_ceiling) && band_ceiling - band_floor >= min_band_height,
+                 "CylinderCalibrationParams: band_ceiling - band_floor must be >= min_band_height (", min_band_height,
+                 " m), got [", band_floor, ", ", band_ceiling, "]");
+  REORIENT_CHECK(isfinite(outlier_ssd) && outlier_ssd > 0,
+                 "CylinderCalibrationParams: outlier_ssd must be > 0, got ", outlier_ssd);
+  REORIENT_CHECK(max_iterations >= 1, "CylinderCalibrationParams: max_iterations must be >= 1, got ", max_iterations);
+  REORIENT_CHECK(min_frames >= 1, "CylinderCalibrationParams: min_frames must be >= 1, got ", min_frames);
+  REORIENT_CHECK(min_places >= 2, "CylinderCalibrationParams: min_places must be >= 2, got ", min_places);
+  REORIENT_CHECK(isfinite(place_separation) && place_separation > 0,
+                 "CylinderCalibrationParams: place_separation must be > 0 m, got ", place_separation);
+  REORIENT_CHECK(min_views >= 2, "CylinderCalibrationParams: min_views must be >= 2, got ", min_views);
+  REORIENT_CHECK(min_tiles >= 1, "CylinderCalibrationParams: min_tiles must be >= 1, got ", min_tiles);
+}
+
+namespace {
+
+using Histogram = ColourHistogram<double>;
+
+/// The SSD of eq. 3.21.
+double ssd(const Histogram& a, const Histogram& b) { return (a - b).squaredNorm(); }
+
+/// A frame ready to be cut into tiles.
+struct Frame {
+  const ViewFrame* source{nullptr};
+  ImageView image;
+  CameraExtrinsicsd extrinsics;
+  Eigen::Isometry3d world_to_camera;
+  int place{0};
+};
+
+void check_frame(const ViewFrame& f, std::size_t index, const PinholeCamerad& camera) {
+  using std::isfinite;
+  REORIENT_CHECK(isfinite(f.head_yaw) && isfinite(f.head_pitch), "calibrate_cylinder: frame ", index,
+                 " has non-finite head readings (", f.head_yaw, ", ", f.head_pitch, ")");
+  REORIENT_CHECK(f.width == camera.width() && f.height == camera.height(), "calibrate_cylinder: frame ", index,
+                 " is ", f.width, " x ", f.height, " px, the camera ", camera.width(), " x ", camera.height());
+  const std::size_t bytes = 2 * static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height);
+  REORIENT_CHECK(f.yuyv.size() == bytes, "calibrate_cylinder: frame ", index, " holds ", f.yuyv.size(),
+                 " bytes, a ", f.width, " x ", f.height, " YUYV image ", bytes);
+}
+
+Frame prepare(const ViewFrame& f, const CameraMount<double>& mount) {
+  const CameraExtrinsicsd e = head_extrinsics(mount, f.head_yaw, f.head_pitch);
+  return Frame{&f, ImageView(f.yuyv.data(), f.width, f.height, 2 * static_cast<std::ptrdiff_t>(f.width), PixelFormat::yuyv),
+               e, e.world_to_camera(f.pose), 0};
+}
+
+/// Frames in an order that does not depend on the caller's: by pose, head readings, then image bytes.
+/// Every sum below runs in this order, so the same frames in any order give the same fit bit for bit.
+std::vector<const ViewFrame*> canonical_order(const std::vector<ViewFrame>& frames) {
+  std::vector<const ViewFrame*> out;
+  out.reserve(frames.size());
+  for (const auto& f : frames) out.push_back(&f);
+  const auto key = [](const ViewFrame* f) {
+    return std::make_tuple(f->pose.x(), f->pose.y(), f->pose.heading(), f->head_yaw, f->head_pitch);
+  };
+  std::stable_sort(out.begin(), out.end(), [&](const ViewFrame* a, const ViewFrame* b) {
+    if (key(a) != key(b)) return key(a) < key(b);
+    return a->yuyv < b->yuyv;
+  });
+  return out;
+}
+
+/// Greedy places: a frame joins the first place whose first frame stood within `separation`. Returns the
+/// number of places and sets each frame's.
+int assign_places(std::vector<Frame>& frames, double separation) {
+  std::vector<Eigen::Vector2d> places;
+  for (auto& f : frames) {
+    const Eigen::Vector2d p = f.source->pose.translation();
+    int k = 0;
+    while (k < static_cast<int>(places.size()) && (places[static_cast<std::size_t>(k)] - p).norm() >= separation) ++k;
+    if (k == static_cast<int>(places.size())) places.push_back(p);
+    f.place = k;
+  }
+  return static_cast<int>(places.size());
+}
+
+/// One view of one tile.
+struct View {
+  int frame{0};
+  Histogram histogram;
+};
+
+/// The perceived views of each tile (perceive(), with every exclusion of §3.4.1/§3.4.3), in tile order.
+std::map<int, std::vector<View>> perceived_views(const std::vector<Frame>& frames, const Cylinderd& cylinder,
+                                                 const PinholeCamerad& camera, const PerceptionParams<double>& perception,
+                                                 std::vector<FrameLight<double>>* lights = nullptr) {
+  std::map<int, std::vector<View>> out;
+  Perception<double> p;
+  p.reserve(cylinder.tiles());
+  if (lights) lights->assign(frames.size(), FrameLight<double>{});
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const Frame& f = frames[i];
+    perceive(f.image, cylinder, f.source->pose, f.extrinsics, camera, perception, p);
+    for (const auto& [tile, h] : p.tiles) out[tile].push_back(View{static_cast<int>(i), h});
+    if (lights) (*lights)[i] = p.light;
+  }
+  return out;
+}
+
+int places_of(const std::vector<View>& views, const std::vector<Frame>& frames) {
+  std::vector<int> seen;
+  for (const auto& v : views) seen.push_back(frames[static_cast<std::size_t>(v.frame)].place);
+  std::sort(seen.begin(), seen.end());
+  return static_cast<int>(std::unique(seen.begin(), seen.end()) - seen.begin());
+}
+
+/// Whether a tile's views constrain the cylinder: enough of them, from two places or more.
+bool informative(const std::vector<View>& views, const std::vector<Frame>& frames, int min_views) {
+  return static_cast<int>(views.size()) >= min_views && places_of(views, frames) >= 2;
+}
+
+Histogram mean_of(const std::vector<View>& views) {
+  Histogram m = Histogram::Zero();
+  for (const auto& v : views) m += v.histogram;
+  return m / static_cast<double>(views.size());
+}
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+TileSpread spread_of(const std::map<int, std::vector<View>>& views, int min_views) {
+  TileSpread out;
+  std::vector<double> spreads;
+  for (const auto& [tile, seen] : views) {
+    if (static_cast<int>(seen.size()) < min_views) continue;
+    const Histogram m = mean_of(seen);
+    double s = 0;
+    for (const auto& v : seen) s += ssd(v.histogram, m);
+    spreads.push_back(s / static_cast<double>(seen.size()));
+    out.views += static_cast<int>(seen.size());
+  }
+  out.tiles = static_cast<int>(spreads.size());
+  if (spreads.empty()) return out;
+  out.mean = std::accumulate(spreads.begin(), spreads.end(), 0.0) / static_cast<double>(spreads.size());
+  out.median = median_of(spreads);
+  return out;
+}
+
+/// The Cauchy loss ρ(s) = a² log(1 + s / a²) with a² = outlier_ssd — what Ceres' CauchyLoss(a) makes of
+/// a residual block whose squared norm is the view's SSD. The coarse search ranks candidates by its mean
+/// over the views of the informative tiles, so the search and the refinement minimise the same thing.
+double cauchy(double s, double a2) { return a2 * std::log1p(s / a2); }
+
+/// The coarse search's score of a cylinder: the mean robust SSD of the informative tiles' views to their
+/// means; infinite when fewer than min_tiles tiles are informative.
+double grid_score(const std::vector<Frame>& frames, const CylinderParams<double>& c, const PinholeCamerad& camera,
+                  const CylinderCalibrationParams& params) {
+  const auto views = perceived_views(frames, Cylinderd(c), camera, params.perception);
+  double sum = 0;
+  int n = 0, tiles = 0;
+  for (const auto& [tile, seen] : views) {
+    if (!informative(seen, frames, params.min_views)) continue;
+    ++tiles;
+    const Histogram m = mean_of(seen);
+    for (const auto& v : seen) sum += cauchy(ssd(v.histogram, m), params.outlier_ssd);
+    n += static_cast<int>(seen.size());
+  }
+  return tiles >= params.min_tiles ? sum / n : std::numeric_limits<double>::infinity();
+}
+
+/// The fitted values x = (r, z_min, band height, o_x, o_y) as the cylinder they describe. The band is
+/// kept below band_ceiling by clipping its top, so the parameters stay simple bounds for Ceres.
+CylinderParams<double> cylinder_of(const std::array<double, 5>& x, const CylinderParams<double>& base,
+                                   const CylinderCalibrationParams& params) {
+  CylinderParams<double> c = base;
+  c.radius = x[0];
+  c.z_min = x[1];
+  c.z_max = std::min(params.band_ceiling, x[1] + x[2]);
+  c.wall_offset = Eigen::Vector2d(x[3], x[4]);
+  return c;
+}
+
+constexpr double kMissingSsd = 1.0;  // a lost view counts as a view this far from its mean (maximum: 2)
+
+/// The residuals of the refinement for any x: for every (frame, tile) view chosen at the start, the
+/// difference of its histogram to the tile's mean over the chosen views. The tile set is fixed so that
+/// Ceres sees one problem throughout; a view is cut with its tile's quadrilateral as projected, clipped
+/// to the image, whatever exclusion would now apply, so a view does not vanish at an exclusion threshold;
+/// one that does not project at all or holds too few pixels becomes a constant residual of SSD
+/// kMissingSsd (losing views never lowers the cost). Each frame's light (LightNormalisationParams) is the
+/// one of the coarse search's best cylinder: it hardly depends on the cylinder and stays fixed.
+///
+/// Ceres evaluates every residual block at the same x before moving on, and each block's differences at
+/// the same x ± steps; the last evaluations are therefore cached, and one x costs one pass over the images.
+class SpreadEvaluator {
+ public:
+  struct Pair {
+    int frame, tile;
+  };
+
+  SpreadEvaluator(const std::vector<Frame>& frames, std::vector<Pair> pairs, std::vector<FrameLight<double>> lights,
+                  const CylinderParams<double>& base, const PinholeCamerad& camera,
+                  const CylinderCalibrationParams& params)
+      : frames_(frames), pairs_(std::move(pairs)), lights_(std::move(lights)), base_(base), camera_(camera),
+        params_(params) {}
+
+  std::size_t pairs() const { return pairs_.size(); }
+
+  /// kColourBins residuals per pair, pair after pair.
+  const std::vector<double>& residuals(const std::array<double, 5>& x) {
+    for (const auto& [key, value] : cache_)
+      if (key == x) return value;
+    if (cache_.size() >= kCache) cache_.erase(cache_.begin());
+    cache_.emplace_back(x, compute(x));
+    return cache_.back().second;
+  }
+
+ private:
+  static constexpr std::size_t kCache = 16;  // ≥ 1 + 2·5: a point and its central differences
+
+  std::vector<double> compute(const std::array<double, 5>& x) const {
+    const Cylinderd cylinder(cylinder_of(x, base_, params_));
+    const auto& hp = params_.perception.histogram;
+    std::vector<Histogram> h(pairs_.size());
+    std::vector<char> ok(pairs_.size(), 0);
+    std::map<int, std::pair<Histogram, int>> means;
+    for (std::size_t i = 0; i < pairs_.size(); ++i) {
+      const Frame& f = frames_[static_cast<std::size_t>(pairs_[i].frame)];
+      const auto corners = cylinder.tile_corners(pairs_[i].tile);
+      std::array<Eigen::Vector2d, 4> quad;
+      bool projected = true;
+      for (std::size_t k = 0; k < 4 && projected; ++k) {
+        const auto uv = camera_.project(f.world_to_camera * corners[k]);
+        projected = uv.has_value();
+        if (uv) quad[k] = *uv;
+      }
+      if (!projected) continue;
+      const FrameLight<double>* light = hp.normalise ? &lights_[static_cast<std::size_t>(pairs_[i].frame)] : nullptr;
+      if (tile_histogram(f.image, quad, hp, h[i], light) < hp.min_samples) continue;
+      ok[i] = 1;
+      auto& m = means[pairs_[i].tile];
+      if (m.second == 0) m.first.setZero();
+      m.first += h[i];
+      ++m.second;
+    }
+    std::vector<double> out(pairs_.size() * kColourBins, 0.0);
+    for (std::size_t i = 0; i < pairs_.size(); ++i) {
+      double* r = out.data() + i * kColourBins;
+      if (!ok[i]) {
+        r[0] = std::sqrt(kMissingSsd);
+        continue;
+      }
+      const auto& m = means.at(pairs_[i].tile);
+      const Histogram d = h[i] - m.first / static_cast<double>(m.second);
+      for (int b = 0; b < kColourBins; ++b) r[b] = d[b];
+    }
+    return out;
+  }
+
+  const std::vector<Frame>& frames_;
+  std::vector<Pair> pairs_;
+  std::vector<FrameLight<double>> lights_;
+  CylinderParams<double> base_;
+  PinholeCamerad camera_;
+  CylinderCalibrationParams params_;
+  std::vector<std::pair<std::array<double, 5>, std::vector<double>>> cache_;
+};
+
+/// One view's residuals, with Jacobians by central differences of fixed, large steps.
+///
+/// Why not automatic differentiation or Ceres' numeric differences: a histogram counts whole pixels, so
+/// the objective is a staircase at pixel scale — its exact derivative is zero almost everywhere and a small
+/// difference step measures a single pixel changing bins. The steps (CylinderCalibrationParams: 0.25 m in
+/// the radius and offset, 0.1 m in the band) move a tile's edges by several pixels at the distances a hall
+/// is seen from, so each difference sees many pixels enter and leave the tile and measures the slope of
+/// the spread itself; the coarse search before brackets the radius, since with steps that large the
+/// refinement can only find the minimum near where it starts. Blocks Ceres holds constant get no Jacobian.
+class ViewCost : public ceres::CostFunction {
+ public:
+  ViewCost(SpreadEvaluator& evaluator, std::size_t pair, std::array<double, 5> steps)
+      : evaluator_(evaluator), pair_(pair), steps_(steps) {
+    set_num_residuals(kColourBins);
+    *mutable_parameter_block_sizes() = {1, 2, 2};
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const std::array<double, 5> x{parameters[0][0], parameters[1][0], parameters[1][1], parameters[2][0],
+                                  parameters[2][1]};
+    const double* r = evaluator_.residuals(x).data() + pair_ * kColourBins;
+    std::copy(r, r + kColourBins, residuals);
+    if (!jacobians) return true;
+    static constexpr std::array<std::pair<int, int>, 5> kBlock{{{0, 0}, {1, 0}, {1, 1}, {2, 0}, {2, 1}}};
+    static constexpr std::array<int, 3> kSize{1, 2, 2};
+    for (std::size_t k = 0; k < 5; ++k) {
+      const auto [block, column] = kBlock[k];
+      double* j = jacobians[block];
+      if (!j) continue;
+      std::array<double, 5> hi = x, lo = x;
+      hi[k] += steps_[k];
+      lo[k] -= steps_[k];
+      const double* rh = evaluator_.residuals(hi).data() + pair_ * kColourBins;
+      const double* rl = evaluator_.residuals(lo).data() + pair_ * kColourBins;
+      for (int b = 0; b < kColourBins; ++b)
+        j[b * kSize[static_cast<std::size_t>(block)] + column] = (rh[b] - rl[b]) / (2 * steps_[k]);
+    }
+    return true;
+  }
+
+ private:
+  SpreadEvaluator& evaluator_;
+  std::size_t pair_;
+  std::array<double, 5> steps_;
+};
+
+std::vector<Frame> prepared(const std::vector<ViewFrame>& frames, const PinholeCamerad& camera,
+                            const CameraMount<double>& mount) {
+  for (std::size_t i = 0; i < frames.size(); ++i) check_frame(frames[i], i, camera);
+  std::vector<Frame> out;
+  for (const ViewFrame* f : canonical_order(frames)) out.push_back(prepare(*f, mount));
+  return out;
+}
+
+}  // namespace
+
+TileSpread tile_spread(const std::vector<ViewFrame>& frames, const PinholeCamerad& camera,
+                       const CameraMount<double>& mount, const CylinderParams<double>& cylinder,
+                       const PerceptionParams<double>& perception, int min_views) {
+  REORIENT_CHECK(min_views >= 1, "tile_spread: min_views must be >= 1, got ", min_views);
+  mount.validate();
+  perception.validate();
+  const std::vector<Frame> f = prepared(frames, camera, mount);
+  return spread_of(perceived_views(f, Cylinderd(cylinder), camera, perception), min_views);
+}
+
+CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, const PinholeCamerad& camera,
+                                       const CameraMount<double>& mount, const CylinderParams<double>& initial,
+                                       const CylinderCalibrationParams& params) {
+  params.validate();
+  mount.validate();
+  initial.validate();
+  const Cylinderd initial_cylinder(initial);
+  std::vector<Frame> all = prepared(frames, camera, mount);
+
+  // Usable frames: those that show a tile of the initial cylinder.
+  const auto all_views = perceived_views(all, initial_cylinder, camera, params.perception);
+  std::vector<char> shows(all.size(), 0);
+  for (const auto& [tile, seen] : all_views)
+    for (const auto& v : seen) shows[static_cast<std::size_t>(v.frame)] = 1;
+  std::vector<Frame> used;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (shows[i]) used.push_back(all[i]);
+  const int n_used = static_cast<int>(used.size());
+  if (n_used < params.min_frames) {
+    std::ostringstream m;
+    m << "calibrate_cylinder: " << n_used << " of " << frames.size()
+      << " frames show a tile of the cylinder; " << params.min_frames << " needed";
+    throw CalibrationError(m.str());
+  }
+  const int places = assign_places(used, params.place_separation);
+  if (places < params.min_places) {
+    std::ostringstream m;
+    m << "calibrate_cylinder: the " << n_used << " usable frames were taken from " << places
+      << " place(s) (frames within " << params.place_separation << " m count as one); " << params.min_places
+      << " needed: from one place every radius cuts the same tiles, record while walking";
+    throw CalibrationError(m.str());
+  }
+  CylinderCalibration out;
+  out.frames_used = n_used;
+  out.places = places;
+  const auto views0 = perceived_views(used, initial_cylinder, camera, params.perception);
+  int informative0 = 0;
+  for (const auto& [tile, seen] : views0) informative0 += informative(seen, used, params.min_views) ? 1 : 0;
+  if (informative0 < params.min_tiles) {
+    std::ostringstream m;
+    m << "calibrate_cylinder: " << informative0 << " of the " << views0.size() << " tiles seen are seen in "
+      << params.min_views << " or more views from two or more places; " << params.min_tiles << " needed";
+    throw CalibrationError(m.str());
+  }
+  // Before and after over every frame given, as tile_spread() measures them.
+  out.before = spread_of(all_views, params.min_views);
+
+  // Coarse search: the radius over its bracket (the initial cylinder among the candidates), then the
+  // offset on a grid at that radius.
+  CylinderParams<double> best = initial;
+  double best_score = grid_score(used, initial, camera, params);
+  for (int k = 0; k < params.radius_steps; ++k) {
+    CylinderParams<double> c = initial;
+    c.radius = params.radius_min + (params.radius_max - params.radius_min) * k / (params.radius_steps - 1);
+    if (!(c.wall_offset.norm() < c.radius)) continue;
+    const double s = grid_score(used, c, camera, params);
+    if (s < best_score) best_score = s, best = c;
+  }
+  if (params.fit_offset && params.offset_steps > 0) {
+    const CylinderParams<double> at = best;
+    const int n = params.offset_steps;
+    for (int i = -n; i <= n; ++i)
+      for (int j = -n; j <= n; ++j) {
+        CylinderParams<double> c = at;
+        c.wall_offset = Eigen::Vector2d(i, j) * (params.max_offset / n);
+        const double s = grid_score(used, c, camera, params);
+        if (s < best_score) best_score = s, best = c;
+      }
+  }
+  if (!std::isfinite(best_score)) {
+    std::ostringstream m;
+    m << "calibrate_cylinder: no cylinder in the search shows " << params.min_tiles
+      << " tiles in enough views from two or more places";
+    throw CalibrationError(m.str());
+  }
+  out.grid_radius = best.radius;
+
+  // The refinement's views: the informative tiles of the coarse search's best cylinder.
+  std::vector<FrameLight<double>> lights;
+  const auto views1 = perceived_views(used, Cylinderd(best), camera, params.perception, &lights);
+  std::vector<SpreadEvaluator::Pair> pairs;
+  for (const auto& [tile, seen] : views1) {
+    if (!informative(seen, used, params.min_views)) continue;
+    ++out.tiles_used;
+    for (const auto& v : seen) pairs.push_back({v.frame, tile});
+  }
+  SpreadEvaluator evaluator(used, pairs, lights, initial, camera, params);
+
+  // Clip the starting band into the bounds (an initial band outside them is a valid cylinder, not a
+  // valid start).
+  const double lo_h = params.min_band_height, hi_h = params.band_ceiling - params.band_floor;
+  double radius[1] = {std::clamp(best.radius, params.radius_min, params.radius_max)};
+  double band[2] = {std::clamp(best.z_min, params.band_floor, params.band_ceiling - lo_h),
+                    std::clamp(best.z_max - best.z_min, lo_h, hi_h)};
+  double offset[2] = {std::clamp(best.wall_offset.x(), -params.max_offset, params.max_offset),
+                      std::clamp(best.wall_offset.y(), -params.max_offset, params.max_offset)};
+  const std::array<double, 5> steps{params.radius_step, params.band_step, params.band_step, params.offset_step,
+                                    params.offset_step};
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  po.loss_function_ownership = ceres::TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  const double a = std::sqrt(params.outlier_ssd);
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    problem.AddResidualBlock(new ViewCost(evaluator, i, steps), new ceres::CauchyLoss(a), radius, band, offset);
+  problem.SetParameterLowerBound(radius, 0, params.radius_min);
+  problem.SetParameterUpperBound(radius, 0, params.radius_max);
+  problem.SetParameterLowerBound(band, 0, params.band_floor);
+  problem.SetParameterUpperBound(band, 0, params.band_ceiling - lo_h);
+  problem.SetParameterLowerBound(band, 1, lo_h);
+  problem.SetParameterUpperBound(band, 1, hi_h);
+  for (int k = 0; k < 2; ++k) {
+    problem.SetParameterLowerBound(offset, k, -params.max_offset);
+    problem.SetParameterUpperBound(offset, k, params.max_offset);
+  }
+  if (!params.fit_band) problem.SetParameterBlockConstant(band);
+  if (!params.fit_offset) problem.SetParameterBlockConstant(offset);
+
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = params.max_iterations;
+  options.num_threads = 1;
+  // The objective is only smooth at the scale of the difference steps: ask for no more than that.
+  options.function_tolerance = 1e-4;
+  options.parameter_tolerance = 1e-3;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  out.summary = summary.BriefReport();
+  if (summary.termination_type != ceres::CONVERGENCE || !summary.IsSolutionUsable())
+    throw CalibrationError("calibrate_cylinder: the solve did not converge: " + summary.BriefReport());
+
+  out.cylinder = cylinder_of({radius[0], band[0], band[1], offset[0], offset[1]}, initial, params);
+  out.after = spread_of(perceived_views(all, Cylinderd(out.cylinder), camera, params.perception), params.min_views);
+
+  // Standard deviations: ceres::Covariance gives (JᵀJ)⁻¹ of the robustified problem; the residuals are
+  // histogram differences of no known noise, so it is scaled by their variance at the solution,
+  // σ² = 2·cost / (residuals − fitted values), as for an unweighted least-squares fit.
+  std::vector<const double*> blocks{radius};
+  if (params.fit_band) blocks.push_back(band);
+  if (params.fit_offset) blocks.push_back(offset);
+  int fitted = 1 + (params.fit_band ? 2 : 0) + (params.fit_offset ? 2 : 0);
+  std::vector<std::pair<const double*, const double*>> wanted;
+  for (const double* b : blocks) wanted.emplace_back(b, b);
+  ceres::Covariance::Options co;
+  ceres::Covariance covariance(co);
+  const int dof = summary.num_residuals_reduced - fitted;
+  if (dof > 0 && covariance.Compute(wanted, &problem)) {
+    const double s2 = 2 * summary.final_cost / dof;
+    CylinderStd sd;
+    double cr = 0;
+    covariance.GetCovarianceBlock(radius, radius, &cr);
+    sd.radius = std::sqrt(s2 * cr);
+    if (params.fit_band) {
+      double cb[4];
+      covariance.GetCovarianceBlock(band, band, cb);
+      sd.z_min = std::sqrt(s2 * cb[0]);
+      sd.z_max = std::sqrt(s2 * std::max(0.0, cb[0] + cb[3] + 2 * cb[1]));  // z_max = z_min + height
+    }
+    if (params.fit_offset) {
+      double co2[4];
+      covariance.GetCovarianceBlock(offset, offset, co2);
+      sd.wall_offset = Eigen::Vector2d(std::sqrt(s2 * co2[0]), std::sqrt(s2 * co2[3]));
+    }
+    out.std = sd;
+  } else {
+    out.std_note = "the covariance is rank deficient at the solution: the views do not determine every fitted value";
+  }
+  return out;
+}
+
+}  // namespace reorient::calibration
