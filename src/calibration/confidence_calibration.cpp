@@ -32,6 +32,7 @@ struct BrierResidual {
 constexpr double kLogTemperatureBound = 6.0;
 // log floor ≥ log 1e-9: a floor far below every confidence a feature reports changes nothing.
 constexpr double kLogFloorMin = -9.0 * 2.302585092994046;
+constexpr double kLogFloorMax = 3.0 * 2.302585092994046;  // floor ≤ 1000, ConfidenceCalibrationParams' domain
 
 }  // namespace
 
@@ -158,7 +159,7 @@ ConfidenceFit fit_confidence_calibration(const std::vector<ConfidenceSample>& sa
   problem.SetParameterLowerBound(&log_t, 0, -kLogTemperatureBound);
   problem.SetParameterUpperBound(&log_t, 0, kLogTemperatureBound);
   problem.SetParameterLowerBound(&log_floor, 0, kLogFloorMin);
-  problem.SetParameterUpperBound(&log_floor, 0, 0.0);  // floor ≤ 1
+  problem.SetParameterUpperBound(&log_floor, 0, kLogFloorMax);
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.max_num_iterations = params.max_iterations;
@@ -170,7 +171,7 @@ ConfidenceFit fit_confidence_calibration(const std::vector<ConfidenceSample>& sa
   ceres::Solver::Summary summary;
   double best_t = log_t, best_floor = log_floor;
   bool solved = false;
-  for (const double start_floor : {params.initial.floor, 0.3}) {
+  for (const double start_floor : {params.initial.floor, 0.3, 3.0}) {
     log_t = std::log(params.initial.temperature);
     log_floor = std::log(start_floor);
     ceres::Solver::Summary s;
@@ -193,7 +194,7 @@ ConfidenceFit fit_confidence_calibration(const std::vector<ConfidenceSample>& sa
 
   ConfidenceFit out;
   out.params.temperature = std::exp(log_t);
-  out.params.floor = std::min(1.0, std::exp(log_floor));
+  out.params.floor = std::min(1000.0, std::exp(log_floor));
   out.iterations = static_cast<int>(summary.iterations.size());
   out.summary = summary.BriefReport();
   out.temperature_std = out.floor_std = std::numeric_limits<double>::quiet_NaN();

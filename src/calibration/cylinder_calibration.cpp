@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <limits>
 #include <map>
+#include <set>
 #include <memory>
 #include <numeric>
 #include <sstream>
@@ -168,11 +169,14 @@ double median_of(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-TileSpread spread_of(const std::map<int, std::vector<View>>& views, int min_views) {
+/// The spread over the tiles seen in min_views views or more, of those in `only` when it is given.
+TileSpread spread_of(const std::map<int, std::vector<View>>& views, int min_views,
+                     const std::set<int>* only = nullptr) {
   TileSpread out;
   std::vector<double> spreads;
   for (const auto& [tile, seen] : views) {
     if (static_cast<int>(seen.size()) < min_views) continue;
+    if (only && !only->count(tile)) continue;
     const Histogram m = mean_of(seen);
     double s = 0;
     for (const auto& v : seen) s += ssd(v.histogram, m);
@@ -191,21 +195,51 @@ TileSpread spread_of(const std::map<int, std::vector<View>>& views, int min_view
 /// over the views of the informative tiles, so the search and the refinement minimise the same thing.
 double cauchy(double s, double a2) { return a2 * std::log1p(s / a2); }
 
-/// The coarse search's score of a cylinder: the mean robust SSD of the informative tiles' views to their
-/// means; infinite when fewer than min_tiles tiles are informative.
-double grid_score(const std::vector<Frame>& frames, const CylinderParams<double>& c, const PinholeCamerad& camera,
-                  const CylinderCalibrationParams& params) {
-  const auto views = perceived_views(frames, Cylinderd(c), camera, params.perception);
+using Views = std::map<int, std::vector<View>>;
+using PairSet = std::set<std::pair<int, int>>;  // (tile, frame)
+
+constexpr double kMissingSsd = 1.0;  // a lost view counts as a view this far from its mean (maximum: 2)
+
+/// The (tile, frame) views of the informative tiles of `views`, added to `pairs`.
+void add_informative(const Views& views, const std::vector<Frame>& frames, int min_views, PairSet& pairs) {
+  for (const auto& [tile, seen] : views)
+    if (informative(seen, frames, min_views))
+      for (const auto& v : seen) pairs.insert({tile, v.frame});
+}
+
+/// The coarse search's score of a cylinder whose perceived views are `views`: the mean robust SSD over
+/// ONE set of views shared by every candidate (`pairs`, the union of the candidates' informative
+/// views), each view's SSD to its tile's mean, and kMissingSsd for a view the candidate does not see.
+/// Scoring each candidate over its own informative tiles instead would reward a cylinder for seeing
+/// little: a radius inside the field hides the walls from most places, leaves a few consistent tiles,
+/// and would win (measured on realistic streams: every fit at the search's smallest radius).
+double grid_score(const Views& views, const PairSet& pairs, const CylinderCalibrationParams& params) {
   double sum = 0;
-  int n = 0, tiles = 0;
-  for (const auto& [tile, seen] : views) {
-    if (!informative(seen, frames, params.min_views)) continue;
-    ++tiles;
-    const Histogram m = mean_of(seen);
-    for (const auto& v : seen) sum += cauchy(ssd(v.histogram, m), params.outlier_ssd);
-    n += static_cast<int>(seen.size());
+  for (auto it = pairs.begin(); it != pairs.end();) {
+    const int tile = it->first;
+    auto end = it;
+    while (end != pairs.end() && end->first == tile) ++end;
+    const auto found = views.find(tile);
+    std::vector<const Histogram*> seen;
+    std::size_t missing = 0;
+    for (auto k = it; k != end; ++k) {
+      const Histogram* h = nullptr;
+      if (found != views.end())
+        for (const auto& v : found->second)
+          if (v.frame == k->second) h = &v.histogram;
+      if (h) seen.push_back(h);
+      else ++missing;
+    }
+    if (!seen.empty()) {
+      Histogram m = Histogram::Zero();
+      for (const Histogram* h : seen) m += *h;
+      m /= static_cast<double>(seen.size());
+      for (const Histogram* h : seen) sum += cauchy(ssd(*h, m), params.outlier_ssd);
+    }
+    sum += static_cast<double>(missing) * cauchy(kMissingSsd, params.outlier_ssd);
+    it = end;
   }
-  return tiles >= params.min_tiles ? sum / n : std::numeric_limits<double>::infinity();
+  return pairs.empty() ? std::numeric_limits<double>::infinity() : sum / static_cast<double>(pairs.size());
 }
 
 /// The fitted values x = (r, z_min, band height, o_x, o_y) as the cylinder they describe. The band is
@@ -219,8 +253,6 @@ CylinderParams<double> cylinder_of(const std::array<double, 5>& x, const Cylinde
   c.wall_offset = Eigen::Vector2d(x[3], x[4]);
   return c;
 }
-
-constexpr double kMissingSsd = 1.0;  // a lost view counts as a view this far from its mean (maximum: 2)
 
 /// The residuals of the refinement for any x: for every (frame, tile) view chosen at the start, the
 /// difference of its histogram to the tile's mean over the chosen views. The tile set is fixed so that
@@ -416,30 +448,45 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
       << params.min_views << " or more views from two or more places; " << params.min_tiles << " needed";
     throw CalibrationError(m.str());
   }
-  // Before and after over every frame given, as tile_spread() measures them.
-  out.before = spread_of(all_views, params.min_views);
 
   // Coarse search: the radius over its bracket (the initial cylinder among the candidates), then the
-  // offset on a grid at that radius.
-  CylinderParams<double> best = initial;
-  double best_score = grid_score(used, initial, camera, params);
+  // offset on a grid at that radius, each candidate scored over the same views (grid_score).
+  std::vector<CylinderParams<double>> radii{initial};
   for (int k = 0; k < params.radius_steps; ++k) {
     CylinderParams<double> c = initial;
     c.radius = params.radius_min + (params.radius_max - params.radius_min) * k / (params.radius_steps - 1);
-    if (!(c.wall_offset.norm() < c.radius)) continue;
-    const double s = grid_score(used, c, camera, params);
-    if (s < best_score) best_score = s, best = c;
+    if (c.wall_offset.norm() < c.radius) radii.push_back(c);
   }
-  if (params.fit_offset && params.offset_steps > 0) {
-    const CylinderParams<double> at = best;
+  const auto search = [&](const std::vector<CylinderParams<double>>& candidates, CylinderParams<double>& best,
+                          double& best_score) {
+    std::vector<Views> views;
+    PairSet pairs;
+    for (const auto& c : candidates) {
+      views.push_back(perceived_views(used, Cylinderd(c), camera, params.perception));
+      add_informative(views.back(), used, params.min_views, pairs);
+    }
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      int tiles = 0;
+      for (const auto& [tile, seen] : views[k]) tiles += informative(seen, used, params.min_views) ? 1 : 0;
+      if (tiles < params.min_tiles) continue;
+      const double s = grid_score(views[k], pairs, params);
+      if (s < best_score) best_score = s, best = candidates[k];
+    }
+  };
+  CylinderParams<double> best = initial;
+  double best_score = std::numeric_limits<double>::infinity();
+  search(radii, best, best_score);
+  if (params.fit_offset && params.offset_steps > 0 && std::isfinite(best_score)) {
+    std::vector<CylinderParams<double>> offsets;
     const int n = params.offset_steps;
     for (int i = -n; i <= n; ++i)
       for (int j = -n; j <= n; ++j) {
-        CylinderParams<double> c = at;
+        CylinderParams<double> c = best;
         c.wall_offset = Eigen::Vector2d(i, j) * (params.max_offset / n);
-        const double s = grid_score(used, c, camera, params);
-        if (s < best_score) best_score = s, best = c;
+        offsets.push_back(c);
       }
+    best_score = std::numeric_limits<double>::infinity();
+    search(offsets, best, best_score);
   }
   if (!std::isfinite(best_score)) {
     std::ostringstream m;
@@ -504,7 +551,18 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
     throw CalibrationError("calibrate_cylinder: the solve did not converge: " + summary.BriefReport());
 
   out.cylinder = cylinder_of({radius[0], band[0], band[1], offset[0], offset[1]}, initial, params);
-  out.after = spread_of(perceived_views(all, Cylinderd(out.cylinder), camera, params.perception), params.min_views);
+  // Before and after over every frame given, on the tiles both cylinders show in min_views views: a
+  // mean over different tiles would compare different walls.
+  const auto after_views = perceived_views(all, Cylinderd(out.cylinder), camera, params.perception);
+  std::set<int> common;
+  for (const auto& [tile, seen] : after_views) {
+    const auto b = all_views.find(tile);
+    if (static_cast<int>(seen.size()) >= params.min_views && b != all_views.end() &&
+        static_cast<int>(b->second.size()) >= params.min_views)
+      common.insert(tile);
+  }
+  out.before = spread_of(all_views, params.min_views, &common);
+  out.after = spread_of(after_views, params.min_views, &common);
 
   // Standard deviations: ceres::Covariance gives (JᵀJ)⁻¹ of the robustified problem; the residuals are
   // histogram differences of no known noise, so it is scaled by their variance at the solution,

@@ -30,24 +30,30 @@ struct CalibrateCylinderOptions {
 /// A robot configuration holding only the fitted `room_awareness.cylinder` (loadable with --config; the
 /// rest keeps its defaults or the file it is merged with), the fit's figures as comments.
 void write_cylinder_yaml(const std::string& path, const std::string& stream, const calibration::CylinderCalibration& c) {
+  std::ostringstream text;
+  text << "# The histogram cylinder calibrated from " << stream
+       << " (reorient calibrate cylinder; docs/calibration.md):\n"
+       << std::setprecision(4) << "# tile spread (mean SSD) " << c.before.mean << " -> " << c.after.mean
+       << ", median " << c.before.median << " -> " << c.after.median << " over " << c.after.tiles << " tiles; "
+       << c.frames_used << " frames from " << c.places << " places\n";
+  if (c.std) {
+    text << "# standard deviations: radius " << c.std->radius << " m";
+    if (c.std->z_min) text << ", z_min " << *c.std->z_min << " m, z_max " << *c.std->z_max << " m";
+    if (c.std->wall_offset)
+      text << ", wall_offset [" << c.std->wall_offset->x() << ", " << c.std->wall_offset->y() << "] m";
+    text << "\n";
+  } else {
+    text << "# " << c.std_note << "\n";
+  }
+  text << "room_awareness:\n  cylinder:\n";
+  std::istringstream section(section_to_yaml(c.cylinder));
+  for (std::string line; std::getline(section, line);) text << "    " << line << "\n";
+  const RobotConfig back = parse_robot_config(text.str(), path);
+  if (section_to_yaml(back.room_awareness.cylinder) != section_to_yaml(c.cylinder))
+    throw InputError("calibrate cylinder: the section written to '" + path + "' does not read back");
   std::ofstream f(path);
   if (!f) throw InputError("calibrate cylinder: cannot write '" + path + "'");
-  f << "# The histogram cylinder calibrated from " << stream
-    << " (reorient calibrate cylinder; docs/calibration.md):\n"
-    << std::setprecision(4) << "# tile spread (mean SSD) " << c.before.mean << " -> " << c.after.mean << ", median "
-    << c.before.median << " -> " << c.after.median << "; " << c.frames_used << " frames from " << c.places
-    << " places, " << c.tiles_used << " tiles\n";
-  if (c.std) {
-    f << "# standard deviations: radius " << c.std->radius << " m";
-    if (c.std->z_min) f << ", z_min " << *c.std->z_min << " m, z_max " << *c.std->z_max << " m";
-    if (c.std->wall_offset) f << ", wall_offset [" << c.std->wall_offset->x() << ", " << c.std->wall_offset->y() << "] m";
-    f << "\n";
-  } else {
-    f << "# " << c.std_note << "\n";
-  }
-  f << "room_awareness:\n  cylinder:\n";
-  std::istringstream section(section_to_yaml(c.cylinder));
-  for (std::string line; std::getline(section, line);) f << "    " << line << "\n";
+  f << text.str();
   if (!f) throw InputError("calibrate cylinder: writing '" + path + "' failed");
 }
 

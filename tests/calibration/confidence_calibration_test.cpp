@@ -181,7 +181,9 @@ TEST_CASE("fit_confidence_calibration reaches the Brier score of the model the o
         brier_model += (truth[m] - y) * (truth[m] - y);
       }
     }
-    RC_ASSERT(brier_fit <= brier_model + 1e-9 * static_cast<double>(samples.size()));
+    // Up to the solver's stopping tolerance (a relative cost change of 1e-6 per step, not an optimum to
+    // that precision): 1e-4 of the score, far below any difference a calibration shows.
+    RC_ASSERT(brier_fit <= brier_model * (1 + 1e-4));
     RC_ASSERT(gap / static_cast<double>(samples.size() * static_cast<std::size_t>(n)) < 0.02);
     RC_ASSERT(std::isfinite(fit.temperature_std));
     RC_ASSERT(fit.temperature_std > 0.0);

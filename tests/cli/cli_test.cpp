@@ -367,3 +367,74 @@ TEST_CASE("calibrate camera estimates the mount from the stream simulate recorde
   CHECK_THAT(help.out, Catch::Contains("camera"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("calibrate cylinder and calibrate confidences read the streams simulate recorded and write loadable sections",
+          "[cli][calibrate]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "reorient_cli_calibrate_views";
+  fs::remove_all(dir);
+  const fs::path walk = dir / "walk", head = dir / "head";
+  REQUIRE(run("simulate --scenario wrong-side-walk --out '" + walk.string() + "' --seed 2 --frames-at 0", false).status == 0);
+  REQUIRE(run("simulate --scenario wrong-side-head --out '" + head.string() + "' --seed 3 --frames-at 0", false).status == 0);
+  const std::string walk_stream = (walk / "stream.bin").string(), head_stream = (head / "stream.bin").string();
+
+  // The cylinder from the walking training's views: the fitted values in their bounds, before and after
+  // on the same tiles, and a configuration that reads back (the command checks it) holding them.
+  const fs::path cylinder = dir / "cylinder.yaml";
+  const Run cyl = run("calibrate cylinder '" + walk_stream + "' --json --out '" + cylinder.string() + "'", false);
+  REQUIRE(cyl.status == 0);
+  const auto c = nlohmann::json::parse(cyl.out);
+  CHECK(c.at("radius").get<double>() >= 2.5);
+  CHECK(c.at("radius").get<double>() <= 12.0);
+  CHECK(c.at("z_min").get<double>() < c.at("z_max").get<double>());
+  CHECK(c.at("places").get<int>() >= 2);
+  CHECK(c.at("frames_used").get<int>() <= c.at("frames").get<int>());
+  CHECK(c.at("ssd_before").at("tiles").get<int>() == c.at("ssd_after").at("tiles").get<int>());
+  CHECK(c.at("ssd_after").at("tiles").get<int>() > 0);
+  CHECK_THAT(c.at("summary").get<std::string>(), Catch::Contains("CONVERGENCE"));
+  {
+    std::ifstream f(cylinder);
+    const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    CHECK_THAT(text, Catch::Contains("room_awareness:\n  cylinder:\n    radius: "));
+    CHECK_THAT(text, Catch::Contains("wall_offset: ["));
+  }
+  const Run cyl_missing = run("calibrate cylinder '" + (dir / "nope.bin").string() + "'");
+  CHECK(cyl_missing.status == 2);
+  CHECK_THAT(cyl_missing.out, Catch::Contains("nope.bin"));
+
+  // The confidences fitted on one stream, scored on another: the keys the issue names, the section and
+  // the reliability diagram written; the section's temperature is the one reported.
+  const fs::path conf = dir / "confidence.yaml", plot = dir / "reliability.png";
+  const Run cc = run("calibrate confidences --train '" + walk_stream + "' --test '" + head_stream + "' --json --out '" +
+                         conf.string() + "' --plot '" + plot.string() + "'",
+                     false);
+  REQUIRE(cc.status == 0);
+  const auto j = nlohmann::json::parse(cc.out);
+  for (const char* key : {"ece_before", "ece_after"}) {
+    CHECK(j.at(key).get<double>() >= 0.0);
+    CHECK(j.at(key).get<double>() <= 1.0);
+  }
+  for (const char* key : {"brier_before", "brier_after"}) {
+    CHECK(j.at(key).get<double>() >= 0.0);
+    CHECK(j.at(key).get<double>() <= 2.0);
+  }
+  CHECK(j.at("train_frames").get<int>() >= 100);
+  CHECK(j.at("test_frames").get<int>() > 0);
+  CHECK(j.at("temperature").get<double>() > 0.0);
+  {
+    std::ifstream f(conf);
+    const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::string key = "confidence_calibration:\n    temperature: ";
+    const std::size_t at = text.find(key);
+    REQUIRE(at != std::string::npos);
+    CHECK(std::stod(text.substr(at + key.size())) == j.at("temperature").get<double>());
+    std::ifstream png(plot, std::ios::binary);
+    std::string magic(8, '\0');
+    png.read(magic.data(), 8);
+    CHECK(magic == std::string("\x89PNG\r\n\x1a\n", 8));
+  }
+  const Run no_test = run("calibrate confidences --train '" + walk_stream + "' --test '" + (dir / "nope.bin").string() + "'");
+  CHECK(no_test.status == 2);
+  CHECK_THAT(no_test.out, Catch::Contains("nope.bin"));
+  fs::remove_all(dir);
+}

@@ -40,7 +40,10 @@ template <class Scalar>
 struct ConfidenceCalibrationParams {
   /// —, > 0: T of p_m ∝ (c_m + u + floor)^(1/T). 1 keeps the evidence's sharpness.
   Scalar temperature{Scalar(1)};
-  /// —, (0, 1]: added to every confidence before the logarithm (see the file comment).
+  /// —, (0, 1000]: added to every confidence before the logarithm (see the file comment). With T = 1 it
+  /// mixes the evidence with the uniform one at weight n·floor / (1 + n·floor): a feature that is broken
+  /// (confidently wrong) in a share ε of the frames wants that weight near ε, so the floor must be free
+  /// to exceed 1.
   Scalar floor{Scalar(0.01)};
 
   /// Throws InvalidArgument naming the first bad field and its value.
@@ -48,8 +51,8 @@ struct ConfidenceCalibrationParams {
     using std::isfinite;
     REORIENT_CHECK(isfinite(temperature) && temperature > Scalar(0),
                    "ConfidenceCalibrationParams: temperature must be finite and > 0, got ", temperature);
-    REORIENT_CHECK(isfinite(floor) && floor > Scalar(0) && floor <= Scalar(1),
-                   "ConfidenceCalibrationParams: floor must be in (0, 1], got ", floor);
+    REORIENT_CHECK(isfinite(floor) && floor > Scalar(0) && floor <= Scalar(1000),
+                   "ConfidenceCalibrationParams: floor must be in (0, 1000], got ", floor);
   }
 };
 

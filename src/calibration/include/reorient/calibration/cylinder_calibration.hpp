@@ -98,8 +98,10 @@ struct CylinderCalibration {
   /// (`std_note` says so).
   std::optional<CylinderStd> std;
   std::string std_note;
-  TileSpread before;     ///< the initial cylinder, over every frame given
-  TileSpread after;      ///< the fitted one, over the same frames
+  /// The initial and the fitted cylinder over every frame given, both on the tiles that both show in
+  /// min_views views (a mean over different tiles would compare different parts of the hall).
+  TileSpread before;
+  TileSpread after;
   int frames_used{0};    ///< frames with a perceived tile under the initial cylinder
   int places{0};         ///< distinct places among them
   int tiles_used{0};     ///< tiles in the refinement
