@@ -2,12 +2,18 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <glog/logging.h>
 
 #include "cli/commands.hpp"
 #include "reorient/error.hpp"
 
 int main(int argc, char** argv) {
   using namespace reorient::cli;
+  // Ceres logs through glog: its warnings (a rank-deficient covariance, which the calibrations report
+  // themselves) would otherwise go to stderr with a banner; its errors still do.
+  google::InitGoogleLogging(argv[0]);
+  FLAGS_logtostderr = true;
+  FLAGS_minloglevel = google::GLOG_ERROR;
   CLI::App app{"reorient: symmetry of maps and reorientation of beliefs for robots in symmetric environments"};
   app.require_subcommand(1);
   const auto analyze = add_analyze_command(app);
