@@ -1,4 +1,4 @@
-// reorient: command-line front end of the library (its commands: docs/map-analysis.md, docs/trials.md, docs/calibration.md).
+// reorient: the library's command-line front end (docs/map-analysis.md, docs/trials.md, docs/calibration.md).
 #include <iostream>
 
 #include <CLI/CLI.hpp>
