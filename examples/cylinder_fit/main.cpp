@@ -44,15 +44,11 @@ std::vector<calibration::ViewFrame> walk(const sim::World& world, int places, in
     const double x = (2 * sim::unit(rng) - 1) * hx, y = (2 * sim::unit(rng) - 1) * hy;
     const double start = 2 * pi * sim::unit(rng);
     for (int k = 0; k < per_place; ++k) {
-      calibration::ViewFrame f;
-      f.pose = Pose2d(x, y, start + 2 * pi * k / per_place);
-      f.head_yaw = (2 * sim::unit(rng) - 1) * pi / 3;
-      const cv::Mat yuyv = sim::to_yuyv(sim::render(world, f.pose, f.head_yaw, 0.0, camera, CameraMount<double>{},
+      const Pose2d pose(x, y, start + 2 * pi * k / per_place);
+      const double head_yaw = (2 * sim::unit(rng) - 1) * pi / 3;
+      const cv::Mat yuyv = sim::to_yuyv(sim::render(world, pose, head_yaw, 0.0, camera, CameraMount<double>{},
                                                     sim::RenderParams{}, static_cast<std::uint32_t>(rng()), crowd));
-      f.width = yuyv.cols;
-      f.height = yuyv.rows;
-      f.yuyv.assign(yuyv.data, yuyv.data + yuyv.total() * yuyv.elemSize());
-      out.push_back(std::move(f));
+      out.push_back(calibration::view_frame(pose, head_yaw, 0.0, yuyv.cols, yuyv.rows, yuyv.data));
     }
   }
   return out;
@@ -63,12 +59,7 @@ nlohmann::json wall_distances(const sim::Room& room) {
   double sum = 0, lo = 1e9, hi = 0;
   const int n = 3600;
   for (int k = 0; k < n; ++k) {
-    const double a = 2 * pi_v<double> * (k + 0.5) / n, c = std::cos(a), s = std::sin(a);
-    double t = 1e9;
-    if (c > 0) t = std::min(t, room.x_max() / c);
-    if (c < 0) t = std::min(t, room.x_min() / c);
-    if (s > 0) t = std::min(t, room.y_max() / s);
-    if (s < 0) t = std::min(t, room.y_min() / s);
+    const double t = room.distance_to_wall(Eigen::Vector2d::Zero(), 2 * pi_v<double> * (k + 0.5) / n);
     sum += t;
     lo = std::min(lo, t);
     hi = std::max(hi, t);

@@ -44,9 +44,7 @@ void ConfidenceFitParams::validate() const {
 
 std::vector<double> probabilities_as_recorded(const std::vector<double>& c) {
   const double n = static_cast<double>(c.size());
-  double sum = 0;
-  for (const double v : c) sum += v;
-  const double u = std::max(0.0, 1.0 - sum) / n;
+  const double u = unassigned_share(c);
   std::vector<double> p(c.size());
   double total = 0;
   for (std::size_t m = 0; m < c.size(); ++m) total += (p[m] = c[m] + u);

@@ -6,15 +6,17 @@
 #include <cstddef>
 #include <limits>
 #include <map>
-#include <set>
 #include <memory>
+#include <set>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 #include <ceres/ceres.h>
 
 #include "reorient/error.hpp"
+#include "reorient/features/room_awareness/distances.hpp"
 #include "reorient/features/room_awareness/image_view.hpp"
 
 namespace reorient::calibration {
@@ -62,9 +64,6 @@ namespace {
 
 using Histogram = ColourHistogram<double>;
 
-/// The SSD of eq. 3.21.
-double ssd(const Histogram& a, const Histogram& b) { return (a - b).squaredNorm(); }
-
 /// A frame ready to be cut into tiles.
 struct Frame {
   const ViewFrame* source{nullptr};
@@ -78,11 +77,8 @@ void check_frame(const ViewFrame& f, std::size_t index, const PinholeCamerad& ca
   using std::isfinite;
   REORIENT_CHECK(isfinite(f.head_yaw) && isfinite(f.head_pitch), "calibrate_cylinder: frame ", index,
                  " has non-finite head readings (", f.head_yaw, ", ", f.head_pitch, ")");
-  REORIENT_CHECK(f.width == camera.width() && f.height == camera.height(), "calibrate_cylinder: frame ", index,
-                 " is ", f.width, " x ", f.height, " px, the camera ", camera.width(), " x ", camera.height());
-  const std::size_t bytes = 2 * static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height);
-  REORIENT_CHECK(f.yuyv.size() == bytes, "calibrate_cylinder: frame ", index, " holds ", f.yuyv.size(),
-                 " bytes, a ", f.width, " x ", f.height, " YUYV image ", bytes);
+  if (const auto defect = view_frame_defect(f, camera))
+    throw InvalidArgument(detail::concat("calibrate_cylinder: frame ", index, ": ", *defect));
 }
 
 Frame prepare(const ViewFrame& f, const CameraMount<double>& mount) {
@@ -179,7 +175,7 @@ TileSpread spread_of(const std::map<int, std::vector<View>>& views, int min_view
     if (only && !only->count(tile)) continue;
     const Histogram m = mean_of(seen);
     double s = 0;
-    for (const auto& v : seen) s += ssd(v.histogram, m);
+    for (const auto& v : seen) s += ssd_distance(v.histogram, m);
     spreads.push_back(s / static_cast<double>(seen.size()));
     out.views += static_cast<int>(seen.size());
   }
@@ -192,54 +188,50 @@ TileSpread spread_of(const std::map<int, std::vector<View>>& views, int min_view
 
 /// The Cauchy loss ρ(s) = a² log(1 + s / a²) with a² = outlier_ssd — what Ceres' CauchyLoss(a) makes of
 /// a residual block whose squared norm is the view's SSD. The coarse search ranks candidates by its mean
-/// over the views of the informative tiles, so the search and the refinement minimise the same thing.
+/// over a fixed set of views (grid_score), so the search and the refinement minimise the same thing.
 double cauchy(double s, double a2) { return a2 * std::log1p(s / a2); }
 
 using Views = std::map<int, std::vector<View>>;
-using PairSet = std::set<std::pair<int, int>>;  // (tile, frame)
+using ViewSet = std::map<int, std::set<int>>;  // tile → the frames it is seen in
 
 constexpr double kMissingSsd = 1.0;  // a lost view counts as a view this far from its mean (maximum: 2)
 
-/// The (tile, frame) views of the informative tiles of `views`, added to `pairs`.
-void add_informative(const Views& views, const std::vector<Frame>& frames, int min_views, PairSet& pairs) {
+/// The number of tiles of `views` that constrain the cylinder.
+int informative_tiles(const Views& views, const std::vector<Frame>& frames, int min_views) {
+  int n = 0;
+  for (const auto& [tile, seen] : views) n += informative(seen, frames, min_views) ? 1 : 0;
+  return n;
+}
+
+/// The views of the informative tiles of `views`, added to `set`.
+void add_informative(const Views& views, const std::vector<Frame>& frames, int min_views, ViewSet& set) {
   for (const auto& [tile, seen] : views)
     if (informative(seen, frames, min_views))
-      for (const auto& v : seen) pairs.insert({tile, v.frame});
+      for (const auto& v : seen) set[tile].insert(v.frame);
 }
 
 /// The coarse search's score of a cylinder whose perceived views are `views`: the mean robust SSD over
-/// ONE set of views shared by every candidate (`pairs`, the union of the candidates' informative
+/// ONE set of views shared by every candidate (`shared`, the union of the candidates' informative
 /// views), each view's SSD to its tile's mean, and kMissingSsd for a view the candidate does not see.
 /// Scoring each candidate over its own informative tiles instead would reward a cylinder for seeing
-/// little: a radius inside the field hides the walls from most places, leaves a few consistent tiles,
-/// and would win (measured on realistic streams: every fit at the search's smallest radius).
-double grid_score(const Views& views, const PairSet& pairs, const CylinderCalibrationParams& params) {
+/// little: a radius inside the field hides the walls from most places and leaves a few consistent tiles
+/// (docs/calibration.md, "The cylinder").
+double grid_score(const Views& views, const ViewSet& shared, const CylinderCalibrationParams& params) {
   double sum = 0;
-  for (auto it = pairs.begin(); it != pairs.end();) {
-    const int tile = it->first;
-    auto end = it;
-    while (end != pairs.end() && end->first == tile) ++end;
-    const auto found = views.find(tile);
-    std::vector<const Histogram*> seen;
-    std::size_t missing = 0;
-    for (auto k = it; k != end; ++k) {
-      const Histogram* h = nullptr;
-      if (found != views.end())
-        for (const auto& v : found->second)
-          if (v.frame == k->second) h = &v.histogram;
-      if (h) seen.push_back(h);
-      else ++missing;
-    }
+  std::size_t count = 0;
+  for (const auto& [tile, frames] : shared) {
+    std::vector<View> seen;
+    if (const auto found = views.find(tile); found != views.end())
+      for (const View& v : found->second)
+        if (frames.count(v.frame)) seen.push_back(v);
     if (!seen.empty()) {
-      Histogram m = Histogram::Zero();
-      for (const Histogram* h : seen) m += *h;
-      m /= static_cast<double>(seen.size());
-      for (const Histogram* h : seen) sum += cauchy(ssd(*h, m), params.outlier_ssd);
+      const Histogram m = mean_of(seen);
+      for (const View& v : seen) sum += cauchy(ssd_distance(v.histogram, m), params.outlier_ssd);
     }
-    sum += static_cast<double>(missing) * cauchy(kMissingSsd, params.outlier_ssd);
-    it = end;
+    sum += static_cast<double>(frames.size() - seen.size()) * cauchy(kMissingSsd, params.outlier_ssd);
+    count += frames.size();
   }
-  return pairs.empty() ? std::numeric_limits<double>::infinity() : sum / static_cast<double>(pairs.size());
+  return count == 0 ? std::numeric_limits<double>::infinity() : sum / static_cast<double>(count);
 }
 
 /// The fitted values x = (r, z_min, band height, o_x, o_y) as the cylinder they describe. The band is
@@ -439,9 +431,15 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
   CylinderCalibration out;
   out.frames_used = n_used;
   out.places = places;
-  const auto views0 = perceived_views(used, initial_cylinder, camera, params.perception);
-  int informative0 = 0;
-  for (const auto& [tile, seen] : views0) informative0 += informative(seen, used, params.min_views) ? 1 : 0;
+  // The initial cylinder's views with the frames numbered as in `used` (no frame without a view was
+  // dropped, so the order is kept).
+  std::vector<int> index_in_used(all.size(), -1);
+  for (std::size_t i = 0, k = 0; i < all.size(); ++i)
+    if (shows[i]) index_in_used[i] = static_cast<int>(k++);
+  Views views0 = all_views;
+  for (auto& [tile, seen] : views0)
+    for (View& v : seen) v.frame = index_in_used[static_cast<std::size_t>(v.frame)];
+  const int informative0 = informative_tiles(views0, used, params.min_views);
   if (informative0 < params.min_tiles) {
     std::ostringstream m;
     m << "calibrate_cylinder: " << informative0 << " of the " << views0.size() << " tiles seen are seen in "
@@ -457,25 +455,23 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
     c.radius = params.radius_min + (params.radius_max - params.radius_min) * k / (params.radius_steps - 1);
     if (c.wall_offset.norm() < c.radius) radii.push_back(c);
   }
-  const auto search = [&](const std::vector<CylinderParams<double>>& candidates, CylinderParams<double>& best,
-                          double& best_score) {
+  // The best candidate and its score (infinite when none shows min_tiles informative tiles).
+  const auto search = [&](const std::vector<CylinderParams<double>>& candidates, const CylinderParams<double>& fallback) {
     std::vector<Views> views;
-    PairSet pairs;
+    ViewSet shared;
     for (const auto& c : candidates) {
       views.push_back(perceived_views(used, Cylinderd(c), camera, params.perception));
-      add_informative(views.back(), used, params.min_views, pairs);
+      add_informative(views.back(), used, params.min_views, shared);
     }
+    std::pair<double, CylinderParams<double>> best{std::numeric_limits<double>::infinity(), fallback};
     for (std::size_t k = 0; k < candidates.size(); ++k) {
-      int tiles = 0;
-      for (const auto& [tile, seen] : views[k]) tiles += informative(seen, used, params.min_views) ? 1 : 0;
-      if (tiles < params.min_tiles) continue;
-      const double s = grid_score(views[k], pairs, params);
-      if (s < best_score) best_score = s, best = candidates[k];
+      if (informative_tiles(views[k], used, params.min_views) < params.min_tiles) continue;
+      const double s = grid_score(views[k], shared, params);
+      if (s < best.first) best = {s, candidates[k]};
     }
+    return best;
   };
-  CylinderParams<double> best = initial;
-  double best_score = std::numeric_limits<double>::infinity();
-  search(radii, best, best_score);
+  auto [best_score, best] = search(radii, initial);
   if (params.fit_offset && params.offset_steps > 0 && std::isfinite(best_score)) {
     std::vector<CylinderParams<double>> offsets;
     const int n = params.offset_steps;
@@ -485,8 +481,7 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
         c.wall_offset = Eigen::Vector2d(i, j) * (params.max_offset / n);
         offsets.push_back(c);
       }
-    best_score = std::numeric_limits<double>::infinity();
-    search(offsets, best, best_score);
+    std::tie(best_score, best) = search(offsets, best);
   }
   if (!std::isfinite(best_score)) {
     std::ostringstream m;

@@ -50,9 +50,8 @@ void write_mount_yaml(const std::string& path, const std::string& stream, const 
     << c.std.pitch * kDeg << " deg, camera_roll " << c.std.roll * kDeg << " deg, neck_height "
     << c.std.neck_height * 1000 << " mm; " << c.frames_used << " frames, " << c.points_used << " line pixels, RMS "
     << c.rms_px << " px\n"
-    << "mount:\n";
-  std::istringstream section(section_to_yaml(c.mount));
-  for (std::string line; std::getline(section, line);) f << "  " << line << "\n";
+    << "mount:\n"
+    << section_to_yaml(c.mount, 2);
   if (!f) throw InputError("calibrate camera: writing '" + path + "' failed");
 }
 

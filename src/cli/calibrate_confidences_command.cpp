@@ -27,6 +27,7 @@
 #include "reorient/features/symmetry_breaking_feature.hpp"
 #include "reorient/plots/output.hpp"
 #include "reorient/plots/reliability.hpp"
+#include "reorient/trials/replay.hpp"
 #include "reorient/trials/stream.hpp"
 
 namespace reorient::cli {
@@ -76,45 +77,30 @@ std::vector<double> ball_evidence(const std::vector<double>& fused, const Symmet
 /// evidence in question was available. Training frames are left out: there the pose is given, the
 /// controller does not run and the estimate is always on the true twin, which would teach the mapping
 /// the training's base rate rather than the evidence's reliability. The view confidences (and each
-/// component's own evidence) come from rerunning the room-awareness on the stream, as `reorient replay`
-/// does; the fused evidence is the recorded one.
+/// component's own evidence) come from rerunning the room-awareness on the stream as `reorient replay`
+/// does (trials::rerun_room_awareness); the fused evidence is the recorded one.
 void collect(const std::string& path, Samples& samples) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("calibrate confidences: cannot open '" + path + "'");
   const trials::Stream stream = trials::read_stream(in, path);
-  for (std::size_t si = 0; si < stream.segments.size(); ++si) {
-    const trials::StreamSegment& seg = stream.segments[si];
-    RoomAwarenessd feature(stream.group, seg.params, seg.regions);
-    feature.set_model(seg.model);
-    for (const trials::StreamFrame& f : seg.frames) {
-      try {
-        // The order of run_trial and replay(): a localization reset before the update, the controller's
-        // reset after it.
-        if (f.localization_reset) feature.reset_confidences();
-        feature.update(f.perceived, f.motion, f.estimate, f.train_background);
-      } catch (const InvalidArgument& e) {
-        throw InputError(detail::concat("calibrate confidences: ", path, ": segment ", si, ", frame ", f.frame,
-                                        ": the recorded input is rejected: ", e.what()));
-      }
-      const bool usable = f.phase == trials::TrialPhase::trial && !f.fallen && !f.penalised;
-      if (usable) {
-        // c_m is about g_m·P̂: the true twin is the m whose g_m·P̂ is nearest the truth.
-        const int truth = stream.group.closest_element(f.estimate, f.truth);
-        const auto& evidences = feature.evidences();
-        if (f.evidence_available) add(samples, kFused, f.confidence, truth);
-        if (evidences[0].available) add(samples, kView, evidences[0].confidence, truth);
-        for (std::size_t k = 1; k < evidences.size(); ++k)
-          if (evidences[k].available)
-            add(samples, "room_awareness_component_" + std::to_string(k), evidences[k].confidence, truth);
-        if (f.evidence_available) {
-          const SymmetryEvidence<double> room = combine(evidences, seg.combine);
-          const std::vector<double> ball = ball_evidence(f.confidence, room, seg.combine.floor);
-          if (!ball.empty()) add(samples, kBall, ball, truth);
-        }
-      }
-      if (f.reset_confidences) feature.reset_confidences();
+  const auto recorded = [](std::size_t, const trials::StreamSegment& seg) { return seg.params; };
+  const auto on_frame = [&](std::size_t si, const trials::StreamFrame& f, const RoomAwarenessd& feature) {
+    if (f.phase != trials::TrialPhase::trial || f.fallen || f.penalised) return;
+    // c_m is about g_m·P̂: the true twin is the m whose g_m·P̂ is nearest the truth.
+    const int truth = stream.group.closest_element(f.estimate, f.truth);
+    const auto& evidences = feature.evidences();
+    if (f.evidence_available) add(samples, kFused, f.confidence, truth);
+    if (evidences[0].available) add(samples, kView, evidences[0].confidence, truth);
+    for (std::size_t k = 1; k < evidences.size(); ++k)
+      if (evidences[k].available)
+        add(samples, "room_awareness_component_" + std::to_string(k), evidences[k].confidence, truth);
+    if (f.evidence_available) {
+      const SymmetryEvidence<double> room = combine(evidences, stream.segments[si].combine);
+      const std::vector<double> ball = ball_evidence(f.confidence, room, stream.segments[si].combine.floor);
+      if (!ball.empty()) add(samples, kBall, ball, truth);
     }
-  }
+  };
+  trials::rerun_room_awareness(stream, "calibrate confidences: " + path, recorded, nullptr, on_frame);
 }
 
 Samples collect_all(const std::vector<std::string>& paths) {
@@ -158,9 +144,7 @@ void write_calibration_yaml(const std::string& path, const calibration::Confiden
   for (const auto& s : opt.train) text << " " << s;
   text << "\n# test:";
   for (const auto& s : opt.test) text << " " << s;
-  text << "\ncontroller:\n  confidence_calibration:\n";
-  std::istringstream section(section_to_yaml(fit.params));
-  for (std::string line; std::getline(section, line);) text << "    " << line << "\n";
+  text << "\ncontroller:\n  confidence_calibration:\n" << section_to_yaml(fit.params, 4);
   const RobotConfig back = parse_robot_config(text.str(), path);
   if (!back.controller.confidence_calibration ||
       back.controller.confidence_calibration->temperature != fit.params.temperature ||

@@ -45,9 +45,7 @@ void write_cylinder_yaml(const std::string& path, const std::string& stream, con
   } else {
     text << "# " << c.std_note << "\n";
   }
-  text << "room_awareness:\n  cylinder:\n";
-  std::istringstream section(section_to_yaml(c.cylinder));
-  for (std::string line; std::getline(section, line);) text << "    " << line << "\n";
+  text << "room_awareness:\n  cylinder:\n" << section_to_yaml(c.cylinder, 4);
   const RobotConfig back = parse_robot_config(text.str(), path);
   if (section_to_yaml(back.room_awareness.cylinder) != section_to_yaml(c.cylinder))
     throw InputError("calibrate cylinder: the section written to '" + path + "' does not read back");

@@ -255,9 +255,10 @@ std::vector<std::string> parameter_keys() {
 }
 
 template <class Params>
-std::string section_to_yaml(const Params& params) {
+std::string section_to_yaml(const Params& params, int indent) {
+  REORIENT_CHECK(indent >= 0, "section_to_yaml: indent must be >= 0, got ", indent);
   std::ostringstream out;
-  Writer writer{out, 0};
+  Writer writer{out, indent};
   Section<Params>::fields(writer, params);
   return out.str();
 }
@@ -274,15 +275,15 @@ Params parse_section(const std::string& yaml_text, const std::string& source) {
   return params;
 }
 
-template std::string section_to_yaml(const RoomAwarenessParams<double>&);
-template std::string section_to_yaml(const CombineParams<double>&);
+template std::string section_to_yaml(const RoomAwarenessParams<double>&, int);
+template std::string section_to_yaml(const CombineParams<double>&, int);
 template RoomAwarenessParams<double> parse_section(const std::string&, const std::string&);
 template CombineParams<double> parse_section(const std::string&, const std::string&);
-template std::string section_to_yaml(const CameraMount<double>&);
+template std::string section_to_yaml(const CameraMount<double>&, int);
 template CameraMount<double> parse_section(const std::string&, const std::string&);
-template std::string section_to_yaml(const CylinderParams<double>&);
+template std::string section_to_yaml(const CylinderParams<double>&, int);
 template CylinderParams<double> parse_section(const std::string&, const std::string&);
-template std::string section_to_yaml(const ConfidenceCalibrationParams<double>&);
+template std::string section_to_yaml(const ConfidenceCalibrationParams<double>&, int);
 template ConfidenceCalibrationParams<double> parse_section(const std::string&, const std::string&);
 
 std::string to_yaml(const RobotConfig& config) {

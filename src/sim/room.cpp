@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <utility>
 
@@ -306,6 +307,16 @@ Bgr Room::floor_colour_at(double x, double y) const {
 
 Bgr Room::ceiling_colour_at(double x, double y) const {
   return photo_ ? photo_colour(Eigen::Vector3d(x, y, height_)) : ceiling_;
+}
+
+double Room::distance_to_wall(const Eigen::Vector2d& from, double heading) const {
+  const double c = std::cos(heading), s = std::sin(heading);
+  double t = std::numeric_limits<double>::infinity();
+  if (c > 0) t = std::min(t, (x_max_ - from.x()) / c);
+  if (c < 0) t = std::min(t, (x_min_ - from.x()) / c);
+  if (s > 0) t = std::min(t, (y_max_ - from.y()) / s);
+  if (s < 0) t = std::min(t, (y_min_ - from.y()) / s);
+  return t;
 }
 
 double Room::wall_length(int wall) const {

@@ -33,6 +33,10 @@ void check_same_cylinder(const CylinderParams<double>& recorded, const CylinderP
     mismatch("first_column_angle", recorded.first_column_angle, given.first_column_angle);
   if (given.center.x() != recorded.center.x()) mismatch("center x", recorded.center.x(), given.center.x());
   if (given.center.y() != recorded.center.y()) mismatch("center y", recorded.center.y(), given.center.y());
+  if (given.wall_offset.x() != recorded.wall_offset.x())
+    mismatch("wall_offset x", recorded.wall_offset.x(), given.wall_offset.x());
+  if (given.wall_offset.y() != recorded.wall_offset.y())
+    mismatch("wall_offset y", recorded.wall_offset.y(), given.wall_offset.y());
 }
 
 }  // namespace
@@ -51,16 +55,37 @@ ErrorStats error_stats(std::vector<double> values) {
   return s;
 }
 
+void rerun_room_awareness(const Stream& stream, const std::string& who, const SegmentParams& params_of,
+                          const SegmentStart& on_segment, const FrameRerun& on_frame) {
+  for (std::size_t si = 0; si < stream.segments.size(); ++si) {
+    const StreamSegment& seg = stream.segments[si];
+    RoomAwarenessd feature(stream.group, params_of(si, seg), seg.regions);
+    feature.set_model(seg.model);
+    if (on_segment) on_segment(si, feature);
+    for (const StreamFrame& f : seg.frames) {
+      try {
+        if (f.localization_reset) feature.reset_confidences();
+        feature.update(f.perceived, f.motion, f.estimate, f.train_background);
+        on_frame(si, f, feature);
+        if (f.reset_confidences) feature.reset_confidences();
+      } catch (const InvalidArgument& e) {
+        throw InputError(detail::concat(who, ": segment ", si, ", frame ", f.frame,
+                                        ": the recorded input is rejected: ", e.what()));
+      }
+    }
+  }
+}
+
 ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParams<double>>& override,
                     SeedPolicy seeds) {
   if (override) override->validate();
   ReplayResult out;
   out.frames.reserve(stream.frames());
   std::vector<double> all_view, trial_view, all_wall;
+  std::vector<std::vector<double>> seg_view(stream.segments.size()), seg_wall(stream.segments.size());
   const auto start = std::chrono::steady_clock::now();
 
-  for (std::size_t si = 0; si < stream.segments.size(); ++si) {
-    const StreamSegment& seg = stream.segments[si];
+  const auto params_of = [&](std::size_t si, const StreamSegment& seg) {
     RoomAwarenessParams<double> params = seg.params;
     if (override) {
       check_same_cylinder(seg.params.cylinder, override->cylinder, si);
@@ -72,59 +97,56 @@ ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParam
                                            "window ",
                                            seg.model.window()));
     }
-    RoomAwarenessd feature(stream.group, params, seg.regions);
-    feature.set_model(seg.model);
-    const Cylinder<double>& cyl = feature.cylinder();
-
+    return params;
+  };
+  const auto on_segment = [&](std::size_t si, const RoomAwarenessd& feature) {
+    const StreamSegment& seg = stream.segments[si];
     ReplaySegment rs;
-    rs.params = params;
+    rs.params = feature.params();
     rs.phase = seg.frames.empty() ? TrialPhase::training : seg.frames.front().phase;
     rs.frames = seg.frames.size();
-    std::vector<double> seg_view, seg_wall;
-
-    for (const StreamFrame& f : seg.frames) {
-      ReplayFrame rf;
-      rf.frame = f.frame;
-      rf.phase = f.phase;
-      rf.time = f.time;
-      try {
-        if (f.localization_reset) feature.reset_confidences();
-        // The controller saw the fused evidence; fusing the one feature's raw evidence the same way
-        // gives the values the stream recorded.
-        feature.update(f.perceived, f.motion, f.estimate, f.train_background);
-        const SymmetryEvidence<double> fused = combine(feature.evidences(), seg.combine);
-        rf.confidence = fused.confidence;
-        rf.evidence_available = fused.available;
-        // Eq. 4.1: the particles' unweighted mean view point, after this frame's update (where
-        // FrameRecord::view_particles are taken); eq. 4.2–4.4 against the true camera's view point.
-        const auto& particles = feature.filter().particles();
-        const MeanViewPoint<double> mean = mean_view_point(cyl, particles);
-        const auto truth = expected_view_point(cyl, f.true_camera);
-        if (mean.defined) rf.angular_variance = angular_variance(particles, mean.theta);
-        if (mean.defined && truth) {
-          rf.view_error = view_angle_error(truth->theta, mean.theta);
-          rf.wall_error = view_wall_error(cyl, *truth, WallPoint<double>{mean.theta, mean.z});
-        }
-        if (f.reset_confidences) feature.reset_confidences();
-      } catch (const InvalidArgument& e) {
-        throw InputError(detail::concat("replay: segment ", si, ", frame ", f.frame, ": the recorded input is rejected: ",
-                                        e.what()));
-      }
-      rf.identical = rf.confidence == f.confidence && rf.evidence_available == f.evidence_available;
-      if (!rf.identical) ++rs.differing_frames;
-      if (rf.view_error) {
-        seg_view.push_back(*rf.view_error);
-        all_view.push_back(*rf.view_error);
-        if (f.phase == TrialPhase::trial) trial_view.push_back(*rf.view_error);
-        seg_wall.push_back(*rf.wall_error);
-        all_wall.push_back(*rf.wall_error);
-      }
-      out.frames.push_back(std::move(rf));
-    }
-    rs.view_error = error_stats(std::move(seg_view));
-    rs.wall_error = error_stats(std::move(seg_wall));
-    out.differing_frames += rs.differing_frames;
     out.segments.push_back(std::move(rs));
+  };
+  const auto on_frame = [&](std::size_t si, const StreamFrame& f, const RoomAwarenessd& feature) {
+    const StreamSegment& seg = stream.segments[si];
+    const Cylinder<double>& cyl = feature.cylinder();
+    ReplayFrame rf;
+    rf.frame = f.frame;
+    rf.phase = f.phase;
+    rf.time = f.time;
+    // The controller saw the fused evidence; fusing the one feature's raw evidence the same way gives
+    // the values the stream recorded.
+    const SymmetryEvidence<double> fused = combine(feature.evidences(), seg.combine);
+    rf.confidence = fused.confidence;
+    rf.evidence_available = fused.available;
+    // Eq. 4.1: the particles' unweighted mean view point, after this frame's update (where
+    // FrameRecord::view_particles are taken); eq. 4.2–4.4 against the true camera's view point.
+    const auto& particles = feature.filter().particles();
+    const MeanViewPoint<double> mean = mean_view_point(cyl, particles);
+    const auto truth = expected_view_point(cyl, f.true_camera);
+    if (mean.defined) rf.angular_variance = angular_variance(particles, mean.theta);
+    if (mean.defined && truth) {
+      rf.view_error = view_angle_error(truth->theta, mean.theta);
+      rf.wall_error = view_wall_error(cyl, *truth, WallPoint<double>{mean.theta, mean.z});
+    }
+    rf.identical = rf.confidence == f.confidence && rf.evidence_available == f.evidence_available;
+    if (!rf.identical) ++out.segments[si].differing_frames;
+    if (rf.view_error) {
+      seg_view[si].push_back(*rf.view_error);
+      all_view.push_back(*rf.view_error);
+      if (f.phase == TrialPhase::trial) trial_view.push_back(*rf.view_error);
+      seg_wall[si].push_back(*rf.wall_error);
+      all_wall.push_back(*rf.wall_error);
+    }
+    out.frames.push_back(std::move(rf));
+  };
+  rerun_room_awareness(stream, "replay", params_of, on_segment, on_frame);
+
+  for (std::size_t si = 0; si < out.segments.size(); ++si) {
+    ReplaySegment& rs = out.segments[si];
+    rs.view_error = error_stats(std::move(seg_view[si]));
+    rs.wall_error = error_stats(std::move(seg_wall[si]));
+    out.differing_frames += rs.differing_frames;
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.bit_identical = out.differing_frames == 0;

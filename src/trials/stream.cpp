@@ -168,16 +168,6 @@ void put_view(std::ostream& out, const calibration::ViewFrame& v) {
   out.write(reinterpret_cast<const char*>(v.yuyv.data()), static_cast<std::streamsize>(v.yuyv.size()));
 }
 
-/// What the writer and the reader both require of a view: the camera's size, 2 bytes per pixel.
-std::optional<std::string> view_defect(const calibration::ViewFrame& v, const PinholeCamerad& camera) {
-  if (v.width != camera.width() || v.height != camera.height())
-    return detail::concat("view of ", v.width, " x ", v.height, " px, the camera's images are ", camera.width(), " x ",
-                          camera.height());
-  const std::size_t bytes = 2 * static_cast<std::size_t>(v.width) * static_cast<std::size_t>(v.height);
-  if (v.yuyv.size() != bytes) return detail::concat("view holds ", v.yuyv.size(), " bytes, YUYV needs ", bytes);
-  return std::nullopt;
-}
-
 void put_header(std::ostream& out, const SymmetryGroupd& g) {
   out.write(kStreamMagic, sizeof kStreamMagic);
   put_u32(out, kStreamVersion);
@@ -525,9 +515,7 @@ calibration::ViewFrame read_view(Reader& r, const PinholeCamerad& camera) {
   const std::uint64_t size_at = r.offset();
   v.width = static_cast<int>(r.count("view width", kMaxImageSide));
   v.height = static_cast<int>(r.count("view height", kMaxImageSide));
-  if (v.width != camera.width() || v.height != camera.height())
-    r.fail(size_at, detail::concat("view of ", v.width, " x ", v.height, " px, the camera's images are ",
-                                   camera.width(), " x ", camera.height()));
+  if (const auto defect = calibration::view_size_defect(v.width, v.height, camera)) r.fail(size_at, *defect);
   const std::string bytes = r.text(2 * static_cast<std::uint64_t>(v.width) * static_cast<std::uint64_t>(v.height), "view image");
   v.yuyv.assign(bytes.begin(), bytes.end());
   return v;
@@ -636,7 +624,7 @@ void StreamWriter::lines(const calibration::LineObservationFrame& f) {
 void StreamWriter::view(const calibration::ViewFrame& v) {
   REORIENT_CHECK(!finished_, "StreamWriter::view: the stream is finished");
   REORIENT_CHECK(camera_, "StreamWriter::view: a view before the camera record");
-  if (const auto defect = view_defect(v, camera_->camera)) throw InvalidArgument("StreamWriter::view: " + *defect);
+  if (const auto defect = calibration::view_frame_defect(v, camera_->camera)) throw InvalidArgument("StreamWriter::view: " + *defect);
   put_view(out_, v);
 }
 
@@ -655,7 +643,7 @@ void write_stream(std::ostream& out, const Stream& stream) {
                  "write_stream: line pixels or views without a camera");
   if (stream.camera)
     for (const auto& v : stream.views)
-      if (const auto defect = view_defect(v, stream.camera->camera)) throw InvalidArgument("write_stream: " + *defect);
+      if (const auto defect = calibration::view_frame_defect(v, stream.camera->camera)) throw InvalidArgument("write_stream: " + *defect);
   put_header(out, stream.group);
   std::uint64_t frames = 0;
   for (const auto& s : stream.segments) {

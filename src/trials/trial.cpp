@@ -298,15 +298,8 @@ class Run {
   /// A training frame's image as the cylinder's calibration takes it: the pose the localization holds,
   /// the head readings, the YUYV bytes the vision got.
   static calibration::ViewFrame view_frame(const Pose2d& pose, double yaw, double pitch, const cv::Mat& yuyv) {
-    calibration::ViewFrame v;
-    v.pose = pose;
-    v.head_yaw = yaw;
-    v.head_pitch = pitch;
-    v.width = yuyv.cols;
-    v.height = yuyv.rows;
     const cv::Mat bytes = yuyv.isContinuous() ? yuyv : yuyv.clone();
-    v.yuyv.assign(bytes.data, bytes.data + bytes.total() * bytes.elemSize());
-    return v;
+    return calibration::view_frame(pose, yaw, pitch, bytes.cols, bytes.rows, bytes.data);
   }
 
   /// The training frame's line pixels, seen by the true camera, with the head readings (what a robot's

@@ -28,13 +28,7 @@ ViewFrame view(const sim::World& world, const Pose2d& pose, double head_yaw, con
                std::uint32_t seed) {
   const CameraMount<double> mount;
   const cv::Mat yuyv = sim::to_yuyv(sim::render(world, pose, head_yaw, 0.0, camera, mount, sim::RenderParams{}, seed));
-  ViewFrame f;
-  f.pose = pose;
-  f.head_yaw = head_yaw;
-  f.width = yuyv.cols;
-  f.height = yuyv.rows;
-  f.yuyv.assign(yuyv.data, yuyv.data + yuyv.total() * yuyv.elemSize());
-  return f;
+  return view_frame(pose, head_yaw, 0.0, yuyv.cols, yuyv.rows, yuyv.data);
 }
 
 /// A walking training's views: at each place a full turn of the body in `per_place` steps, the head
@@ -60,15 +54,7 @@ std::vector<Eigen::Vector2d> field_places() {
 double mean_wall_distance(const sim::Room& room) {
   double sum = 0;
   const int n = 3600;
-  for (int k = 0; k < n; ++k) {
-    const double a = 2 * kPi * (k + 0.5) / n, c = std::cos(a), s = std::sin(a);
-    double t = 1e9;
-    if (c > 0) t = std::min(t, room.x_max() / c);
-    if (c < 0) t = std::min(t, room.x_min() / c);
-    if (s > 0) t = std::min(t, room.y_max() / s);
-    if (s < 0) t = std::min(t, room.y_min() / s);
-    sum += t;
-  }
+  for (int k = 0; k < n; ++k) sum += room.distance_to_wall(Eigen::Vector2d::Zero(), 2 * kPi * (k + 0.5) / n);
   return sum / n;
 }
 

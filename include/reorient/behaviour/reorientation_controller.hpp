@@ -190,6 +190,7 @@ class ReorientationController {
   explicit ReorientationController(int order, const Params& params = {}) : order_(order), params_(params) {
     REORIENT_CHECK(order >= 1, "ReorientationController: order n must be >= 1, got ", order);
     params_.validate();
+    if (params_.confidence_calibration) calibration_.emplace(*params_.confidence_calibration);
   }
 
   int order() const { return order_; }
@@ -321,8 +322,8 @@ class ReorientationController {
 
   /// The evidence the rules read: `in` itself, or its calibration (kept in calibrated_, reused storage).
   const SymmetryEvidence<Scalar>& calibrated(const SymmetryEvidence<Scalar>& in) {
-    if (!params_.confidence_calibration) return in;
-    ConfidenceCalibration<Scalar>(*params_.confidence_calibration).apply(in, calibrated_);
+    if (!calibration_) return in;
+    calibration_->apply(in, calibrated_);
     return calibrated_;
   }
 
@@ -337,6 +338,7 @@ class ReorientationController {
   int flip_streak_{0}, flip_m_{-1}, purge_streak_{0};
   bool flip_armed_{true};
   bool last_against_{false};  ///< the last available evidence (since the last command/reset) was against the pose
+  std::optional<ConfidenceCalibration<Scalar>> calibration_;  ///< built once from params_.confidence_calibration
   SymmetryEvidence<Scalar> calibrated_;
 };
 

@@ -67,10 +67,7 @@ void calibrated_probabilities(const In& c, const T& temperature, const T& floor,
   const std::size_t n = c.size();
   p.resize(n);
   if (n == 0) return;
-  T sum(0);
-  for (std::size_t m = 0; m < n; ++m) sum += T(c[m]);
-  T unassigned = (T(1) - sum) / T(static_cast<double>(n));
-  if (unassigned < T(0)) unassigned = T(0);
+  const T unassigned(unassigned_share(c));
   T top(-std::numeric_limits<double>::infinity());
   for (std::size_t m = 0; m < n; ++m) {
     p[m] = log(T(c[m]) + unassigned + floor) / temperature;

@@ -129,6 +129,19 @@ struct CombineParams {
   }
 };
 
+/// The share of a feature's mass that lies on no twin, spread evenly: max(0, 1 − Σ_m c_m) / n. Mass a
+/// feature assigns to no twin (weight between the twins' windows, a history just reset) reads as "don't
+/// know": otherwise normalising would turn a faint first hint into certainty and undo the hysteresis of
+/// resetting the confidences after a command (thesis Fig. 3.23). combine() and ConfidenceCalibration
+/// read evidence this way.
+template <class Confidences>
+auto unassigned_share(const Confidences& c) {
+  using Scalar = std::decay_t<decltype(c[0])>;
+  Scalar sum(0);
+  for (const Scalar v : c) sum += v;
+  return std::max(Scalar(0), Scalar(1) - sum) / Scalar(static_cast<double>(c.size()));
+}
+
 namespace detail {
 
 template <class Scalar>
@@ -152,12 +165,7 @@ SymmetryEvidence<Scalar> combine_pointers(const SymmetryEvidence<Scalar>* const*
     const SymmetryEvidence<Scalar>& e = *items[k];
     if (!e.available) continue;
     any = true;
-    // Mass a feature assigns to no twin (weight between the twins' windows, a history just reset) is
-    // spread evenly, as "don't know": otherwise normalising would turn a faint first hint into certainty
-    // and undo the hysteresis of resetting the confidences after a command (thesis Fig. 3.23).
-    Scalar sum(0);
-    for (const Scalar c : e.confidence) sum += c;
-    const Scalar unassigned = std::max(Scalar(0), Scalar(1) - sum) / Scalar(n);
+    const Scalar unassigned = unassigned_share(e.confidence);
     for (int m = 0; m < n; ++m)
       log_c[static_cast<std::size_t>(m)] +=
           log(e.confidence[static_cast<std::size_t>(m)] + unassigned + params.floor);

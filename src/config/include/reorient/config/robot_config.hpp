@@ -87,8 +87,9 @@ std::vector<std::string> parameter_keys();
 /// it; defined for RoomAwarenessParams<double> and CombineParams<double>, the sections a recorded stream
 /// stores, and CameraMount<double>, CylinderParams<double> and ConfidenceCalibrationParams<double>, the
 /// sections the calibrations write. parse_section<Params>(section_to_yaml(p), s) == p exactly.
+/// `indent` spaces before every line nest the section under keys the caller writes.
 template <class Params>
-std::string section_to_yaml(const Params& params);
+std::string section_to_yaml(const Params& params, int indent = 0);
 
 /// Parses the text section_to_yaml() wrote (or any YAML mapping with that section's keys), strictly,
 /// and validates it; InputError naming `source` otherwise.

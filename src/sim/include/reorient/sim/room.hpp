@@ -156,6 +156,8 @@ class Room {
   double height() const { return height_; }
   /// The centre of the hall's floor rectangle, world frame [m].
   Eigen::Vector2d center() const { return Eigen::Vector2d(0.5 * (x_min_ + x_max_), 0.5 * (y_min_ + y_max_)); }
+  /// m, horizontal distance from `from` (inside the hall) to the nearest wall along `heading` (rad).
+  double distance_to_wall(const Eigen::Vector2d& from, double heading) const;
   /// m, length of wall w (0…3).
   double wall_length(int wall) const;
   /// Wall coordinates (s, z) → world point of wall w.

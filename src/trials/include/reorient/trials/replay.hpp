@@ -26,6 +26,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -91,6 +92,21 @@ struct ReplayResult {
 /// rejects.
 ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParams<double>>& override,
                     SeedPolicy seeds = SeedPolicy::recorded);
+
+/// The room-awareness' parameters for segment `index` of a rerun.
+using SegmentParams = std::function<RoomAwarenessParams<double>(std::size_t index, const StreamSegment&)>;
+/// Called once per segment with its fresh feature, before its first frame.
+using SegmentStart = std::function<void(std::size_t index, const RoomAwarenessd&)>;
+/// Called for every frame after the feature's update and before the recorded controller reset.
+using FrameRerun = std::function<void(std::size_t segment, const StreamFrame&, const RoomAwarenessd&)>;
+
+/// Feeds every segment's recorded inputs to a fresh RoomAwarenessd (the stream's group, params_of's
+/// parameters, the recorded regions and background model) in the order run_trial used — see the file
+/// comment — calling `on_frame` after each update. `on_segment` may be empty. What replay() and the
+/// confidence calibration both rerun. An InvalidArgument from the feature or a callback becomes an
+/// InputError "`who`: segment S, frame F: the recorded input is rejected: …".
+void rerun_room_awareness(const Stream& stream, const std::string& who, const SegmentParams& params_of,
+                          const SegmentStart& on_segment, const FrameRerun& on_frame);
 
 /// ErrorStats of `values` (all zero when empty).
 ErrorStats error_stats(std::vector<double> values);
