@@ -283,6 +283,9 @@ TEST_CASE("An override with another cylinder is rejected naming the field", "[tr
   p.cylinder.columns = 24;
   CHECK_THROWS_WITH(replay(s, p), Contains("columns") && Contains("24") && Contains("26"));
   p = s.segments[0].params;
+  p.cylinder.wall_offset = Eigen::Vector2d(0.0, 0.25);
+  CHECK_THROWS_WITH(replay(s, p), Contains("wall_offset y") && Contains("0.25"));
+  p = s.segments[0].params;
   p.filter.particles = 0;
   CHECK_THROWS_AS(replay(s, p), InvalidArgument);
 }
