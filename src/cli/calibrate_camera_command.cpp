@@ -16,6 +16,8 @@
 #include "reorient/calibration/camera_calibration.hpp"
 #include "reorient/config/robot_config.hpp"
 #include "reorient/error.hpp"
+#include "reorient/geometry/angle.hpp"
+#include "reorient/trials/simulate.hpp"
 #include "reorient/trials/stream.hpp"
 
 namespace reorient::cli {
@@ -30,14 +32,11 @@ struct CalibrateCameraOptions {
   bool json{false};
 };
 
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
+constexpr double kDeg = 180.0 / pi_v<double>;
 
 /// The offsets under the keys of simulate's truth.json (degrees, metres).
 nlohmann::json offsets_json(const calibration::MountOffsets& o) {
-  return {{"camera_yaw_deg", o.yaw * kDeg},
-          {"camera_pitch_deg", o.pitch * kDeg},
-          {"camera_roll_deg", o.roll * kDeg},
-          {"neck_height_m", o.neck_height}};
+  return nlohmann::json::parse(trials::camera_offsets_json(o));
 }
 
 /// The `mount` section of a robot configuration (loadable with --config), its standard deviations as

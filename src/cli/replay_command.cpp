@@ -14,6 +14,7 @@
 #include "cli/commands.hpp"
 #include "reorient/config/robot_config.hpp"
 #include "reorient/error.hpp"
+#include "reorient/geometry/angle.hpp"
 #include "reorient/trials/replay.hpp"
 #include "reorient/trials/stream.hpp"
 
@@ -27,7 +28,7 @@ struct ReplayOptions {
   bool json{false};
 };
 
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
+constexpr double kDeg = 180.0 / pi_v<double>;
 
 nlohmann::json stats_json(const trials::ErrorStats& s, double scale) {
   return {{"count", s.count},        {"mean", s.mean * scale},     {"rms", s.rms * scale},

@@ -119,14 +119,19 @@ SimulateResult simulate(const SimulateOptions& opt, std::ostream* progress) {
   {
     std::ofstream f(truth);
     if (!f) throw InputError("simulate: cannot write '" + truth + "'");
-    const sim::CameraOffsets& o = out.trial.camera_offsets;
-    const double deg = 180 / pi_v<double>;
-    f << std::setprecision(17) << "{\"camera_yaw_deg\": " << o.yaw * deg << ", \"camera_pitch_deg\": " << o.pitch * deg
-      << ", \"camera_roll_deg\": " << o.roll * deg << ", \"neck_height_m\": " << o.neck_height << "}\n";
+    f << camera_offsets_json(out.trial.camera_offsets) << "\n";
     if (!f) throw InputError("simulate: writing '" + truth + "' failed");
   }
   out.written.push_back(truth);
   return out;
+}
+
+std::string camera_offsets_json(const CameraMountOffsets<double>& o) {
+  const double deg = 180 / pi_v<double>;
+  std::ostringstream f;
+  f << std::setprecision(17) << "{\"camera_yaw_deg\": " << o.yaw * deg << ", \"camera_pitch_deg\": " << o.pitch * deg
+    << ", \"camera_roll_deg\": " << o.roll * deg << ", \"neck_height_m\": " << o.neck_height << "}";
+  return f.str();
 }
 
 void write_summary(std::ostream& out, const SimulateResult& r) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "reorient/geometry/camera_mount.hpp"
 #include "reorient/trials/scenario.hpp"
 #include "reorient/trials/trial.hpp"
 
@@ -45,5 +46,10 @@ SimulateResult simulate(const SimulateOptions& options, std::ostream* progress);
 
 /// The one-line outcome (first command and its time, correct, final pose error), then every written file.
 void write_summary(std::ostream& out, const SimulateResult& result);
+
+/// A camera's offsets from the nominal mount as the JSON object of DIR/truth.json — {"camera_yaw_deg",
+/// "camera_pitch_deg", "camera_roll_deg", "neck_height_m"}, every value with 17 digits — the keys
+/// `reorient calibrate camera --json` reports its estimates under.
+std::string camera_offsets_json(const CameraMountOffsets<double>& offsets);
 
 }  // namespace reorient::trials
