@@ -53,6 +53,18 @@ nlohmann::json calibration_json(const trials::BatchStats& s) {
   return j;
 }
 
+/// With --calibrate-cylinder: how many trials fitted their cylinder, the fitted radii and the mean tile
+/// spread before and after; null without it.
+nlohmann::json cylinder_fit_json(const trials::BatchStats& s) {
+  if (s.cylinders_fitted == 0 && s.cylinder_fit_failed == 0) return nullptr;
+  nlohmann::json j{{"fitted", s.cylinders_fitted}, {"refused", s.cylinder_fit_failed}};
+  const trials::Summary& r = s.fitted_radius_m;
+  if (r.median) j["radius_m"] = {{"min", *r.min}, {"median", *r.median}, {"max", *r.max}};
+  if (s.spread_before) j["spread_before"] = *s.spread_before;
+  if (s.spread_after) j["spread_after"] = *s.spread_after;
+  return j;
+}
+
 nlohmann::json to_json(const trials::BatchStats& s) {
   return {{"scenario", s.scenario},
           {"trials", s.trials},
@@ -76,6 +88,7 @@ nlohmann::json to_json(const trials::BatchStats& s) {
           {"head", to_string(s.head)},
           {"features", s.team_ball ? nlohmann::json::array({"room", "ball"}) : nlohmann::json::array({"room"})},
           {"calibration", calibration_json(s)},
+          {"cylinder_calibration", cylinder_fit_json(s)},
           {"wall_s", s.wall_s}};
 }
 

@@ -41,6 +41,9 @@ void WorldOptions::add_to(CLI::App& cmd) {
   cmd.add_flag("--calibrate", calibrate,
                "The robot calibrates its camera on the head at the end of training from its vision's line pixels "
                "and uses the result (docs/calibration.md); the scenario's calibrate section, or its defaults");
+  cmd.add_flag("--calibrate-cylinder", calibrate_cylinder,
+               "The robot fits its histogram cylinder at the end of its walking training and learns the background "
+               "again on it (docs/calibration.md); the scenario's calibrate_cylinder section, or its defaults");
   cmd.add_flag("--known-mount", known_mount,
                "The robot is given the world's true camera mount (the nominal one with the trial's offsets): the "
                "bound a calibration can reach (docs/calibration.md)");
@@ -57,6 +60,7 @@ void WorldOptions::apply(trials::Scenario& scenario) const {
   if (!conditions.empty()) scenario.conditions = enum_option<sim::Conditions>("--conditions", conditions);
   if (!head.empty()) scenario.head = enum_option<trials::HeadMotion>("--head", head);
   if (calibrate && !scenario.calibrate) scenario.calibrate = sim::LinePixelParams{};
+  if (calibrate_cylinder && !scenario.calibrate_cylinder) scenario.calibrate_cylinder = trials::Scenario::CylinderFit{};
   if (known_mount) scenario.known_mount = true;
   if (!features.empty()) {
     bool room = false, ball = false;

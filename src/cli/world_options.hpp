@@ -22,9 +22,10 @@ struct WorldOptions {
   std::string head;
   std::vector<std::string> features;
   bool calibrate{false};
+  bool calibrate_cylinder{false};
   bool known_mount{false};
 
-  /// Registers --config, --room-seed, --room-image, --conditions, --without, --head, --features, --calibrate and --known-mount on `cmd`.
+  /// Registers --config, --room-seed, --room-image, --conditions, --without, --head, --features, --calibrate, --calibrate-cylinder and --known-mount on `cmd`.
   void add_to(CLI::App& cmd);
   /// The options given, applied to `scenario` (config, room image, conditions, head, features); the room seed is the
   /// caller's. InputError / InvalidArgument for a bad file or value.

@@ -21,6 +21,7 @@ Summary Summary::of(std::vector<double> v) {
   const auto rank = static_cast<std::size_t>(std::ceil(0.9 * static_cast<double>(n)));
   s.p90 = v[std::max<std::size_t>(rank, 1) - 1];
   s.max = v.back();
+  s.min = v.front();
   return s;
 }
 
@@ -28,7 +29,8 @@ bool BatchStats::same_outcome(const BatchStats& o) const {
   return scenario == o.scenario && trials == o.trials && correct == o.correct && flip == o.flip && purge == o.purge &&
          none == o.none && failed == o.failed && wrong_command == o.wrong_command && false_flip == o.false_flip &&
          later_wrong_command == o.later_wrong_command && calibrated == o.calibrated &&
-         calibration_failed == o.calibration_failed &&
+         calibration_failed == o.calibration_failed && cylinders_fitted == o.cylinders_fitted &&
+         cylinder_fit_failed == o.cylinder_fit_failed && fitted_radius_m == o.fitted_radius_m &&
          time_to_command_s == o.time_to_command_s && final_pose_error_m == o.final_pose_error_m &&
          per_room == o.per_room;
 }
@@ -92,7 +94,8 @@ BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, 
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
 
-  std::vector<double> times, errors;
+  std::vector<double> times, errors, radii;
+  double before = 0, after = 0;
   calibration::MountOffsets rms;  // sums of squares first
   for (const TrialResult& r : out.results) {
     out.correct += r.correct;
@@ -111,6 +114,13 @@ BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, 
       rms.roll += r.calibration_error->roll * r.calibration_error->roll;
       rms.neck_height += r.calibration_error->neck_height * r.calibration_error->neck_height;
     }
+    out.cylinder_fit_failed += r.cylinder_fit_failed;
+    if (r.cylinder_fit) {
+      ++out.cylinders_fitted;
+      radii.push_back(r.cylinder_fit->cylinder.radius);
+      before += r.cylinder_fit->spread_before;
+      after += r.cylinder_fit->spread_after;
+    }
     if (r.time_to_command_s) times.push_back(*r.time_to_command_s);
     errors.push_back(r.final_pose_error_m);
     auto room = std::find_if(out.per_room.begin(), out.per_room.end(),
@@ -127,6 +137,11 @@ BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, 
     out.calibration_rms_error = calibration::MountOffsets{std::sqrt(rms.yaw / n), std::sqrt(rms.pitch / n),
                                                           std::sqrt(rms.roll / n), std::sqrt(rms.neck_height / n)};
   }
+  if (out.cylinders_fitted > 0) {
+    out.spread_before = before / out.cylinders_fitted;
+    out.spread_after = after / out.cylinders_fitted;
+  }
+  out.fitted_radius_m = Summary::of(radii);
   out.time_to_command_s = Summary::of(times);
   out.final_pose_error_m = Summary::of(errors);
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

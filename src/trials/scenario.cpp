@@ -82,6 +82,19 @@ void Scenario::validate() const {
       throw InvalidArgument("Scenario '" + name + "': calibrate: " + e.what());
     }
   }
+  if (calibrate_cylinder) {
+    REORIENT_CHECK(calibrate_cylinder->view_stride >= 1, "Scenario '", name,
+                   "': calibrate_cylinder.view_stride must be >= 1, got ", calibrate_cylinder->view_stride);
+    // From one place every radius shows the same tiles: the fit needs a training that moves.
+    REORIENT_CHECK(training_path() || motion == TrialMotion::walk, "Scenario '", name,
+                   "': calibrate_cylinder needs a training that walks (training_walk, motion: walk, or the "
+                   "realistic conditions' default walk on the SPL field)");
+    try {
+      calibrate_cylinder->params.validate();
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument("Scenario '" + name + "': calibrate_cylinder: " + e.what());
+    }
+  }
   if (team_ball) {
     try {
       team_ball->validate();

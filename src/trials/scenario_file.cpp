@@ -96,6 +96,17 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
         .get("false_fraction", v.false_fraction);
     s.calibrate = v;
   }
+  if (f.has("calibrate_cylinder")) {
+    YamlFields c = f.sub("calibrate_cylinder");
+    Scenario::CylinderFit v;
+    c.get("view_stride", v.view_stride)
+        .get("radius_min", v.params.radius_min)
+        .get("radius_max", v.params.radius_max)
+        .get("max_offset", v.params.max_offset)
+        .get("fit_band", v.params.fit_band)
+        .get("fit_offset", v.params.fit_offset);
+    s.calibrate_cylinder = v;
+  }
   if (f.has("team_ball")) {
     YamlFields ball = f.sub("team_ball");
     sim::TeamBallWorldParams b;

@@ -158,6 +158,7 @@ class Run {
   /// The event that starts the trial phase.
   void start_trial() {
     if (s_.calibrate) calibrate();
+    if (s_.calibrate_cylinder) fit_cylinder();
     const SymmetryGroupd& g = world_.group;
     // After a training walk the robot is put at the start, its localization told (a kick-off placement).
     if (body_.end_training()) robot_.localization().initialize_around(body_.truth(), 0.05, 0.03, mcl_rng_);
@@ -237,11 +238,16 @@ class Run {
     if (observer_ && feature_fresh_) feature_start = std::make_shared<const RoomAwarenessd>(robot_.feature());
     feature_fresh_ = false;
 
+    if (s_.calibrate_cylinder && !trial_time && !yuyv.empty()) {
+      training_images_.push_back(yuyv);
+      training_views_.push_back(TrainingView<double>{*in.image, Pose2d(), yaw, pitch, in.obstacles});
+    }
     const bool lines_seen = (s_.calibrate || records_lines()) && !trial_time && !away;
     if (lines_seen) observe_lines(truth, t, yaw, pitch, true_yaw, true_pitch);
     const LocalizationCycle<double>& c = see_ball(truth, true_yaw, t, away, in);
     // The pose the localization holds for this frame, once it has seen it.
     if (lines_seen) line_frames_.back().pose = c.estimate.pose;
+    if (s_.calibrate_cylinder && !trial_time && !yuyv.empty()) training_views_.back().pose = c.estimate.pose;
     if (active) {
       const LookSuggestion<double> look = robot_.suggest_look(yaw, pitch);
       look_target_ = look.train_here ? std::nullopt : std::optional<double>(look.head_yaw);
@@ -335,6 +341,28 @@ class Run {
     }
   }
 
+  /// The end of a walking training: the cylinder fitted to every view_stride-th training image, with
+  /// the mount the robot now uses, and the background learned again on it from every training image;
+  /// the configured cylinder when the views are refused. The images are dropped either way.
+  void fit_cylinder() {
+    const Scenario::CylinderFit& fit = *s_.calibrate_cylinder;
+    std::vector<calibration::ViewFrame> frames;
+    for (std::size_t i = 0; i < training_views_.size(); i += static_cast<std::size_t>(fit.view_stride)) {
+      const TrainingView<double>& v = training_views_[i];
+      frames.push_back(view_frame(v.pose, v.head_yaw, v.head_pitch, training_images_[i]));
+    }
+    try {
+      const calibration::CylinderCalibration c = calibration::calibrate_cylinder(
+          frames, camera_, robot_.params().mount, robot_.params().room_awareness.cylinder, fit.params);
+      robot_.relearn_background(c.cylinder, training_views_);
+      cylinder_fit_ = TrialResult::CylinderFit{c.cylinder, c.before.mean, c.after.mean};
+    } catch (const calibration::CalibrationError&) {
+      cylinder_fit_failed_ = true;
+    }
+    training_views_.clear();
+    training_images_.clear();
+  }
+
   /// The cycle, with the teammates' ball fused in when the scenario has one: the robot's own sighting
   /// (none while it is away) and the teammate's latest report.
   const LocalizationCycle<double>& see_ball(const Pose2d& truth, double true_yaw, double t, bool away,
@@ -420,6 +448,8 @@ class Run {
   int start_twin() const { return start_twin_; }
   const std::optional<calibration::MountOffsets>& calibration_error() const { return calibration_error_; }
   bool calibration_failed() const { return calibration_failed_; }
+  const std::optional<TrialResult::CylinderFit>& cylinder_fit() const { return cylinder_fit_; }
+  bool cylinder_fit_failed() const { return cylinder_fit_failed_; }
   /// The world's camera offsets (none in the ideal world, whose camera is the robot's).
   const CameraOffsets& camera_offsets() const { return offsets_; }
 
@@ -453,6 +483,11 @@ class Run {
   std::mt19937 line_rng_;
   std::optional<calibration::MountOffsets> calibration_error_;
   bool calibration_failed_{false};
+  /// With calibrate_cylinder: the training's YUYV images and what each was perceived with, until the fit.
+  std::vector<cv::Mat> training_images_;
+  std::vector<TrainingView<double>> training_views_;
+  std::optional<TrialResult::CylinderFit> cylinder_fit_;
+  bool cylinder_fit_failed_{false};
   std::optional<sim::TeamBallWorld> ball_world_;  ///< absent without the teammates' ball
   std::optional<TeamBalld> ball_;                 ///< the robot's feature for it
   SymmetryEvidence<double> ball_evidence_;
@@ -480,6 +515,8 @@ TrialResult run_with(const Scenario& scenario, const TrialWorld& world, std::uin
   r.start_twin = run.start_twin();
   r.calibration_error = run.calibration_error();
   r.calibration_failed = run.calibration_failed();
+  r.cylinder_fit = run.cylinder_fit();
+  r.cylinder_fit_failed = run.cylinder_fit_failed();
   r.camera_offsets = run.camera_offsets();
   const double dt = 1.0 / scenario.frame_rate;
   const long frames = std::lround(scenario.timeout_s * scenario.frame_rate);

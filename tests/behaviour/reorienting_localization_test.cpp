@@ -274,6 +274,99 @@ TEST_CASE("reorienting localization - restart_feature keeps the background and d
   CHECK(rig.loc.feature().params().seed == 99u);
 }
 
+namespace {
+
+/// Trains `seconds` with the pose trusted and keeps every frame as relearn_background takes it.
+std::vector<TrainingView<double>> train_keeping_views(Rig& rig, double seconds, std::vector<cv::Mat>& images) {
+  std::vector<TrainingView<double>> views;
+  for (long i = 0; i < std::lround(seconds * kRate); ++i) {
+    SplPercepts<double> z;
+    const LocalizationFrame<double> f = rig.frame(true, z);
+    const LocalizationCycle<double>& c = rig.loc.cycle(f, z, rig.mcl_rng);
+    images.push_back(rig.yuyv);
+    views.push_back(TrainingView<double>{*f.image, c.estimate.pose, f.head_yaw, f.head_pitch, f.obstacles});
+    rig.advance();
+  }
+  return views;
+}
+
+void require_same_model(const BackgroundModel<double>& a, const BackgroundModel<double>& b) {
+  REQUIRE(a.tiles() == b.tiles());
+  for (int t = 0; t < a.tiles(); ++t) {
+    INFO("tile " << t);
+    REQUIRE(a.count(t) == b.count(t));
+    REQUIRE(a.mean(t) == b.mean(t));
+    REQUIRE(a.variance(t) == b.variance(t));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("reorienting localization - relearn_background on the training's own cylinder gives the training's model",
+          "[behaviour][reorienting]") {
+  Rig rig;
+  std::vector<cv::Mat> images;
+  const std::vector<TrainingView<double>> views = train_keeping_views(rig, 8, images);
+  const BackgroundModel<double> trained = rig.loc.feature().model();
+  REQUIRE(rig.loc.feature().trained_fraction() > 0.0);
+  rig.loc.relearn_background(rig.loc.params().room_awareness.cylinder, views);
+  require_same_model(rig.loc.feature().model(), trained);
+}
+
+TEST_CASE("reorienting localization - relearn_background moves to the new cylinder and leaves the belief alone",
+          "[behaviour][reorienting]") {
+  Rig rig;
+  std::vector<cv::Mat> images;
+  const std::vector<TrainingView<double>> views = train_keeping_views(rig, 8, images);
+  const BackgroundModel<double> trained = rig.loc.feature().model();
+  const std::vector<Pose2d> poses = [&] {
+    std::vector<Pose2d> out;
+    for (const auto& p : rig.loc.localization().particles()) out.push_back(p.pose);
+    return out;
+  }();
+  CylinderParams<double> wider = rig.loc.params().room_awareness.cylinder;
+  wider.radius = 6.5;
+  wider.z_max = 2.0;
+  rig.loc.relearn_background(wider, views);
+  CHECK(rig.loc.feature().cylinder().params().radius == 6.5);
+  CHECK(rig.loc.params().room_awareness.cylinder.z_max == 2.0);
+  CHECK(rig.loc.feature().trained_fraction() > 0.0);
+  bool differs = false;
+  for (int t = 0; t < trained.tiles(); ++t) differs = differs || !(rig.loc.feature().model().mean(t) == trained.mean(t));
+  CHECK(differs);
+  const auto& now = rig.loc.localization().particles();
+  REQUIRE(now.size() == poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) REQUIRE(same_pose(now[i].pose, poses[i]));
+  // Training goes on on the new cylinder: restart_feature keeps it.
+  rig.loc.restart_feature(5);
+  CHECK(rig.loc.feature().cylinder().params().radius == 6.5);
+}
+
+TEST_CASE("reorienting localization - relearn_background refuses a bad view or cylinder and changes nothing",
+          "[behaviour][reorienting]") {
+  Rig rig;
+  std::vector<cv::Mat> images;
+  std::vector<TrainingView<double>> views = train_keeping_views(rig, 3, images);
+  const BackgroundModel<double> trained = rig.loc.feature().model();
+  const CylinderParams<double> configured = rig.loc.params().room_awareness.cylinder;
+  CylinderParams<double> wider = configured;
+  wider.radius = 6.0;
+
+  std::vector<TrainingView<double>> nan_yaw = views;
+  nan_yaw[3].head_yaw = std::nan("");
+  REQUIRE_THROWS_WITH(rig.loc.relearn_background(wider, nan_yaw), Catch::Contains("view 3") && Catch::Contains("finite"));
+  std::vector<TrainingView<double>> small = views;
+  small[5].image = ImageView(images[5].data, 80, 60, 160, PixelFormat::yuyv);
+  REQUIRE_THROWS_WITH(rig.loc.relearn_background(wider, small), Catch::Contains("view 5"));
+  CylinderParams<double> odd = configured;
+  odd.columns = 15;  // not a multiple of the field's n = 2
+  REQUIRE_THROWS_AS(rig.loc.relearn_background(odd, views), InvalidArgument);
+
+  CHECK(rig.loc.feature().cylinder().params().radius == configured.radius);
+  CHECK(rig.loc.params().room_awareness.cylinder.radius == configured.radius);
+  require_same_model(rig.loc.feature().model(), trained);
+}
+
 TEST_CASE("reorienting localization - the goal-confidence gate needs goal regions and reports their confidences",
           "[behaviour][reorienting]") {
   ReorientingLocalizationParams<double> p;

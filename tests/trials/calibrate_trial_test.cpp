@@ -1,5 +1,5 @@
-// The trials' camera calibration: scenario files and --calibrate turn it on, the robot calibrates at the
-// end of training and its error against the world's camera is reported.
+// The trials' calibrations: scenario files and --calibrate / --calibrate-cylinder turn them on, the robot
+// calibrates its camera and fits its cylinder at the end of training, and what it found is reported.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -60,4 +60,56 @@ TEST_CASE("A trial that calibrates finds the world's camera", "[trials][calibrat
   const BatchStats none = run_trials(s, 1, 3, 4u, 1);
   CHECK(none.calibrated == 0);
   CHECK_FALSE(none.calibration_rms_error);
+}
+
+TEST_CASE("Scenario files turn the cylinder fit on, and only for a training that walks", "[trials][calibration][scenario]") {
+  CHECK_FALSE(parse_scenario("base: wrong-side-walk\n", "x.yaml").calibrate_cylinder);
+  const Scenario s = parse_scenario("base: wrong-side-walk\ncalibrate_cylinder: {view_stride: 2, radius_max: 9}\n", "x.yaml");
+  REQUIRE(s.calibrate_cylinder);
+  CHECK(s.calibrate_cylinder->view_stride == 2);
+  CHECK(s.calibrate_cylinder->params.radius_max == 9);
+  CHECK_THROWS_WITH(parse_scenario("calibrate_cylinder: {view_stride: 0}\n", "x.yaml"),
+                    Contains("calibrate_cylinder") && Contains("view_stride"));
+  CHECK_THROWS_WITH(parse_scenario("calibrate_cylinder: {radius_min: 5, radius_max: 4}\n", "x.yaml"),
+                    Contains("calibrate_cylinder") && Contains("radius"));
+  // The ideal world's standing training sees the hall from one place only.
+  CHECK_THROWS_WITH(parse_scenario("conditions: ideal\ncalibrate_cylinder: {}\n", "x.yaml"),
+                    Contains("calibrate_cylinder") && Contains("walks"));
+}
+
+TEST_CASE("A trial that fits its cylinder relearns its background on it", "[trials][calibration]") {
+  // The realistic hall and camera with the poses the training holds near the truth (no per-frame
+  // geometry): the fitted cylinder must make a tile look more alike from the training's places.
+  Scenario s = testing::shortened_scenario("wrong-side-walk", 5.0, 1.0);
+  s.conditions = Conditions::realistic;
+  s.conditions_without = {sim::ConditionPart::body_motion, sim::ConditionPart::head_readings,
+                          sim::ConditionPart::percept_residual, sim::ConditionPart::percept_errors,
+                          sim::ConditionPart::crowd, sim::ConditionPart::field_robots};
+  s.known_mount = true;
+  s.calibrate_cylinder = Scenario::CylinderFit{};
+  const BatchStats b = run_trials(s, 2, 3, 4u, 1);
+  CHECK(b.cylinders_fitted + b.cylinder_fit_failed == 2);
+  REQUIRE(b.cylinders_fitted == 2);
+  REQUIRE(b.spread_before);
+  REQUIRE(b.spread_after);
+  CHECK(*b.spread_after < *b.spread_before);
+  const CylinderParams<double> configured;
+  for (const TrialResult& r : b.results) {
+    REQUIRE(r.cylinder_fit);
+    const CylinderParams<double>& c = r.cylinder_fit->cylinder;
+    CHECK(c.radius >= s.calibrate_cylinder->params.radius_min);
+    CHECK(c.radius <= s.calibrate_cylinder->params.radius_max);
+    CHECK(c.rows == configured.rows);
+    CHECK(c.columns == configured.columns);
+    CHECK(c.radius != configured.radius);
+  }
+  // The same seed fits the same cylinder; without the fit nothing is reported.
+  const BatchStats again = run_trials(s, 1, 3, 4u, 1);
+  REQUIRE(again.results.at(0).cylinder_fit);
+  CHECK(again.results[0].cylinder_fit->cylinder.radius == b.results[0].cylinder_fit->cylinder.radius);
+  s.calibrate_cylinder.reset();
+  const BatchStats none = run_trials(s, 1, 3, 4u, 1);
+  CHECK(none.cylinders_fitted == 0);
+  CHECK(none.cylinder_fit_failed == 0);
+  CHECK_FALSE(none.spread_before);
 }

@@ -87,6 +87,18 @@ struct LocalizationFrame {
   std::vector<ObstacleDisc<Scalar>> obstacles;
 };
 
+/// A frame kept from a phase whose pose was trusted, to learn the background again later on another
+/// cylinder (relearn_background): the image and what the cycle perceived it with — the pose the
+/// localization held, the head readings and the obstacles detected. The image's bytes must outlive the
+/// call that uses it.
+template <class Scalar>
+struct TrainingView {
+  ImageView image;
+  Pose2<Scalar> pose{};
+  Scalar head_yaw{0}, head_pitch{0};
+  std::vector<ObstacleDisc<Scalar>> obstacles;
+};
+
 /// What one cycle did (valid until the next cycle).
 template <class Scalar>
 struct LocalizationCycle {
@@ -234,6 +246,41 @@ class ReorientingLocalization {
     mount.validate();
     params_.mount = mount;
     last_view_.reset();  // the last view was of the old camera
+  }
+
+  /// Uses `cylinder` from now on, with a background learned afresh on it from `views` in their order —
+  /// e.g. after calibrate_cylinder() at the end of a walking training, the training's own frames
+  /// (docs/calibration.md, "The cylinder"). Each view is perceived and learned as a trusted cycle
+  /// would (§3.4.3): on the same cylinder and mount, the training's frames give the model the training
+  /// built. The feature restarts from the configured seed; the localization is untouched. Throws
+  /// InvalidArgument for a cylinder RoomAwareness rejects or a view whose image or readings are bad
+  /// (naming it), before changing anything.
+  void relearn_background(const CylinderParams<Scalar>& cylinder, const std::vector<TrainingView<Scalar>>& views) {
+    RoomAwarenessParams<Scalar> p = params_.room_awareness;
+    p.cylinder = cylinder;
+    Feature fresh(mcl_.symmetry_group(), p, feature_.regions());
+    Perception<Scalar> seen;
+    std::optional<CameraView<Scalar>> last;
+    for (std::size_t i = 0; i < views.size(); ++i) {
+      const TrainingView<Scalar>& v = views[i];
+      REORIENT_CHECK(std::isfinite(v.head_yaw) && std::isfinite(v.head_pitch),
+                     "ReorientingLocalization::relearn_background: view ", i, " has head readings (", v.head_yaw,
+                     ", ", v.head_pitch, "), which must be finite");
+      const CameraView<Scalar> now = camera_view(v.pose, v.head_yaw, v.head_pitch, params_.mount);
+      const CameraMotion<Scalar> motion = last ? CameraMotion<Scalar>{*last, now} : CameraMotion<Scalar>::stationary(now);
+      try {
+        perceive(v.image, fresh.cylinder(), v.pose, head_extrinsics(params_.mount, v.head_yaw, v.head_pitch), camera_,
+                 params_.perception, v.obstacles, seen);
+        fresh.update(seen.tiles, motion, v.pose, true);
+      } catch (const InvalidArgument& e) {
+        throw InvalidArgument(detail::concat("ReorientingLocalization::relearn_background: view ", i, ": ", e.what()));
+      }
+      last = now;
+    }
+    params_.room_awareness = p;
+    feature_ = std::move(fresh);
+    last_view_.reset();
+    gate_evidence_.set_neutral(mcl_.symmetry_group().order());
   }
 
   /// Where the head should look next (look_direction.hpp): the yaw whose view best separates the two

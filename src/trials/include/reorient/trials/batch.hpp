@@ -19,9 +19,11 @@ namespace reorient::trials {
 /// nearest-rank on the sorted sample (p90 = x[⌈0.9·n⌉ − 1]); the median of an even-sized sample is the
 /// mean of the two middle values.
 struct Summary {
-  std::optional<double> median, p90, max;
+  std::optional<double> median, p90, max, min;
   static Summary of(std::vector<double> values);
-  bool operator==(const Summary& o) const { return median == o.median && p90 == o.p90 && max == o.max; }
+  bool operator==(const Summary& o) const {
+    return median == o.median && p90 == o.p90 && max == o.max && min == o.min;
+  }
 };
 
 struct BatchStats {
@@ -43,6 +45,11 @@ struct BatchStats {
   /// calibrated minus the true offsets over the former (rad, m).
   int calibrated{0}, calibration_failed{0};
   std::optional<calibration::MountOffsets> calibration_rms_error;
+  /// With Scenario::calibrate_cylinder: trials whose cylinder fit succeeded or was refused; over the
+  /// former, the fitted radii (m) and the mean tile spread under the configured and the fitted cylinder.
+  int cylinders_fitted{0}, cylinder_fit_failed{0};
+  Summary fitted_radius_m;
+  std::optional<double> spread_before, spread_after;
   Summary time_to_command_s;   ///< over the trials with a command
   Summary final_pose_error_m;  ///< over all trials (max unused in the JSON)
   /// The outcome counts of the trials in one hall.

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "reorient/calibration/cylinder_calibration.hpp"
 #include "reorient/enum_names.hpp"
 #include "reorient/config/robot_config.hpp"
 #include "reorient/geometry/pose2.hpp"
@@ -175,6 +176,17 @@ struct Scenario {
   /// calibration.md) from the line pixels its vision reports during training (these levels) at the poses
   /// its localization then holds, and uses the result in the trial. Absent: the nominal mount.
   std::optional<sim::LinePixelParams> calibrate;
+  /// The robot fits its histogram cylinder at the end of a walking training (calibration::
+  /// calibrate_cylinder, docs/calibration.md) from every `view_stride`-th training image at the pose its
+  /// localization then held, after the camera's calibration when there is one, and learns the
+  /// background again on the fitted cylinder from all the training's images
+  /// (ReorientingLocalization::relearn_background). A refused fit keeps the configured cylinder and its
+  /// background. Absent: the configured cylinder.
+  struct CylinderFit {
+    int view_stride{3};  ///< >= 1
+    calibration::CylinderCalibrationParams params{};
+  };
+  std::optional<CylinderFit> calibrate_cylinder;
   /// The world's camera offsets for every trial instead of the conditions' per-trial draw: degrees
   /// (yaw left, pitch down, roll clockwise seen from behind) and metres, as sim::CameraOffsets in
   /// those units. Absent: drawn from the trial's seed.

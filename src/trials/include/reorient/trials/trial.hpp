@@ -51,6 +51,15 @@ struct TrialResult {
   /// The world's camera offsets from the nominal mount in this trial (zero in the ideal world).
   sim::CameraOffsets camera_offsets;
   bool calibration_failed{false};
+  /// With Scenario::calibrate_cylinder: the fitted cylinder and the spread of the tiles' histograms
+  /// between the training's places under the configured and the fitted one (TileSpread::mean), or
+  /// empty when the fit refused the training's views (cylinder_fit_failed, the configured cylinder kept).
+  struct CylinderFit {
+    CylinderParams<double> cylinder;
+    double spread_before{0}, spread_after{0};
+  };
+  std::optional<CylinderFit> cylinder_fit;
+  bool cylinder_fit_failed{false};
   /// Frames of the trial phase that were run.
   int frames{0};
   /// The hall the trial stood in (TrialWorld::room).
