@@ -13,6 +13,7 @@ add_library(reorient_symmetry STATIC
   src/ros_grid_reader.cpp
   src/analyze.cpp
   src/landmarks.cpp
+  src/analysis/centre_candidates.cpp
   src/analysis/labelled_geometry.cpp
   src/analysis/nearest_geometry.cpp
   src/analysis/refine.cpp

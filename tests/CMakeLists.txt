@@ -43,6 +43,7 @@ reorient_test(symmetry_tests LIBS reorient::symmetry ${OpenCV_LIBS} SOURCES
   symmetry/readers_test.cpp
   symmetry/analyze_test.cpp
   symmetry/analyze_properties_test.cpp
+  symmetry/analyze_representation_test.cpp
   symmetry/bundled_maps_test.cpp)
 target_compile_definitions(symmetry_tests PRIVATE REORIENT_MAKE_MAPS="$<TARGET_FILE:reorient_make_maps>")
 add_dependencies(symmetry_tests reorient_make_maps)

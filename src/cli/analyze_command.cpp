@@ -46,6 +46,14 @@ nlohmann::json to_json(const MapSymmetry& s) {
   out["nearest_miss"] = s.nearest_miss ? nlohmann::json{{"rotation_order", s.nearest_miss->order},
                                                         {"residual", s.nearest_miss->residual}}
                                        : nlohmann::json(nullptr);
+  nlohmann::json misses = nlohmann::json::array();
+  for (const NearestMiss& m : s.nearest_misses) {
+    if (m.kind == NearestMiss::Kind::rotation)
+      misses.push_back({{"kind", "rotation"}, {"order", m.order}, {"residual", m.residual}});
+    else
+      misses.push_back({{"kind", "mirror"}, {"angle", m.angle}, {"residual", m.residual}});
+  }
+  out["nearest_misses"] = misses;
   return out;
 }
 
@@ -78,6 +86,10 @@ void print_human(const std::string& path, const MapSymmetry& s, bool default_tol
   if (s.nearest_miss)
     out << "nearest miss:   order " << s.nearest_miss->order << " rejected with residual " << s.nearest_miss->residual
         << " m > tolerance\n";
+  for (const NearestMiss& m : s.nearest_misses)
+    if (m.kind == NearestMiss::Kind::mirror)
+      out << "missed mirror:  at " << std::setprecision(3) << degrees(m.angle) << "° with residual " << std::setprecision(4)
+          << m.residual << " m\n";
 }
 
 }  // namespace

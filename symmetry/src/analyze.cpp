@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "analysis/centre_candidates.hpp"
 #include "analysis/labelled_geometry.hpp"
 #include "analysis/nearest_geometry.hpp"
 #include "analysis/refine.hpp"
@@ -96,6 +97,82 @@ std::pair<SymmetryEstimate, double> polished(const NearestGeometry& nearest, con
 
 bool same_axis(double a, double b, double tol) { return std::abs(std::remainder(a - b, kPi)) <= tol; }
 
+/// An axis direction in [0, π).
+double axis_angle(double a) {
+  const double r = std::fmod(a, kPi);
+  return r < 0 ? r + kPi : r;
+}
+
+struct MirrorSearch {
+  std::optional<SymmetryEstimate> estimate;  ///< the rotations with their n axes, when D_n holds
+  std::vector<NearestMiss> misses;           ///< otherwise the axes that did not hold (for n ≥ 2)
+};
+
+/// The mirror axes about `center` that, with the rotations of `rotations` (C_n), make a group: none or
+/// exactly n, spaced π/n (a D_n has no other). Candidates from the angular histogram are polished one by
+/// one; the first that holds fixes the closure b + kπ/n, which is then polished jointly with the
+/// rotations and accepted only as a whole. For n = 1 the best single axis is kept, the others missed.
+MirrorSearch mirror_group(const NearestGeometry& nearest, const analysis::LabelledGeometry& geometry,
+                          const SymmetryEstimate& rotations, const Eigen::Vector2d& center, double eps,
+                          double match_radius, double radius) {
+  const int n = rotations.order;
+  const double coarse_mirror = match_radius;
+  const double angular_tol = std::max(eps / std::max(radius, eps), kPi / kBins);
+  MirrorSearch out;
+  struct Axis {
+    SymmetryEstimate estimate;  // order 1, the axis polished on its own
+    double residual;
+    double angle() const { return estimate.mirror_angles.front(); }
+  };
+  std::vector<Axis> axes;  // the axes holding on their own
+  for (double beta : mirror_candidates(geometry, center, static_cast<std::size_t>(4 * std::max(n, 2) + 8))) {
+    if (std::any_of(axes.begin(), axes.end(), [&](const Axis& a) { return same_axis(a.angle(), beta, 2 * angular_tol); })) continue;
+    if (nearest.residual(PlaneIsometry::reflection(center, beta), coarse_mirror) > coarse_mirror) continue;
+    // Polished on its own with a free point on it: with noise, the centre fitted to the rotations can
+    // leave a true axis just outside ε; the joint polish below reconciles both.
+    const auto [single, r] = polished(nearest, {center, 1, {beta}}, eps, match_radius);
+    if (r > eps) continue;
+    if (std::none_of(axes.begin(), axes.end(), [&](const Axis& a) { return same_axis(a.angle(), single.mirror_angles.front(), angular_tol); }))
+      axes.push_back(Axis{single, r});
+    if (n > 1 || axes.size() >= 4) break;  // n ≥ 2: one axis fixes the closure
+  }
+  if (axes.empty()) return out;
+
+  if (n == 1) {
+    // Two axes would compose to a rotation, which the rotation search rejected: the best one is kept,
+    // the others are misses.
+    const auto best = std::min_element(axes.begin(), axes.end(), [](const Axis& a, const Axis& b) { return a.residual < b.residual; });
+    out.estimate = best->estimate;
+    out.estimate->mirror_angles.front() = axis_angle(best->angle());
+    for (auto it = axes.begin(); it != axes.end(); ++it)
+      if (it != best) out.misses.push_back(NearestMiss{NearestMiss::Kind::mirror, 0, axis_angle(it->angle()), it->residual});
+    return out;
+  }
+
+  SymmetryEstimate closure{rotations.center, n, {}};
+  for (int k = 0; k < n; ++k) closure.mirror_angles.push_back(axes.front().angle() + kPi * k / n);
+  const auto [joint, r] = polished(nearest, closure, eps, match_radius);
+  if (r <= eps) {
+    // Spaced exactly π/n about the joint fit's mean direction, when that still holds.
+    double offset = 0;
+    for (int k = 0; k < n; ++k)
+      offset += std::remainder(joint.mirror_angles[static_cast<std::size_t>(k)] - kPi * k / n - joint.mirror_angles[0], kPi);
+    SymmetryEstimate spaced{joint.center, n, {}};
+    for (int k = 0; k < n; ++k) spaced.mirror_angles.push_back(axis_angle(joint.mirror_angles[0] + offset / n + kPi * k / n));
+    const double rs = estimate_residual(nearest, spaced, eps);
+    SymmetryEstimate kept = rs <= eps ? spaced : joint;
+    for (double& b : kept.mirror_angles) b = axis_angle(b);
+    out.estimate = kept;
+    return out;
+  }
+  for (double b : closure.mirror_angles)
+    out.misses.push_back(NearestMiss{NearestMiss::Kind::mirror, 0, axis_angle(b),
+                                     nearest.residual(PlaneIsometry::reflection(rotations.center, b),
+                                                      std::numeric_limits<double>::infinity())});
+  std::sort(out.misses.begin(), out.misses.end(), [](const NearestMiss& a, const NearestMiss& b) { return a.angle < b.angle; });
+  return out;
+}
+
 }  // namespace
 
 void AnalyzeParams::validate() const {
@@ -130,11 +207,14 @@ MapSymmetry analyze(const Map& map, const AnalyzeParams& params) {
   const NearestGeometry nearest(geometry);
   const Eigen::Vector2d c0 = geometry.centroid;
   const double radius = geometry.radius;
-  // The centroid is only as good as the map's symmetry; coarse tests allow for its error and for the
+  // A hypothesis is only as good as the map's symmetry; coarse tests allow for its error and for the
   // histogram's angular quantisation before refinement tightens everything to ε.
   const double coarse = 3 * eps;
-  const double coarse_mirror = coarse + 2 * radius * kPi / kBins;
-  const double match_radius = coarse_mirror;
+  const std::vector<Eigen::Vector2d> centres = analysis::centre_candidates(geometry, 0.25 * eps);
+  // The map's extent about a hypothesis bounds how far a small turn of an axis moves it.
+  const auto match_radius_about = [&](const Eigen::Vector2d& c) {
+    return coarse + 2 * (radius + (c - c0).norm()) * kPi / kBins;
+  };
 
   SymmetryEstimate found{c0, 1, {}};
   const int max_order = params.max_order;
@@ -147,59 +227,63 @@ MapSymmetry analyze(const Map& map, const AnalyzeParams& params) {
   if (radius <= eps) {
     result.continuous = true;
     found.order = max_order;
-  } else if (generic_residual(c0, coarse) <= coarse) {
-    SymmetryEstimate e = analysis::refine(nearest, {c0, max_order, {}}, eps, match_radius);
-    if (generic_residual(e.center, eps) <= eps) {
-      result.continuous = true;
-      found = e;
+  } else {
+    for (const Eigen::Vector2d& c : centres) {
+      if (generic_residual(c, coarse) > coarse) continue;
+      SymmetryEstimate e = analysis::refine(nearest, {c, max_order, {}}, eps, match_radius_about(c));
+      if (generic_residual(e.center, eps) <= eps) {
+        result.continuous = true;
+        found = e;
+        break;
+      }
     }
   }
 
   if (!result.continuous) {
-    std::optional<std::pair<SymmetryEstimate, double>> miss;
-    for (int n = max_order; n >= 2; --n) {
-      if (nearest.residual(PlaneIsometry::rotation(c0, 2 * kPi / n), coarse) > coarse) continue;
-      const auto [e, r] = polished(nearest, {c0, n, {}}, eps, match_radius);
-      if (r <= eps) {
-        found = e;
-        miss.reset();
-        break;
+    // The highest order about any hypothesis; a hypothesis within the coarse test of the centre already
+    // found only repeats it. Per rejected order, its closest estimate.
+    std::vector<std::pair<SymmetryEstimate, double>> misses;
+    for (const Eigen::Vector2d& c : centres) {
+      if (found.order > 1 && (c - found.center).norm() <= coarse) continue;
+      for (int n = max_order; n > found.order; --n) {
+        if (nearest.residual(PlaneIsometry::rotation(c, 2 * kPi / n), coarse) > coarse) continue;
+        const auto [e, r] = polished(nearest, {c, n, {}}, eps, match_radius_about(c));
+        if (r <= eps) {
+          found = e;
+          break;
+        }
+        const auto same = std::find_if(misses.begin(), misses.end(), [&](const auto& m) { return m.first.order == n; });
+        if (same == misses.end()) misses.emplace_back(e, r);
+        else if (r < same->second) *same = std::make_pair(e, r);
       }
-      if (!miss || r < miss->second) miss = std::make_pair(e, r);
     }
-    if (miss)
-      result.nearest_miss = RejectedSymmetry{miss->first.order,
-                                             estimate_residual(nearest, miss->first, std::numeric_limits<double>::infinity())};
+    misses.erase(std::remove_if(misses.begin(), misses.end(), [&](const auto& m) { return m.first.order <= found.order; }),
+                 misses.end());
+    std::sort(misses.begin(), misses.end(), [](const auto& a, const auto& b) { return a.first.order > b.first.order; });
+    for (const auto& [e, r] : misses) {
+      const double full = estimate_residual(nearest, e, std::numeric_limits<double>::infinity());
+      result.nearest_misses.push_back(NearestMiss{NearestMiss::Kind::rotation, e.order, 0.0, full});
+      if (!result.nearest_miss || full < result.nearest_miss->residual) result.nearest_miss = RejectedSymmetry{e.order, full};
+    }
   }
 
-  // Mirror axes pass through the rotation centre (or, for n = 1, through the centroid). A continuous map
+  // Mirror axes pass through the rotation centre (for n = 1 through some hypothesis). A continuous map
   // has a continuum of them if any: one generic reflection tells which.
   if (result.continuous) {
     result.continuous_mirror =
         nearest.residual(PlaneIsometry::reflection(found.center, kGenericFraction), eps) <= eps;
   } else {
-    const double angular_tol = std::max(eps / std::max(radius, eps), kPi / kBins);
-    std::vector<double> axes;
-    for (double beta : mirror_candidates(geometry, found.center, static_cast<std::size_t>(4 * max_order + 8))) {
-      if (std::any_of(axes.begin(), axes.end(), [&](double a) { return same_axis(a, beta, 2 * angular_tol); })) continue;
-      if (nearest.residual(PlaneIsometry::reflection(found.center, beta), coarse_mirror) > coarse_mirror) continue;
-      // The axis is polished on its own with a free point on it: with noise, the centre fitted to the
-      // rotations can leave a true axis just outside ε; the joint polish below reconciles both.
-      const auto [single, r] = polished(nearest, {found.center, 1, {beta}}, eps, match_radius);
-      if (r > eps) continue;
-      const double b = single.mirror_angles.front();
-      if (std::none_of(axes.begin(), axes.end(), [&](double a) { return same_axis(a, b, angular_tol); })) axes.push_back(b);
-      if (axes.size() >= static_cast<std::size_t>(found.order)) break;  // D_n has exactly n axes
-    }
-    if (!axes.empty()) {
-      const auto [joint, r] = polished(nearest, {found.center, found.order, axes}, eps, match_radius);
-      if (r <= eps) {
-        found = joint;
-      } else {
-        // Keep the rotations' estimate and only the axes that hold on their own about its centre.
-        for (double b : axes)
-          if (nearest.residual(PlaneIsometry::reflection(found.center, b), eps) <= eps) found.mirror_angles.push_back(b);
+    const std::vector<Eigen::Vector2d> about = found.order > 1 ? std::vector<Eigen::Vector2d>{found.center} : centres;
+    for (const Eigen::Vector2d& c : about) {
+      const MirrorSearch m = mirror_group(nearest, geometry, found, c, eps, match_radius_about(c), radius + (c - c0).norm());
+      if (m.estimate) {
+        found = *m.estimate;
+        result.nearest_misses.insert(result.nearest_misses.end(), m.misses.begin(), m.misses.end());
+        break;
       }
+      // For n ≥ 2 the centre is fixed and its misses are the answer; for n = 1 a hypothesis without any
+      // axis says nothing.
+      if (found.order > 1) result.nearest_misses.insert(result.nearest_misses.end(), m.misses.begin(), m.misses.end());
     }
   }
   std::sort(found.mirror_angles.begin(), found.mirror_angles.end());

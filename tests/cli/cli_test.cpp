@@ -75,6 +75,28 @@ TEST_CASE("analyze: centre is null without rotational symmetry, tolerance is hon
   CHECK(j.at("tolerance").get<double>() == Approx(0.02));
 }
 
+TEST_CASE("analyze --json lists the nearest misses above the order found", "[cli]") {
+  const auto dir = std::filesystem::temp_directory_path() / "reorient_cli_misses";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream f(dir / "rectangle.wkt");
+    f << "POLYGON ((-5 -5.15, 5 -5.15, 5 5.15, -5 5.15, -5 -5.15))\n";
+  }
+  const Run r = run("analyze '" + (dir / "rectangle.wkt").string() + "' --json --tolerance 0.1", false);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j.at("rotation_order") == 2);
+  CHECK(j.at("mirror_axes").size() == 2);
+  bool quarter_turn = false;
+  for (const auto& m : j.at("nearest_misses")) {
+    REQUIRE(m.contains("kind"));
+    REQUIRE(m.contains("residual"));
+    if (m.at("kind") == "rotation" && m.at("order") == 4) quarter_turn = m.at("residual").get<double>() > 0.1;
+  }
+  CHECK(quarter_turn);
+  CHECK(j.at("nearest_miss").at("rotation_order") == 4);
+}
+
 TEST_CASE("analyze: human-readable report names the group", "[cli]") {
   const Run r = run("analyze examples/maps/hexagon_arena.geojson");
   REQUIRE(r.status == 0);

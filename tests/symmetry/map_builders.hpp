@@ -1,6 +1,7 @@
 #pragma once
 // Generated maps for the analysis tests: regular polygons, replicated random wedges, rigid motions.
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -96,6 +97,74 @@ inline Map jittered(Map map, double amplitude, unsigned seed) {
     for (auto& p : e.polygon.outer) jit(p);
     for (auto& h : e.polygon.holes)
       for (auto& p : h) jit(p);
+  }
+  return map;
+}
+
+/// Applies `f` to every vertex sequence of the map: polylines, outer rings and holes.
+template <class F>
+Map with_vertex_lists(Map map, F&& f) {
+  for (MapElement& e : map.elements) {
+    if (e.kind == MapElement::Kind::Polyline) f(e.vertices, false);
+    if (e.kind == MapElement::Kind::Polygon) {
+      f(e.polygon.outer, true);
+      for (auto& h : e.polygon.holes) f(h, true);
+    }
+  }
+  return map;
+}
+
+/// Every polyline and ring run the other way.
+inline Map reversed(Map map) {
+  return with_vertex_lists(std::move(map), [](std::vector<Eigen::Vector2d>& v, bool) { std::reverse(v.begin(), v.end()); });
+}
+
+/// Every ring starting `k` vertices later.
+inline Map ring_starts_moved(Map map, int k) {
+  return with_vertex_lists(std::move(map), [k](std::vector<Eigen::Vector2d>& v, bool ring) {
+    if (ring && !v.empty()) std::rotate(v.begin(), v.begin() + (k % static_cast<int>(v.size())), v.end());
+  });
+}
+
+/// Every edge split in two at its midpoint.
+inline Map subdivided(Map map) {
+  return with_vertex_lists(std::move(map), [](std::vector<Eigen::Vector2d>& v, bool ring) {
+    std::vector<Eigen::Vector2d> out;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      out.push_back(v[i]);
+      if (i + 1 < v.size()) out.push_back(0.5 * (v[i] + v[i + 1]));
+      else if (ring) out.push_back(0.5 * (v[i] + v.front()));
+    }
+    v = std::move(out);
+  });
+}
+
+/// One vertex of every polyline and ring repeated `times` times in place (a hand-drawn map's stutter).
+inline Map stuttered(Map map, int times, unsigned seed) {
+  std::mt19937 rng(seed);
+  return with_vertex_lists(std::move(map), [&](std::vector<Eigen::Vector2d>& v, bool) {
+    if (v.empty()) return;
+    const auto at = std::uniform_int_distribution<std::size_t>(0, v.size() - 1)(rng);
+    v.insert(v.begin() + static_cast<std::ptrdiff_t>(at), static_cast<std::size_t>(times), v[at]);
+  });
+}
+
+/// Labels renamed one to one, and the elements in another order.
+inline Map renamed_and_shuffled(Map map, unsigned seed) {
+  for (MapElement& e : map.elements) e.label = "renamed/" + e.label + "/" + std::to_string(e.label.size());
+  std::mt19937 rng(seed);
+  std::shuffle(map.elements.begin(), map.elements.end(), rng);
+  return map;
+}
+
+/// The map seen in a mirror: y → −y (an improper rigid motion).
+inline Map mirrored(Map map) {
+  auto flip = [](Eigen::Vector2d& p) { p.y() = -p.y(); };
+  for (MapElement& e : map.elements) {
+    for (auto& p : e.vertices) flip(p);
+    for (auto& p : e.polygon.outer) flip(p);
+    for (auto& h : e.polygon.holes)
+      for (auto& p : h) flip(p);
   }
   return map;
 }

@@ -4,13 +4,37 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <utility>
 
 namespace reorient::analysis {
 
 namespace {
 
-void add_ring(LabelGeometry& g, const Ring& ring) {
-  for (std::size_t i = 0; i < ring.size(); ++i) g.segments.push_back({ring[i], ring[(i + 1) % ring.size()]});
+void add_ring(std::vector<Segment>& out, const Ring& ring) {
+  for (std::size_t i = 0; i < ring.size(); ++i) out.push_back({ring[i], ring[(i + 1) % ring.size()]});
+}
+
+/// The element's edges of non-zero length; an element without any (every vertex at one place) is the
+/// point it collapsed to.
+void add_edges(LabelGeometry& g, const std::vector<Segment>& edges) {
+  const std::size_t before = g.segments.size();
+  for (const Segment& s : edges)
+    if ((s.b - s.a).norm() > 0) g.segments.push_back(s);
+  if (g.segments.size() == before && !edges.empty()) g.points.push_back(edges.front().a);
+}
+
+/// Twice the signed area of a ring and the area-weighted sum of its triangles' centroids (× 6 A).
+std::pair<double, Eigen::Vector2d> ring_moments(const Ring& ring) {
+  double a2 = 0;
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Eigen::Vector2d& p = ring[i];
+    const Eigen::Vector2d& q = ring[(i + 1) % ring.size()];
+    const double cross = p.x() * q.y() - q.x() * p.y();
+    a2 += cross;
+    c += cross * (p + q);
+  }
+  return {a2, c};
 }
 
 }  // namespace
@@ -25,30 +49,43 @@ LabelledGeometry make_labelled_geometry(const Map& map, double spacing, std::siz
     return out.labels[static_cast<std::size_t>(it->second)];
   };
 
+  double area = 0;
+  Eigen::Vector2d area_moment = Eigen::Vector2d::Zero();
+  std::vector<Segment> edges;
   for (const MapElement& e : map.elements) {
     LabelGeometry& g = label_of(e.label);
+    edges.clear();
     switch (e.kind) {
       case MapElement::Kind::Point:
         g.points.push_back(e.vertices.front());
         break;
       case MapElement::Kind::Polyline:
-        for (std::size_t i = 0; i + 1 < e.vertices.size(); ++i) g.segments.push_back({e.vertices[i], e.vertices[i + 1]});
+        for (std::size_t i = 0; i + 1 < e.vertices.size(); ++i) edges.push_back({e.vertices[i], e.vertices[i + 1]});
+        add_edges(g, edges);
         break;
-      case MapElement::Kind::Polygon:
-        add_ring(g, e.polygon.outer);
-        for (const Ring& h : e.polygon.holes) add_ring(g, h);
+      case MapElement::Kind::Polygon: {
+        add_ring(edges, e.polygon.outer);
+        for (const Ring& h : e.polygon.holes) add_ring(edges, h);
+        add_edges(g, edges);
+        // The outer ring's area less the holes', whichever way each ring runs.
+        const auto [a2, m] = ring_moments(e.polygon.outer);
+        const double sign = a2 < 0 ? -1.0 : 1.0;
+        double element_a2 = sign * a2;
+        Eigen::Vector2d element_m = sign * m;
+        for (const Ring& h : e.polygon.holes) {
+          const auto [ha2, hm] = ring_moments(h);
+          const double hs = ha2 < 0 ? -1.0 : 1.0;
+          element_a2 -= hs * ha2;
+          element_m -= hs * hm;
+        }
+        area += element_a2;
+        area_moment += element_m;
         break;
+      }
     }
   }
-  // Zero-length segments carry no shape; a polyline that collapsed entirely is kept as a point.
-  for (LabelGeometry& g : out.labels) {
-    std::vector<Segment> kept;
-    for (const Segment& s : g.segments) {
-      if ((s.b - s.a).norm() > 0) kept.push_back(s);
-      else g.points.push_back(s.a);
-    }
-    g.segments.swap(kept);
-  }
+  // Σ 6A·c over twice the areas: the centroid is moment / (3 · 2A).
+  if (area > 0) out.area_centroid = area_moment / (3 * area);
 
   double length = 0, total_weight = 0;
   Eigen::Vector2d weighted = Eigen::Vector2d::Zero();

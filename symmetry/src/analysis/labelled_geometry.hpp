@@ -3,6 +3,7 @@
 // geometry that bounds the Hausdorff residual (see docs/map-analysis.md).
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,12 @@ struct LabelledGeometry {
   double sample_spacing{0};
   /// Length-weighted centroid of segments and unit-weighted centroid of points: invariant under every
   /// label-preserving isometry of the map, so the rotation centre and every mirror axis pass through it.
+  /// A repeated vertex adds nothing (a zero-length edge is dropped; only an element that collapses to
+  /// one place becomes a point).
   Eigen::Vector2d centroid{Eigen::Vector2d::Zero()};
+  /// Area-weighted centroid of the polygons' areas (holes cut out); empty without polygons of area.
+  /// Unmoved by repeated vertices, split edges or a ring's start and direction.
+  std::optional<Eigen::Vector2d> area_centroid;
   /// Largest distance of any vertex from the centroid.
   double radius{0};
   std::size_t element_count{0};

@@ -3,13 +3,16 @@
 /// analyze(): the symmetry group of a 2-D map — rotation order n, centre, mirror axes — within a
 /// metric tolerance ε, refined by least squares.
 ///
-/// A candidate isometry g is a symmetry when the Hausdorff distance between g(M) and M, taken per label
+/// The rotation centre is searched about several centre hypotheses (analysis/centre_candidates.hpp), so
+/// that a repeated vertex, a doubled wall or a stray element that moves one of them does not hide the
+/// symmetry. A candidate isometry g is a symmetry when the Hausdorff distance between g(M) and M, taken per label
 /// (every element must land on geometry of its own label), is at most ε. The test is a maximum, never
 /// an average: one door gap or one unique landmark must break a symmetry however large the rest of the
 /// map is. docs/map-analysis.md describes the algorithm, its guarantees and its complexity.
 
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 #include "reorient/map/map.hpp"
 #include "reorient/symmetry/symmetry_group.hpp"
@@ -37,6 +40,17 @@ struct RejectedSymmetry {
   double residual{0};
 };
 
+/// A group element that was tried and did not hold within ε: a rotation order above the one found (it
+/// passed the coarse test about some centre hypothesis, then failed after refinement), or a mirror axis
+/// the group's closure needed and the data did not support.
+struct NearestMiss {
+  enum class Kind { rotation, mirror };
+  Kind kind{Kind::rotation};
+  int order{0};      ///< rotation: the order rejected
+  double angle{0};   ///< mirror: the axis direction, rad in [0, π)
+  double residual{0};  ///< Hausdorff residual after refinement (metres)
+};
+
 struct MapSymmetry {
   /// C_n with its centre and the mirror axes found. For n = 1 the centre is the map's centroid, which
   /// every mirror axis passes through; it is not a rotation centre.
@@ -53,9 +67,14 @@ struct MapSymmetry {
   /// Effective sample spacing (metres); residuals are exact to within half of it.
   double sample_spacing{0};
   std::size_t elements{0};
-  /// The rejected rotation order that came closest (smallest residual), if any passed the coarse test:
-  /// explains "why not symmetric" on near-symmetric maps. Only reported when a larger order was not found.
+  /// The rejected rotation order above the one found that came closest (smallest residual), if any
+  /// passed the coarse test: explains "why not more symmetric" on near-symmetric maps (a nearly square
+  /// rectangle: C_2 found, order 4 missed).
   std::optional<RejectedSymmetry> nearest_miss;
+  /// Every rejected rotation order above the one found (descending), then every mirror axis of D_n that
+  /// did not hold (by angle) when the group has none: the group itself is always closed — no mirror
+  /// axes or exactly n, spaced π/n through the centre.
+  std::vector<NearestMiss> nearest_misses;
 };
 
 /// 0.5 % of the bounding-box diagonal, at least two raster cells for grid maps, at least 1 µm.

@@ -1,0 +1,135 @@
+#include "analysis/centre_candidates.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <optional>
+#include <tuple>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Min_circle_2.h>
+#include <CGAL/Min_circle_2_traits_2.h>
+#include <CGAL/Random.h>
+#include <CGAL/convex_hull_2.h>
+#include <Eigen/Geometry>
+
+#include "reorient/geometry/angle.hpp"
+
+namespace reorient::analysis {
+
+namespace {
+
+/// Labels with at most this many points are "rare": each pair of their points may be twins.
+constexpr std::size_t kRarePoints = 6;
+/// Rotation orders whose centre a pair of twin points implies (beyond the half turn's midpoint).
+constexpr int kPairOrders = 8;
+
+/// The centre of the smallest circle holding every vertex: fixed by every isometry of the map, and moved
+/// only by what changes the map's outline (not by anything inside it). Computed on the convex hull
+/// (robust predicates), the circle itself with exact constructions.
+Eigen::Vector2d enclosing_circle_centre(const LabelledGeometry& g) {
+  using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
+  std::vector<Epick::Point_2> vertices, hull;
+  for (const LabelGeometry& l : g.labels) {
+    for (const Segment& s : l.segments) {
+      vertices.emplace_back(s.a.x(), s.a.y());
+      vertices.emplace_back(s.b.x(), s.b.y());
+    }
+    for (const Eigen::Vector2d& p : l.points) vertices.emplace_back(p.x(), p.y());
+  }
+  CGAL::convex_hull_2(vertices.begin(), vertices.end(), std::back_inserter(hull));
+  std::vector<Epeck::Point_2> exact;
+  for (const auto& p : hull) exact.emplace_back(p.x(), p.y());
+  // Sorted, and a fixed generator: the same outline gives the same circle whatever the vertex order.
+  std::sort(exact.begin(), exact.end(), [](const Epeck::Point_2& a, const Epeck::Point_2& b) {
+    return CGAL::compare_xy(a, b) == CGAL::SMALLER;
+  });
+  CGAL::Random random(12345);
+  const CGAL::Min_circle_2<CGAL::Min_circle_2_traits_2<Epeck>> circle(exact.begin(), exact.end(), true, random);
+  const auto c = circle.circle().center();
+  return {CGAL::to_double(c.x()), CGAL::to_double(c.y())};
+}
+
+/// The length-weighted centroid of a label's segments and the mean of its points, weighted together as
+/// LabelledGeometry::centroid weighs them; empty for a label without either.
+std::optional<Eigen::Vector2d> label_centroid(const LabelGeometry& l) {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  double weight = 0;
+  for (const Segment& s : l.segments) {
+    const double len = (s.b - s.a).norm();
+    sum += len * 0.5 * (s.a + s.b);
+    weight += len;
+  }
+  for (const Eigen::Vector2d& p : l.points) {
+    sum += p;
+    weight += 1;
+  }
+  if (weight <= 0) return std::nullopt;
+  return sum / weight;
+}
+
+/// The centres c for which the rotation by `angle` about c takes p to q.
+Eigen::Vector2d rotation_centre(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double angle) {
+  // q − c = R(p − c)  ⇔  (I − R) c = q − R p; I − R is invertible for angle ≠ 0.
+  const Eigen::Matrix2d r = Eigen::Rotation2Dd(angle).toRotationMatrix();
+  return (Eigen::Matrix2d::Identity() - r).inverse() * (q - r * p);
+}
+
+bool lex_less(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return std::make_tuple(a.x(), a.y()) < std::make_tuple(b.x(), b.y());
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> centre_candidates(const LabelledGeometry& g, double merge_distance) {
+  std::vector<Eigen::Vector2d> ordered{g.centroid};
+  bool any_vertex = false;
+  for (const LabelGeometry& l : g.labels) any_vertex = any_vertex || !l.segments.empty() || !l.points.empty();
+  if (any_vertex) ordered.push_back(enclosing_circle_centre(g));
+  if (g.area_centroid) ordered.push_back(*g.area_centroid);
+
+  // Per label, and from the rare labels' point pairs: in coordinate order, so that neither the labels'
+  // names nor the elements' order decide which of two equally good candidates is tried first.
+  std::vector<Eigen::Vector2d> labelled, pairs;
+  for (const LabelGeometry& l : g.labels) {
+    if (g.labels.size() > 1)
+      if (const auto c = label_centroid(l)) labelled.push_back(*c);
+    if (l.points.size() < 2 || l.points.size() > kRarePoints) continue;
+    for (std::size_t i = 0; i < l.points.size(); ++i)
+      for (std::size_t j = i + 1; j < l.points.size(); ++j) {
+        const Eigen::Vector2d& p = l.points[i];
+        const Eigen::Vector2d& q = l.points[j];
+        if ((q - p).norm() <= merge_distance) continue;
+        pairs.push_back(0.5 * (p + q));
+        for (int n = 3; n <= kPairOrders; ++n) {
+          pairs.push_back(rotation_centre(p, q, 2 * pi_v<double> / n));
+          pairs.push_back(rotation_centre(p, q, -2 * pi_v<double> / n));
+        }
+      }
+  }
+  std::sort(labelled.begin(), labelled.end(), lex_less);
+  std::sort(pairs.begin(), pairs.end(), lex_less);
+  ordered.insert(ordered.end(), labelled.begin(), labelled.end());
+  // The bounding box's centre is a symmetry centre for even orders only (a triangle's box is not
+  // centred on it), so it comes after every source that holds for all orders.
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const Sample& s : g.samples) {
+    lo = lo.cwiseMin(s.p);
+    hi = hi.cwiseMax(s.p);
+  }
+  if (!g.samples.empty()) ordered.push_back(0.5 * (lo + hi));
+  ordered.insert(ordered.end(), pairs.begin(), pairs.end());
+
+  std::vector<Eigen::Vector2d> out;
+  for (const Eigen::Vector2d& c : ordered) {
+    if (!c.allFinite()) continue;
+    if (std::none_of(out.begin(), out.end(), [&](const Eigen::Vector2d& o) { return (o - c).norm() <= merge_distance; }))
+      out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace reorient::analysis

@@ -1,0 +1,22 @@
+#pragma once
+// Where the rotation centre of a map may be: points that every label-preserving isometry of the map
+// fixes, each from a source that a different kind of defect disturbs (docs/map-analysis.md, "Centre
+// hypotheses").
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "analysis/labelled_geometry.hpp"
+
+namespace reorient::analysis {
+
+/// Candidates in a fixed order (a map gives the same list however its elements, vertices and labels are
+/// ordered or named): the length-weighted centroid first, then the centre of the minimum enclosing
+/// circle of all vertices, the area centroid of the polygons, each label's own centroid, the centre of the
+/// bounding box, and the centres implied by pairs of points of a rare label (a label with few points:
+/// a goal, a door, a landmark — the midpoint of a pair for a half turn, the two apexes for a 1/3 … 1/8
+/// turn). A candidate within `merge_distance` of an earlier one is dropped.
+std::vector<Eigen::Vector2d> centre_candidates(const LabelledGeometry& g, double merge_distance);
+
+}  // namespace reorient::analysis
