@@ -1,4 +1,4 @@
-// `reorient analyze MAP [--tolerance METRES] [--max-order N] [--json]`: the symmetry group of a map.
+// `reorient analyze MAP [--tolerance METRES] [--max-order N] [--min-blob CELLS] [--json]`: the symmetry group of a map.
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -21,6 +21,7 @@ struct AnalyzeOptions {
   std::string map;
   double tolerance{0};
   int max_order{AnalyzeParams{}.max_order};
+  int min_blob{GridReadParams{}.min_blob_cells};
   bool json{false};
 };
 
@@ -105,16 +106,29 @@ std::function<int()> add_analyze_command(CLI::App& app) {
   cmd->add_option("--max-order", opt->max_order,
                   "Largest rotation order searched; finer symmetry is reported as continuous")
       ->capture_default_str();
+  cmd->add_option("--min-blob", opt->min_blob,
+                  "ROS grids: occupied blobs of fewer cells are speckle and dropped (1 keeps every cell)")
+      ->capture_default_str();
   cmd->add_flag("--json", opt->json, "Print one JSON object instead of the human-readable report");
   return [opt, cmd]() {
-    const Map map = load_map(opt->map);
+    GridReadParams grid;
+    grid.min_blob_cells = opt->min_blob;
+    const Map map = load_map(opt->map, grid);
     AnalyzeParams params;
     const bool user_tolerance = cmd->count("--tolerance") > 0;
     if (user_tolerance) params.tolerance = opt->tolerance;
     params.max_order = opt->max_order;
     const MapSymmetry s = analyze(map, params);
-    if (opt->json) std::cout << to_json(s).dump() << "\n";
-    else print_human(opt->map, s, !user_tolerance, std::cout);
+    if (opt->json) {
+      nlohmann::json j = to_json(s);
+      j["speckle"] = {{"blobs", map.speckle_blobs}, {"cells", map.speckle_cells}};
+      std::cout << j.dump() << "\n";
+    } else {
+      print_human(opt->map, s, !user_tolerance, std::cout);
+      if (map.speckle_blobs > 0)
+        std::cout << "speckle:        " << map.speckle_blobs << " blobs (" << map.speckle_cells
+                  << " cells) smaller than " << opt->min_blob << " cells dropped\n";
+    }
     return static_cast<int>(kOk);
   };
 }

@@ -129,7 +129,12 @@ Map transformed(const Map& map, double angle, const Eigen::Vector2d& t) {
   return out;
 }
 
-Map load_map(const std::string& path) {
+void GridReadParams::validate() const {
+  REORIENT_CHECK(min_blob_cells >= 1 && min_blob_cells <= 1000000,
+                 "GridReadParams: min_blob_cells must be in [1, 1000000], got ", min_blob_cells);
+}
+
+Map load_map(const std::string& path, const GridReadParams& grid) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(detail::concat(path, ": no such file (or not a regular file)"));
@@ -138,7 +143,7 @@ Map load_map(const std::string& path) {
                  [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
   if (ext == ".wkt") return read_wkt_file(path);
   if (ext == ".geojson" || ext == ".json") return read_geojson_file(path);
-  if (ext == ".yaml" || ext == ".yml") return read_ros_grid(path);
+  if (ext == ".yaml" || ext == ".yml") return read_ros_grid(path, grid);
   throw InputError(detail::concat(path, ": unsupported map extension '", ext,
                                   "'; supported: .wkt, .geojson, .json, .yaml, .yml (ROS map_server)"));
 }

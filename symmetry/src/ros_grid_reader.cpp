@@ -250,9 +250,34 @@ cv::Mat load_image(const std::string& yaml_path, const std::string& image_path) 
   return image;
 }
 
+/// Zeroes the 8-connected blobs of fewer than `min_cells` cells; returns how many blobs and cells.
+std::pair<std::size_t, std::size_t> remove_speckle(cv::Mat& mask, int min_cells) {
+  if (min_cells <= 1) return {0, 0};
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  std::vector<char> drop(static_cast<std::size_t>(n), 0);
+  std::size_t blobs = 0, cells = 0;
+  for (int k = 1; k < n; ++k) {  // 0 is the background
+    const int area = stats.at<int>(k, cv::CC_STAT_AREA);
+    if (area >= min_cells) continue;
+    drop[static_cast<std::size_t>(k)] = 1;
+    ++blobs;
+    cells += static_cast<std::size_t>(area);
+  }
+  if (blobs == 0) return {0, 0};
+  for (int r = 0; r < mask.rows; ++r) {
+    const int* l = labels.ptr<int>(r);
+    unsigned char* m = mask.ptr<unsigned char>(r);
+    for (int c = 0; c < mask.cols; ++c)
+      if (drop[static_cast<std::size_t>(l[c])]) m[c] = 0;
+  }
+  return {blobs, cells};
+}
+
 }  // namespace
 
-Map read_ros_grid(const std::string& yaml_path) {
+Map read_ros_grid(const std::string& yaml_path, const GridReadParams& params) {
+  params.validate();
   const YAML::Node root = load_yaml(yaml_path);
   const GridMeta meta = MetaReader(root, yaml_path).read();
 
@@ -262,9 +287,13 @@ Map read_ros_grid(const std::string& yaml_path) {
                                      : (std::filesystem::path(yaml_path).parent_path() / image_rel).string();
   const cv::Mat image = load_image(yaml_path, image_path);
 
-  const cv::Mat mask = occupied_mask(image, meta);
+  cv::Mat mask = occupied_mask(image, meta);
   if (cv::countNonZero(mask) == 0)
     throw InputError(detail::concat(yaml_path, ": no occupied cells in ", image_path));
+  const auto [speckle_blobs, speckle_cells] = remove_speckle(mask, params.min_blob_cells);
+  if (cv::countNonZero(mask) == 0)
+    throw InputError(detail::concat(yaml_path, ": every occupied cell of ", image_path, " is in a blob of fewer than ",
+                                    params.min_blob_cells, " cells (min_blob_cells); nothing is left"));
 
   // The zero border keeps contours of cells on the image edge closed; the offset undoes it.
   cv::Mat padded;
@@ -276,6 +305,8 @@ Map read_ros_grid(const std::string& yaml_path) {
   Map map;
   map.resolution = meta.resolution;
   map.source = yaml_path;
+  map.speckle_blobs = speckle_blobs;
+  map.speckle_cells = speckle_cells;
   const ContourTracer tracer(meta, image.rows);
   for (std::size_t k = 0; k < contours.size(); ++k) {
     if (hierarchy[k][3] != -1) continue;  // a hole; handled with its outer contour

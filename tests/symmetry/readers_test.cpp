@@ -39,7 +39,7 @@ TEST_CASE("load_map chooses the reader by extension", "[readers]") {
   const std::string json = dir.write("field.json", R"({"type":"FeatureCollection","features":[
       {"type":"Feature","geometry":{"type":"Point","coordinates":[5,6]},"properties":{"label":"goal"}}]})");
   cv::Mat img(4, 4, CV_8UC1, cv::Scalar(254));
-  img.at<unsigned char>(1, 1) = 0;
+  img(cv::Rect(1, 1, 2, 2)).setTo(0);  // a 4-cell blob: above the speckle size
   const std::string yaml = write_grid(dir, img);
   const std::string yml = dir.write("map.yml", std::string("image: map.pgm\n") + kGridKeys);
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +18,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "reader_support.hpp"
+#include "reorient/map/analyze.hpp"
 #include "reorient/map/map.hpp"
 #include "reorient/map/readers.hpp"
 
@@ -187,8 +189,10 @@ TEST_CASE("ROS grid: tiny contours become points and polylines while small block
   img(cv::Rect(8, 2, 6, 1)).setTo(0);              // 1-cell-wide straight wall → Polyline
   img(cv::Rect(15, 6, 2, 2)).setTo(0);             // 2×2 block → square, not a diagonal
   TempDir dir;
+  // Every cell kept: the single cell is a point, not speckle.
   const Map map = reorient::read_ros_grid(write_grid(dir, img, "resolution: 0.5\norigin: [-1, -2, 0]\nnegate: 0\n"
-                                                               "occupied_thresh: 0.65\nfree_thresh: 0.196\n"));
+                                                               "occupied_thresh: 0.65\nfree_thresh: 0.196\n"),
+                                          reorient::GridReadParams{1});
   REQUIRE(map.size() == 3);
   auto to_world = [](double c, double r) { return V2(-1 + (c + 0.5) * 0.5, -2 + (10 - r - 0.5) * 0.5); };
   int points = 0, polylines = 0, polygons = 0;
@@ -210,6 +214,58 @@ TEST_CASE("ROS grid: tiny contours become points and polylines while small block
   CHECK(polylines == 1);
   CHECK(polygons == 1);
   reorient::validate(map);
+}
+
+TEST_CASE("ROS grid: blobs smaller than min_blob_cells are speckle, dropped and counted", "[readers]") {
+  cv::Mat img = square_ring(0, 254);
+  img.at<unsigned char>(0, 0) = 0;               // one isolated cell
+  img(cv::Rect(18, 19, 2, 1)).setTo(0);          // two cells side by side
+  img.at<unsigned char>(10, 10) = 0;             // one cell in the hall
+  img(cv::Rect(9, 7, 2, 2)).setTo(0);            // a 2×2 pillar: 4 cells, kept
+  TempDir dir;
+  const std::string yaml = write_grid(dir, img);
+  const Map map = reorient::read_ros_grid(yaml);
+  CHECK(map.speckle_blobs == 3);
+  CHECK(map.speckle_cells == 4);
+  REQUIRE(map.size() == 2);  // the ring and the pillar
+  const Map all = reorient::read_ros_grid(yaml, reorient::GridReadParams{1});
+  CHECK(all.speckle_blobs == 0);
+  CHECK(all.size() == 5);
+  const Map coarse = reorient::read_ros_grid(yaml, reorient::GridReadParams{5});
+  CHECK(coarse.speckle_blobs == 4);
+  CHECK(coarse.size() == 1);
+  // Nothing left is an error that says why; bad parameters name the field.
+  cv::Mat dust(10, 10, CV_8UC1, cv::Scalar(254));
+  dust.at<unsigned char>(5, 5) = 0;
+  TempDir dust_dir;
+  CHECK_THROWS_WITH(reorient::read_ros_grid(write_grid(dust_dir, dust)), Contains("min_blob_cells"));
+  CHECK_THROWS_WITH(reorient::read_ros_grid(yaml, reorient::GridReadParams{0}), Contains("min_blob_cells"));
+}
+
+TEST_CASE("ROS grid: speckle does not break a square hall's symmetry", "[readers][analyze]") {
+  // A 10 m square hall at 5 cm, walls 4 cells thick, and 80 isolated occupied cells of scan noise.
+  cv::Mat img(220, 220, CV_8UC1, cv::Scalar(254));
+  img(cv::Rect(10, 10, 200, 200)).setTo(0);
+  img(cv::Rect(14, 14, 192, 192)).setTo(254);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> cell(20, 199);
+  for (int placed = 0; placed < 80;) {
+    const int r = cell(rng), c = cell(rng);
+    if (cv::countNonZero(img(cv::Rect(c - 1, r - 1, 3, 3)) != 254) > 0) continue;  // keep them isolated
+    img.at<unsigned char>(r, c) = 0;
+    ++placed;
+  }
+  TempDir dir;
+  const std::string yaml = write_grid(dir, img, "resolution: 0.05\norigin: [-5.5, -5.5, 0]\nnegate: 0\n"
+                                                "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  const reorient::MapSymmetry kept = reorient::analyze(reorient::read_ros_grid(yaml, reorient::GridReadParams{1}),
+                                                       reorient::AnalyzeParams{0.1});
+  CHECK(kept.group.order() == 1);
+  const Map cleaned = reorient::read_ros_grid(yaml);
+  CHECK(cleaned.speckle_blobs == 80);
+  const reorient::MapSymmetry s = reorient::analyze(cleaned, reorient::AnalyzeParams{0.1});
+  CHECK(s.group.order() == 4);
+  CHECK(s.group.mirror_axes().size() == 4);
 }
 
 TEST_CASE("ROS grid: walls on the image border and image paths", "[readers]") {

@@ -41,6 +41,9 @@ struct Map {
   double resolution{0};
   /// File or description the map came from.
   std::string source;
+  /// Occupied blobs the grid reader dropped as speckle (GridReadParams::min_blob_cells) and their cells;
+  /// zero for vector maps.
+  std::size_t speckle_blobs{0}, speckle_cells{0};
 
   std::size_t size() const { return elements.size(); }
   bool empty() const { return elements.empty(); }
@@ -60,7 +63,17 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> bounding_box(const Map& map);
 /// Applies a rigid motion x ↦ R(angle) x + t to every vertex (used by tests and map generators).
 Map transformed(const Map& map, double angle, const Eigen::Vector2d& t);
 
-/// Reads any supported map, choosing the reader by extension: .wkt, .geojson/.json, .yaml/.yml (ROS grid).
-Map load_map(const std::string& path);
+/// How an occupancy grid becomes geometry.
+struct GridReadParams {
+  /// Occupied blobs (8-connected) of fewer cells are speckle — the isolated cells of scan noise any SLAM
+  /// map has — and are dropped (counted in Map::speckle_blobs); 1 keeps every cell. In [1, 10⁶].
+  int min_blob_cells{3};
+  /// Throws InvalidArgument naming the bad field.
+  void validate() const;
+};
+
+/// Reads any supported map, choosing the reader by extension: .wkt, .geojson/.json, .yaml/.yml (ROS grid,
+/// read with `grid`).
+Map load_map(const std::string& path, const GridReadParams& grid = {});
 
 }  // namespace reorient

@@ -31,7 +31,9 @@ Map read_geojson_file(const std::string& path);
 /// optional mode: trinary | scale | raw) and its PGM/PNG image, relative to the YAML's folder.
 /// Occupied cells become polygons with holes (label "wall") traced with OpenCV contours through the
 /// centres of the boundary cells; a contour of one cell becomes a point, a one-cell-wide straight run a
-/// polyline. Map::resolution is set to the grid's resolution.
-Map read_ros_grid(const std::string& yaml_path);
+/// polyline. Occupied blobs smaller than `params.min_blob_cells` are dropped as speckle and counted in
+/// Map::speckle_blobs / speckle_cells. Map::resolution is set to the grid's resolution. Throws
+/// InvalidArgument for bad params.
+Map read_ros_grid(const std::string& yaml_path, const GridReadParams& params = {});
 
 }  // namespace reorient
