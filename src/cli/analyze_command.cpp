@@ -44,6 +44,7 @@ nlohmann::json to_json(const MapSymmetry& s) {
   out["continuous"] = s.continuous;
   out["continuous_mirror"] = s.continuous_mirror;
   out["sample_spacing"] = s.sample_spacing;
+  out["unknown_fraction"] = s.unknown_fraction;
   out["nearest_miss"] = s.nearest_miss ? nlohmann::json{{"rotation_order", s.nearest_miss->order},
                                                         {"residual", s.nearest_miss->residual}}
                                        : nlohmann::json(nullptr);
@@ -84,6 +85,9 @@ void print_human(const std::string& path, const MapSymmetry& s, bool default_tol
     out << "  through (" << a.point.x() << ", " << a.point.y() << ") at " << std::setprecision(3) << degrees(a.angle)
         << "°" << std::setprecision(4) << "\n";
   out << "residual:       " << s.residual << " m (largest Hausdorff distance over the symmetries found)\n";
+  if (s.unknown_fraction > 0)
+    out << "unknown:        " << std::setprecision(1) << 100 * s.unknown_fraction << std::setprecision(4)
+        << " % of the map lands on unknown cells under some symmetry (neither confirmed nor refuted)\n";
   if (s.nearest_miss)
     out << "nearest miss:   order " << s.nearest_miss->order << " rejected with residual " << s.nearest_miss->residual
         << " m > tolerance\n";

@@ -204,7 +204,8 @@ MapSymmetry analyze(const Map& map, const AnalyzeParams& params) {
   const analysis::LabelledGeometry geometry =
       analysis::make_labelled_geometry(map, params.sample_spacing_fraction * eps, params.max_samples);
   result.sample_spacing = geometry.sample_spacing;
-  const NearestGeometry nearest(geometry);
+  // Unknown cells within ε of where a sample lands may hide the geometry that would confirm it.
+  const NearestGeometry nearest(geometry, map.unknown ? &*map.unknown : nullptr, eps);
   const Eigen::Vector2d c0 = geometry.centroid;
   const double radius = geometry.radius;
   // A hypothesis is only as good as the map's symmetry; coarse tests allow for its error and for the
@@ -290,6 +291,9 @@ MapSymmetry analyze(const Map& map, const AnalyzeParams& params) {
 
   result.residual = result.continuous ? generic_residual(found.center, std::numeric_limits<double>::infinity())
                                       : estimate_residual(nearest, found, std::numeric_limits<double>::infinity());
+  if (map.unknown && !result.continuous)
+    for (const PlaneIsometry& t : analysis::isometries(found))
+      result.unknown_fraction = std::max(result.unknown_fraction, nearest.unknown_share(t));
   std::vector<MirrorAxisd> mirror_axes;
   for (double b : found.mirror_angles) mirror_axes.emplace_back(found.center, b);
   result.group = SymmetryGroupd(found.order, found.center, std::move(mirror_axes));

@@ -121,12 +121,27 @@ Map transformed(const Map& map, double angle, const Eigen::Vector2d& t) {
     for (auto& v : vertices) v = Eigen::Vector2d(c * v.x() - s * v.y() + t.x(), s * v.x() + c * v.y() + t.y());
   };
   Map out = map;
+  if (out.unknown) {
+    out.unknown->origin = Eigen::Vector2d(c * map.unknown->origin.x() - s * map.unknown->origin.y(),
+                                          s * map.unknown->origin.x() + c * map.unknown->origin.y()) + t;
+    out.unknown->yaw += angle;
+  }
   for (auto& e : out.elements) {
     move(e.vertices);
     move(e.polygon.outer);
     for (auto& hole : e.polygon.holes) move(hole);
   }
   return out;
+}
+
+std::optional<std::pair<int, int>> UnknownCells::cell_of(const Eigen::Vector2d& p) const {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const Eigen::Vector2d d = p - origin;
+  const double gx = (c * d.x() + s * d.y()) / resolution, gy = (-s * d.x() + c * d.y()) / resolution;
+  if (!(gx >= 0 && gy >= 0 && gx < width && gy < height)) return std::nullopt;
+  const int column = static_cast<int>(gx);
+  const int row = height - 1 - static_cast<int>(gy);
+  return std::make_pair(column, row);
 }
 
 void GridReadParams::validate() const {

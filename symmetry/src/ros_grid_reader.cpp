@@ -156,32 +156,33 @@ YAML::Node load_yaml(const std::string& yaml_path) {
   return root;
 }
 
-// map_server's occupancy rule, per pixel. Colour pixels are the plain mean of their colour channels (not
-// luminance), as map_server does; alpha is ignored.
-cv::Mat occupied_mask(const cv::Mat& image, const GridMeta& meta) {
+// map_server's occupancy rule, per pixel: occupied above occupied_thresh; unknown between the thresholds
+// in trinary mode and above 100 in raw mode. Colour pixels are the plain mean of their colour channels
+// (not luminance), as map_server does; alpha is ignored. Fills `occupied` and `unknown` (255 = yes).
+void cell_states(const cv::Mat& image, const GridMeta& meta, cv::Mat& occupied, cv::Mat& unknown) {
   const int channels = image.channels();
   const int colour_channels = channels >= 3 ? 3 : 1;
-  cv::Mat mask(image.rows, image.cols, CV_8UC1, cv::Scalar(0));
+  occupied = cv::Mat(image.rows, image.cols, CV_8UC1, cv::Scalar(0));
+  unknown = cv::Mat(image.rows, image.cols, CV_8UC1, cv::Scalar(0));
   for (int r = 0; r < image.rows; ++r) {
     const unsigned char* row = image.ptr<unsigned char>(r);
-    unsigned char* out = mask.ptr<unsigned char>(r);
+    unsigned char* occ = occupied.ptr<unsigned char>(r);
+    unsigned char* unk = unknown.ptr<unsigned char>(r);
     for (int c = 0; c < image.cols; ++c) {
       const unsigned char* px = row + static_cast<std::ptrdiff_t>(c) * channels;
       double sum = 0;
       for (int k = 0; k < colour_channels; ++k) sum += px[k];
       const double v = sum / colour_channels;
-      bool occupied = false;
-      if (meta.mode == Mode::Raw) {
-        // nav2 semantics: the value is an occupancy percentage, above 100 it means unknown; negate is ignored.
-        occupied = v <= 100 && v / 100.0 > meta.occupied_thresh;
-      } else {
-        const double p = meta.negate ? v / 255.0 : (255.0 - v) / 255.0;
-        occupied = p > meta.occupied_thresh;
-      }
-      if (occupied) out[c] = 255;
+      // nav2 semantics in raw mode: the value is an occupancy percentage, above 100 it means unknown;
+      // negate is ignored.
+      const bool raw_unknown = meta.mode == Mode::Raw && v > 100;
+      const double p = meta.mode == Mode::Raw ? v / 100.0 : meta.negate ? v / 255.0 : (255.0 - v) / 255.0;
+      if (raw_unknown) unk[c] = 255;
+      else if (p > meta.occupied_thresh) occ[c] = 255;
+      // Between the thresholds trinary says unknown; scale and raw say an occupancy probability.
+      else if (meta.mode == Mode::Trinary && !(p < meta.free_thresh)) unk[c] = 255;
     }
   }
-  return mask;
 }
 
 std::vector<Eigen::Vector2d> distinct_in_order(const std::vector<Eigen::Vector2d>& ring) {
@@ -287,7 +288,8 @@ Map read_ros_grid(const std::string& yaml_path, const GridReadParams& params) {
                                      : (std::filesystem::path(yaml_path).parent_path() / image_rel).string();
   const cv::Mat image = load_image(yaml_path, image_path);
 
-  cv::Mat mask = occupied_mask(image, meta);
+  cv::Mat mask, unknown;
+  cell_states(image, meta, mask, unknown);
   if (cv::countNonZero(mask) == 0)
     throw InputError(detail::concat(yaml_path, ": no occupied cells in ", image_path));
   const auto [speckle_blobs, speckle_cells] = remove_speckle(mask, params.min_blob_cells);
@@ -307,6 +309,16 @@ Map read_ros_grid(const std::string& yaml_path, const GridReadParams& params) {
   map.source = yaml_path;
   map.speckle_blobs = speckle_blobs;
   map.speckle_cells = speckle_cells;
+  if (cv::countNonZero(unknown) > 0) {
+    UnknownCells u;
+    u.origin = meta.origin.head<2>();
+    u.yaw = meta.origin.z();
+    u.resolution = meta.resolution;
+    u.width = unknown.cols;
+    u.height = unknown.rows;
+    u.cells.assign(unknown.datastart, unknown.dataend);
+    map.unknown = std::move(u);
+  }
   const ContourTracer tracer(meta, image.rows);
   for (std::size_t k = 0; k < contours.size(); ++k) {
     if (hierarchy[k][3] != -1) continue;  // a hole; handled with its outer contour

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -266,6 +267,39 @@ TEST_CASE("ROS grid: speckle does not break a square hall's symmetry", "[readers
   const reorient::MapSymmetry s = reorient::analyze(cleaned, reorient::AnalyzeParams{0.1});
   CHECK(s.group.order() == 4);
   CHECK(s.group.mirror_axes().size() == 4);
+}
+
+TEST_CASE("ROS grid: unknown cells neither confirm nor refute a symmetry", "[readers][analyze]") {
+  // A 10 m square hall at 5 cm whose north-east corner was never explored: its walls and the room in
+  // front of them are unknown (205 in trinary), or — the same image read as if observed — free.
+  const auto hall = [](unsigned char unexplored) {
+    cv::Mat img(220, 220, CV_8UC1, cv::Scalar(254));
+    img(cv::Rect(10, 10, 200, 200)).setTo(0);
+    img(cv::Rect(14, 14, 192, 192)).setTo(254);
+    img(cv::Rect(150, 0, 70, 70)).setTo(unexplored);
+    return img;
+  };
+  const std::string keys = "resolution: 0.05\norigin: [-5.5, -5.5, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  TempDir unknown_dir, free_dir;
+  const Map unknown = reorient::read_ros_grid(write_grid(unknown_dir, hall(205), keys));
+  REQUIRE(unknown.unknown);
+  CHECK(unknown.unknown->width == 220);
+  CHECK(unknown.unknown->unknown_at(V2(5.0, 5.0)));
+  CHECK_FALSE(unknown.unknown->unknown_at(V2(0.0, 0.0)));
+  const reorient::MapSymmetry s = reorient::analyze(unknown, reorient::AnalyzeParams{0.1});
+  CHECK(s.group.order() == 4);
+  CHECK(s.group.mirror_axes().size() == 4);
+  CHECK(s.unknown_fraction > 0.02);
+  CHECK(s.unknown_fraction < 0.3);
+  // Observed as free, the same corner is a gap in two walls: no quarter turn survives.
+  const Map free = reorient::read_ros_grid(write_grid(free_dir, hall(254), keys));
+  CHECK_FALSE(free.unknown);
+  const reorient::MapSymmetry f = reorient::analyze(free, reorient::AnalyzeParams{0.1});
+  CHECK(f.group.order() == 1);
+  CHECK(f.unknown_fraction == 0);
+  // The unknown cells move with the map.
+  const Map moved = reorient::transformed(unknown, 0.7, V2(3, -2));
+  CHECK(moved.unknown->unknown_at(Eigen::Rotation2Dd(0.7) * V2(5.0, 5.0) + V2(3, -2)));
 }
 
 TEST_CASE("ROS grid: walls on the image border and image paths", "[readers]") {

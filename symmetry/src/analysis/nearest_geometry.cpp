@@ -1,12 +1,14 @@
 #include "analysis/nearest_geometry.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Simple_cartesian.h>
+#include <opencv2/imgproc.hpp>
 
 namespace reorient::analysis {
 
@@ -30,7 +32,21 @@ struct NearestGeometry::Index {
   std::unique_ptr<Tree> tree;
 };
 
-NearestGeometry::NearestGeometry(const LabelledGeometry& geometry) : geometry_(geometry) {
+NearestGeometry::NearestGeometry(const LabelledGeometry& geometry, const UnknownCells* unknown, double margin)
+    : geometry_(geometry) {
+  if (unknown) {
+    unknown_ = *unknown;
+    cos_ = std::cos(unknown->yaw);
+    sin_ = std::sin(unknown->yaw);
+    const int grow = static_cast<int>(std::ceil(std::max(0.0, margin) / unknown->resolution));
+    if (grow > 0) {
+      cv::Mat cells(unknown->height, unknown->width, CV_8UC1, unknown_->cells.data());
+      const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * grow + 1, 2 * grow + 1));
+      cv::Mat grown;
+      cv::dilate(cells, grown, kernel);
+      unknown_->cells.assign(grown.datastart, grown.dataend);
+    }
+  }
   for (const LabelGeometry& g : geometry.labels) {
     auto index = std::make_unique<Index>();
     index->segments.reserve(g.segments.size() + g.points.size());
@@ -66,17 +82,43 @@ NearestGeometry::Match NearestGeometry::closest_match(int label, const Eigen::Ve
   return best;
 }
 
+bool NearestGeometry::on_unknown(const Eigen::Vector2d& q) const {
+  const UnknownCells& u = *unknown_;
+  const Eigen::Vector2d d = q - u.origin;
+  const double gx = (cos_ * d.x() + sin_ * d.y()) / u.resolution, gy = (-sin_ * d.x() + cos_ * d.y()) / u.resolution;
+  if (!(gx >= 0 && gy >= 0 && gx < u.width && gy < u.height)) return false;
+  const auto row = static_cast<std::size_t>(u.height - 1 - static_cast<int>(gy));
+  return u.cells[row * static_cast<std::size_t>(u.width) + static_cast<std::size_t>(gx)] != 0;
+}
+
 double NearestGeometry::directed_residual(const PlaneIsometry& t, double give_up) const {
   double worst = 0;
+  std::size_t skipped = 0;
   for (const Sample& s : geometry_.samples) {
     const Eigen::Vector2d q = t(s.p);
+    if (unknown_ && on_unknown(q)) {
+      ++skipped;
+      continue;
+    }
     const double d = (closest(s.label, q) - q).norm();
     if (d > worst) {
       worst = d;
       if (worst > give_up) break;
     }
   }
+  if (2 * skipped > geometry_.samples.size()) return std::numeric_limits<double>::infinity();
   return worst;
+}
+
+double NearestGeometry::directed_unknown_share(const PlaneIsometry& t) const {
+  if (!unknown_ || geometry_.samples.empty()) return 0;
+  std::size_t on = 0;
+  for (const Sample& s : geometry_.samples) on += on_unknown(t(s.p)) ? 1 : 0;
+  return static_cast<double>(on) / static_cast<double>(geometry_.samples.size());
+}
+
+double NearestGeometry::unknown_share(const PlaneIsometry& t) const {
+  return std::max(directed_unknown_share(t), directed_unknown_share(t.inverse()));
 }
 
 double NearestGeometry::residual(const PlaneIsometry& t, double give_up) const {

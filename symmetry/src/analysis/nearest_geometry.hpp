@@ -10,12 +10,16 @@
 
 #include "analysis/labelled_geometry.hpp"
 #include "analysis/plane_isometry.hpp"
+#include "reorient/map/map.hpp"
 
 namespace reorient::analysis {
 
 class NearestGeometry {
  public:
-  explicit NearestGeometry(const LabelledGeometry& geometry);
+  /// With `unknown` (a grid's never-observed cells), a sample whose image lands on an unknown cell, or
+  /// within `margin` metres of one, neither confirms nor refutes the isometry: the residuals skip it.
+  explicit NearestGeometry(const LabelledGeometry& geometry, const UnknownCells* unknown = nullptr,
+                           double margin = 0);
   ~NearestGeometry();
   NearestGeometry(const NearestGeometry&) = delete;
   NearestGeometry& operator=(const NearestGeometry&) = delete;
@@ -32,8 +36,14 @@ class NearestGeometry {
   Match closest_match(int label, const Eigen::Vector2d& q) const;
 
   /// Directed residual max over samples s of dist(T(s), geometry of s's label), stopping at the first
-  /// sample farther than `give_up` (the returned value is then a lower bound above `give_up`).
+  /// sample farther than `give_up` (the returned value is then a lower bound above `give_up`). Samples
+  /// sent onto unknown cells are skipped; when more than half of them are, nothing confirms T and the
+  /// residual is infinite.
   double directed_residual(const PlaneIsometry& t, double give_up) const;
+
+  /// The fraction of samples that T and T⁻¹ send onto unknown cells (the larger of the two); 0 without
+  /// unknown cells.
+  double unknown_share(const PlaneIsometry& t) const;
 
   /// Symmetric residual: the larger of the directed residuals of T and T⁻¹ — for an isometry this is the
   /// Hausdorff distance between T(M) and M with labels respected, up to half the sample spacing.
@@ -43,8 +53,14 @@ class NearestGeometry {
 
  private:
   struct Index;
+  bool on_unknown(const Eigen::Vector2d& q) const;
+  double directed_unknown_share(const PlaneIsometry& t) const;
+
   const LabelledGeometry& geometry_;
   std::vector<std::unique_ptr<Index>> per_label_;
+  /// The unknown cells grown by the margin, and the grid's placement (cos, sin of its yaw).
+  std::optional<UnknownCells> unknown_;
+  double cos_{1}, sin_{0};
 };
 
 }  // namespace reorient::analysis

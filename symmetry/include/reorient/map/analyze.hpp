@@ -67,6 +67,9 @@ struct MapSymmetry {
   /// Effective sample spacing (metres); residuals are exact to within half of it.
   double sample_spacing{0};
   std::size_t elements{0};
+  /// Grid maps with unknown cells: the largest fraction of the map that an element of the group sends
+  /// onto unknown cells, where it was neither confirmed nor refuted (0 without unknown cells).
+  double unknown_fraction{0};
   /// The rejected rotation order above the one found that came closest (smallest residual), if any
   /// passed the coarse test: explains "why not more symmetric" on near-symmetric maps (a nearly square
   /// rectangle: C_2 found, order 4 missed).
