@@ -1,4 +1,4 @@
-// `reorient analyze MAP [--tolerance METRES] [--max-order N] [--min-blob CELLS] [--json]`: the symmetry group of a map.
+// `reorient analyze MAP [--tolerance METRES] [--max-order N] [--coverage F] [--min-blob CELLS] [--json]`: the symmetry group of a map.
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -22,6 +22,7 @@ struct AnalyzeOptions {
   double tolerance{0};
   int max_order{AnalyzeParams{}.max_order};
   int min_blob{GridReadParams{}.min_blob_cells};
+  double coverage{AnalyzeParams{}.coverage};
   bool json{false};
 };
 
@@ -48,14 +49,30 @@ nlohmann::json to_json(const MapSymmetry& s) {
   out["nearest_miss"] = s.nearest_miss ? nlohmann::json{{"rotation_order", s.nearest_miss->order},
                                                         {"residual", s.nearest_miss->residual}}
                                        : nlohmann::json(nullptr);
+  const auto regions = [](const std::vector<Mismatch>& mismatches) {
+    nlohmann::json r = nlohmann::json::array();
+    for (const Mismatch& m : mismatches)
+      r.push_back({{"x", m.center.x()}, {"y", m.center.y()}, {"extent_m", m.extent_m}, {"fraction", m.fraction}});
+    return r;
+  };
   nlohmann::json misses = nlohmann::json::array();
   for (const NearestMiss& m : s.nearest_misses) {
-    if (m.kind == NearestMiss::Kind::rotation)
-      misses.push_back({{"kind", "rotation"}, {"order", m.order}, {"residual", m.residual}});
-    else
-      misses.push_back({{"kind", "mirror"}, {"angle", m.angle}, {"residual", m.residual}});
+    nlohmann::json j{{"kind", m.kind == NearestMiss::Kind::rotation ? "rotation" : "mirror"},
+                     {"residual", m.residual}, {"coverage", m.coverage}, {"mismatches", regions(m.mismatches)}};
+    if (m.kind == NearestMiss::Kind::rotation) j["order"] = m.order;
+    else j["angle"] = m.angle;
+    misses.push_back(std::move(j));
   }
   out["nearest_misses"] = misses;
+  nlohmann::json elements = nlohmann::json::array();
+  for (const ElementMatch& e : s.element_matches) {
+    nlohmann::json j{{"kind", e.kind == NearestMiss::Kind::rotation ? "rotation" : "mirror"},
+                     {"coverage", e.coverage}, {"mismatches", regions(e.mismatches)}};
+    if (e.kind == NearestMiss::Kind::rotation) j["angle"] = 2 * pi_v<double> * e.m / g.order();
+    else j["angle"] = e.angle;
+    elements.push_back(std::move(j));
+  }
+  out["group_elements"] = elements;
   return out;
 }
 
@@ -91,6 +108,13 @@ void print_human(const std::string& path, const MapSymmetry& s, bool default_tol
   if (s.nearest_miss)
     out << "nearest miss:   order " << s.nearest_miss->order << " rejected with residual " << s.nearest_miss->residual
         << " m > tolerance\n";
+  for (const ElementMatch& e : s.element_matches)
+    if (e.coverage < 1)
+      for (const Mismatch& m : e.mismatches)
+        out << "unmatched:      " << std::setprecision(1) << 100 * m.fraction << " % of the map around (" << std::setprecision(2)
+            << m.center.x() << ", " << m.center.y() << "), " << m.extent_m << " m across, under the "
+            << (e.kind == NearestMiss::Kind::rotation ? "rotation" : "mirror") << "\n"
+            << std::setprecision(4);
   for (const NearestMiss& m : s.nearest_misses)
     if (m.kind == NearestMiss::Kind::mirror)
       out << "missed mirror:  at " << std::setprecision(3) << degrees(m.angle) << "° with residual " << std::setprecision(4)
@@ -110,6 +134,10 @@ std::function<int()> add_analyze_command(CLI::App& app) {
   cmd->add_option("--max-order", opt->max_order,
                   "Largest rotation order searched; finer symmetry is reported as continuous")
       ->capture_default_str();
+  cmd->add_option("--coverage", opt->coverage,
+                  "Partial symmetry: a group element holds when at least this fraction of the map lies within the "
+                  "tolerance of its image; the unmatched parts are reported (1: every part must match)")
+      ->capture_default_str();
   cmd->add_option("--min-blob", opt->min_blob,
                   "ROS grids: occupied blobs of fewer cells are speckle and dropped (1 keeps every cell)")
       ->capture_default_str();
@@ -122,6 +150,7 @@ std::function<int()> add_analyze_command(CLI::App& app) {
     const bool user_tolerance = cmd->count("--tolerance") > 0;
     if (user_tolerance) params.tolerance = opt->tolerance;
     params.max_order = opt->max_order;
+    params.coverage = opt->coverage;
     const MapSymmetry s = analyze(map, params);
     if (opt->json) {
       nlohmann::json j = to_json(s);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -95,6 +96,56 @@ std::pair<SymmetryEstimate, double> polished(const NearestGeometry& nearest, con
   return rm < r ? std::make_pair(m, rm) : std::make_pair(e, r);
 }
 
+/// The samples without a counterpart clustered on a grid of `cell` metres (8-connected cells), the
+/// largest five regions first; fractions of `total` samples.
+std::vector<Mismatch> mismatch_regions(const std::vector<Eigen::Vector2d>& unmatched, double cell, std::size_t total) {
+  struct Cell {
+    std::size_t count{0};
+    Eigen::Vector2d sum{Eigen::Vector2d::Zero()}, lo{Eigen::Vector2d::Constant(1e300)}, hi{Eigen::Vector2d::Constant(-1e300)};
+    int region{-1};
+  };
+  std::map<std::pair<long long, long long>, Cell> cells;
+  for (const Eigen::Vector2d& p : unmatched) {
+    Cell& c = cells[{static_cast<long long>(std::floor(p.x() / cell)), static_cast<long long>(std::floor(p.y() / cell))}];
+    ++c.count;
+    c.sum += p;
+    c.lo = c.lo.cwiseMin(p);
+    c.hi = c.hi.cwiseMax(p);
+  }
+  std::vector<Cell> regions;
+  for (auto& [key, start] : cells) {
+    if (start.region >= 0) continue;
+    Cell region;
+    std::vector<std::pair<long long, long long>> stack{key};
+    start.region = static_cast<int>(regions.size());
+    while (!stack.empty()) {
+      const auto k = stack.back();
+      stack.pop_back();
+      const Cell& c = cells.at(k);
+      region.count += c.count;
+      region.sum += c.sum;
+      region.lo = region.lo.cwiseMin(c.lo);
+      region.hi = region.hi.cwiseMax(c.hi);
+      for (long long dx = -1; dx <= 1; ++dx)
+        for (long long dy = -1; dy <= 1; ++dy) {
+          const auto n = cells.find({k.first + dx, k.second + dy});
+          if (n == cells.end() || n->second.region >= 0) continue;
+          n->second.region = start.region;
+          stack.push_back(n->first);
+        }
+    }
+    regions.push_back(region);
+  }
+  std::stable_sort(regions.begin(), regions.end(), [](const Cell& a, const Cell& b) { return a.count > b.count; });
+  std::vector<Mismatch> out;
+  for (std::size_t i = 0; i < regions.size() && i < 5; ++i) {
+    const Cell& r = regions[i];
+    out.push_back(Mismatch{r.sum / static_cast<double>(r.count), (r.hi - r.lo).norm(),
+                           static_cast<double>(r.count) / static_cast<double>(2 * total)});
+  }
+  return out;
+}
+
 bool same_axis(double a, double b, double tol) { return std::abs(std::remainder(a - b, kPi)) <= tol; }
 
 /// An axis direction in [0, π).
@@ -145,7 +196,8 @@ MirrorSearch mirror_group(const NearestGeometry& nearest, const analysis::Labell
     out.estimate = best->estimate;
     out.estimate->mirror_angles.front() = axis_angle(best->angle());
     for (auto it = axes.begin(); it != axes.end(); ++it)
-      if (it != best) out.misses.push_back(NearestMiss{NearestMiss::Kind::mirror, 0, axis_angle(it->angle()), it->residual});
+      if (it != best) out.misses.push_back(NearestMiss{NearestMiss::Kind::mirror, 0, axis_angle(it->angle()),
+                                                         it->estimate.center, it->residual, 0.0, {}});
     return out;
   }
 
@@ -166,9 +218,10 @@ MirrorSearch mirror_group(const NearestGeometry& nearest, const analysis::Labell
     return out;
   }
   for (double b : closure.mirror_angles)
-    out.misses.push_back(NearestMiss{NearestMiss::Kind::mirror, 0, axis_angle(b),
+    out.misses.push_back(NearestMiss{NearestMiss::Kind::mirror, 0, axis_angle(b), rotations.center,
                                      nearest.residual(PlaneIsometry::reflection(rotations.center, b),
-                                                      std::numeric_limits<double>::infinity())});
+                                                      std::numeric_limits<double>::infinity()),
+                                     0.0, {}});
   std::sort(out.misses.begin(), out.misses.end(), [](const NearestMiss& a, const NearestMiss& b) { return a.angle < b.angle; });
   return out;
 }
@@ -183,6 +236,8 @@ void AnalyzeParams::validate() const {
   REORIENT_CHECK(std::isfinite(sample_spacing_fraction) && sample_spacing_fraction > 0 && sample_spacing_fraction <= 1,
                  "analyze: sample_spacing_fraction must be in (0, 1], got ", sample_spacing_fraction);
   REORIENT_CHECK(max_samples >= 16, "analyze: max_samples must be >= 16, got ", max_samples);
+  REORIENT_CHECK(std::isfinite(coverage) && coverage > 0 && coverage <= 1, "analyze: coverage must be in (0, 1], got ",
+                 coverage);
 }
 
 double default_tolerance(const Map& map) {
@@ -205,7 +260,7 @@ MapSymmetry analyze(const Map& map, const AnalyzeParams& params) {
       analysis::make_labelled_geometry(map, params.sample_spacing_fraction * eps, params.max_samples);
   result.sample_spacing = geometry.sample_spacing;
   // Unknown cells within ε of where a sample lands may hide the geometry that would confirm it.
-  const NearestGeometry nearest(geometry, map.unknown ? &*map.unknown : nullptr, eps);
+  const NearestGeometry nearest(geometry, map.unknown ? &*map.unknown : nullptr, eps, params.coverage);
   const Eigen::Vector2d c0 = geometry.centroid;
   const double radius = geometry.radius;
   // A hypothesis is only as good as the map's symmetry; coarse tests allow for its error and for the
@@ -263,7 +318,7 @@ MapSymmetry analyze(const Map& map, const AnalyzeParams& params) {
     std::sort(misses.begin(), misses.end(), [](const auto& a, const auto& b) { return a.first.order > b.first.order; });
     for (const auto& [e, r] : misses) {
       const double full = estimate_residual(nearest, e, std::numeric_limits<double>::infinity());
-      result.nearest_misses.push_back(NearestMiss{NearestMiss::Kind::rotation, e.order, 0.0, full});
+      result.nearest_misses.push_back(NearestMiss{NearestMiss::Kind::rotation, e.order, 0.0, e.center, full, 0.0, {}});
       if (!result.nearest_miss || full < result.nearest_miss->residual) result.nearest_miss = RejectedSymmetry{e.order, full};
     }
   }
@@ -291,6 +346,32 @@ MapSymmetry analyze(const Map& map, const AnalyzeParams& params) {
 
   result.residual = result.continuous ? generic_residual(found.center, std::numeric_limits<double>::infinity())
                                       : estimate_residual(nearest, found, std::numeric_limits<double>::infinity());
+  // How each element matches: exact at coverage 1 (every sample within ε), measured otherwise; and what
+  // each miss left without a counterpart.
+  const std::size_t total = geometry.samples.size();
+  const auto report = [&](const PlaneIsometry& t, double& coverage, std::vector<Mismatch>& mismatches) {
+    const NearestGeometry::MatchReport r = nearest.match_report(t, eps);
+    coverage = r.coverage;
+    mismatches = mismatch_regions(r.unmatched, 5 * eps, total);
+  };
+  if (!result.continuous) {
+    for (int m = 1; m < found.order; ++m) {
+      ElementMatch e{NearestMiss::Kind::rotation, m, 0.0, 1.0, {}};
+      if (params.coverage < 1) report(PlaneIsometry::rotation(found.center, 2 * kPi * m / found.order), e.coverage, e.mismatches);
+      result.element_matches.push_back(std::move(e));
+    }
+    for (double b : found.mirror_angles) {
+      ElementMatch e{NearestMiss::Kind::mirror, 0, b, 1.0, {}};
+      if (params.coverage < 1) report(PlaneIsometry::reflection(found.center, b), e.coverage, e.mismatches);
+      result.element_matches.push_back(std::move(e));
+    }
+    for (NearestMiss& miss : result.nearest_misses) {
+      const PlaneIsometry t = miss.kind == NearestMiss::Kind::rotation
+                                  ? PlaneIsometry::rotation(miss.center, 2 * kPi / miss.order)
+                                  : PlaneIsometry::reflection(miss.center, miss.angle);
+      report(t, miss.coverage, miss.mismatches);
+    }
+  }
   if (map.unknown && !result.continuous)
     for (const PlaneIsometry& t : analysis::isometries(found))
       result.unknown_fraction = std::max(result.unknown_fraction, nearest.unknown_share(t));

@@ -97,6 +97,34 @@ TEST_CASE("analyze --json lists the nearest misses above the order found", "[cli
   CHECK(j.at("nearest_miss").at("rotation_order") == 4);
 }
 
+TEST_CASE("analyze --coverage reports each element's coverage and what it leaves unmatched", "[cli]") {
+  const auto dir = std::filesystem::temp_directory_path() / "reorient_cli_coverage";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream f(dir / "hall_with_desk.wkt");
+    f << "LINESTRING (-5 -5, 5 -5, 5 5, -5 5, -5 -5)\nPOLYGON ((2 1.2, 3 1.2, 3 1.8, 2 1.8, 2 1.2))\n";
+  }
+  const std::string map = "'" + (dir / "hall_with_desk.wkt").string() + "' --json --tolerance 0.05";
+  const Run strict = run("analyze " + map, false);
+  REQUIRE(strict.status == 0);
+  CHECK(nlohmann::json::parse(strict.out).at("rotation_order") == 1);
+  const Run r = run("analyze " + map + " --coverage 0.85", false);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j.at("rotation_order") == 4);
+  REQUIRE(j.at("group_elements").size() == 7);
+  for (const auto& e : j.at("group_elements")) {
+    CHECK(e.at("coverage").get<double>() > 0.85);
+    REQUIRE_FALSE(e.at("mismatches").empty());
+    const auto& desk = e.at("mismatches")[0];
+    CHECK(std::abs(desk.at("x").get<double>() - 2.5) < 0.2);
+    CHECK(std::abs(desk.at("y").get<double>() - 1.5) < 0.2);
+    CHECK(desk.contains("extent_m"));
+    CHECK(desk.contains("fraction"));
+  }
+  CHECK(run("analyze " + map + " --coverage 1.5").status == 2);
+}
+
 TEST_CASE("analyze: human-readable report names the group", "[cli]") {
   const Run r = run("analyze examples/maps/hexagon_arena.geojson");
   REQUIRE(r.status == 0);

@@ -142,3 +142,47 @@ TEST_CASE("a nearly square rectangle reports C_2 with its mirrors and the missed
     listed = listed || (miss.kind == NearestMiss::Kind::rotation && miss.order == 4);
   CHECK(listed);
 }
+
+TEST_CASE("partial symmetry: a desk in a square hall is reported as the part that does not match", "[analyze]") {
+  Map m = square_line_string(10.0);
+  m.add_polygon({{{2.0, 1.2}, {3.0, 1.2}, {3.0, 1.8}, {2.0, 1.8}}, {}}, "wall");  // 3.2 m of 43.2 m drawn
+  const MapSymmetry strict = analyze(m, AnalyzeParams{0.05});
+  CHECK(strict.group.order() == 1);
+  for (const ElementMatch& e : strict.element_matches) {
+    CHECK(e.coverage == 1);
+    CHECK(e.mismatches.empty());
+  }
+  AnalyzeParams partial{0.05};
+  partial.coverage = 0.85;
+  const MapSymmetry s = analyze(m, partial);
+  CHECK(s.group.order() == 4);
+  CHECK(s.group.mirror_axes().size() == 4);
+  CHECK(s.group.center().norm() < 0.05);
+  REQUIRE(s.element_matches.size() == 3 + 4);
+  for (const ElementMatch& e : s.element_matches) {
+    CHECK(e.coverage > 0.85);
+    CHECK(e.coverage < 0.95);
+    REQUIRE_FALSE(e.mismatches.empty());
+    const Mismatch& desk = e.mismatches.front();
+    CHECK((desk.center - Eigen::Vector2d(2.5, 1.5)).norm() < 0.2);
+    CHECK(desk.extent_m == Approx(std::hypot(1.0, 0.6)).margin(0.05));
+    CHECK(desk.fraction == Approx(3.2 / 43.2).margin(0.01));
+  }
+  // Asking for more coverage than the hall has gives the strict answer back.
+  partial.coverage = 0.95;
+  CHECK(analyze(m, partial).group.order() == 1);
+  partial.coverage = 0;
+  CHECK_THROWS_WITH(analyze(m, partial), Catch::Contains("coverage"));
+}
+
+TEST_CASE("at coverage 1 every element found matches the whole map", "[analyze][property]") {
+  rc::prop("element_matches: coverage 1, no mismatches, one per element", [] {
+    const WedgeSpec spec = random_spec();
+    const MapSymmetry s = analyze(hall(spec), AnalyzeParams{kEps});
+    RC_ASSERT(s.element_matches.size() == static_cast<std::size_t>(s.group.order() - 1) + s.group.mirror_axes().size());
+    for (const ElementMatch& e : s.element_matches) {
+      RC_ASSERT(e.coverage == 1.0);
+      RC_ASSERT(e.mismatches.empty());
+    }
+  });
+}

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <queue>
 
 #include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -32,8 +34,9 @@ struct NearestGeometry::Index {
   std::unique_ptr<Tree> tree;
 };
 
-NearestGeometry::NearestGeometry(const LabelledGeometry& geometry, const UnknownCells* unknown, double margin)
-    : geometry_(geometry) {
+NearestGeometry::NearestGeometry(const LabelledGeometry& geometry, const UnknownCells* unknown, double margin,
+                                 double coverage)
+    : geometry_(geometry), coverage_(coverage) {
   if (unknown) {
     unknown_ = *unknown;
     cos_ = std::cos(unknown->yaw);
@@ -91,7 +94,51 @@ bool NearestGeometry::on_unknown(const Eigen::Vector2d& q) const {
   return u.cells[row * static_cast<std::size_t>(u.width) + static_cast<std::size_t>(gx)] != 0;
 }
 
+/// The F-quantile of the distances: the smallest of the k = ⌊(1 − F)·N⌋ + 1 largest, kept in a min-heap;
+/// once the heap is full and its least is beyond give_up, so is the quantile.
+double NearestGeometry::quantile_residual(const PlaneIsometry& t, double give_up) const {
+  const std::size_t n = geometry_.samples.size();
+  const auto k = static_cast<std::size_t>(std::floor((1 - coverage_) * static_cast<double>(n))) + 1;
+  std::priority_queue<double, std::vector<double>, std::greater<double>> largest;
+  std::size_t skipped = 0;
+  for (const Sample& s : geometry_.samples) {
+    const Eigen::Vector2d q = t(s.p);
+    if (unknown_ && on_unknown(q)) {
+      ++skipped;
+      continue;
+    }
+    const double d = (closest(s.label, q) - q).norm();
+    if (largest.size() < k) largest.push(d);
+    else if (d > largest.top()) {
+      largest.pop();
+      largest.push(d);
+    }
+    if (largest.size() == k && largest.top() > give_up) return largest.top();
+  }
+  if (2 * skipped > n) return std::numeric_limits<double>::infinity();
+  return largest.size() < k ? 0.0 : largest.top();
+}
+
+NearestGeometry::MatchReport NearestGeometry::match_report(const PlaneIsometry& t, double tolerance) const {
+  MatchReport out;
+  double worst_coverage = 1;
+  for (const PlaneIsometry& u : {t, t.inverse()}) {
+    std::size_t seen = 0, matched = 0;
+    for (const Sample& s : geometry_.samples) {
+      const Eigen::Vector2d q = u(s.p);
+      if (unknown_ && on_unknown(q)) continue;
+      ++seen;
+      if ((closest(s.label, q) - q).norm() <= tolerance) ++matched;
+      else out.unmatched.push_back(s.p);
+    }
+    if (seen > 0) worst_coverage = std::min(worst_coverage, static_cast<double>(matched) / static_cast<double>(seen));
+  }
+  out.coverage = worst_coverage;
+  return out;
+}
+
 double NearestGeometry::directed_residual(const PlaneIsometry& t, double give_up) const {
+  if (coverage_ < 1) return quantile_residual(t, give_up);
   double worst = 0;
   std::size_t skipped = 0;
   for (const Sample& s : geometry_.samples) {

@@ -18,8 +18,10 @@ class NearestGeometry {
  public:
   /// With `unknown` (a grid's never-observed cells), a sample whose image lands on an unknown cell, or
   /// within `margin` metres of one, neither confirms nor refutes the isometry: the residuals skip it.
+  /// `coverage` F ∈ (0, 1]: the residuals are the F-quantile of the samples' distances instead of their
+  /// maximum (F = 1: the Hausdorff residual), so that a symmetry may leave a fraction 1 − F unmatched.
   explicit NearestGeometry(const LabelledGeometry& geometry, const UnknownCells* unknown = nullptr,
-                           double margin = 0);
+                           double margin = 0, double coverage = 1);
   ~NearestGeometry();
   NearestGeometry(const NearestGeometry&) = delete;
   NearestGeometry& operator=(const NearestGeometry&) = delete;
@@ -41,6 +43,15 @@ class NearestGeometry {
   /// residual is infinite.
   double directed_residual(const PlaneIsometry& t, double give_up) const;
 
+  /// How T matches the map within `tolerance`: the fraction of the samples sent onto unknown cells
+  /// excluded, the smaller over T and T⁻¹; and the samples of the map that T or T⁻¹ sends farther (the
+  /// parts without a counterpart), in the map's frame.
+  struct MatchReport {
+    double coverage{1};
+    std::vector<Eigen::Vector2d> unmatched;
+  };
+  MatchReport match_report(const PlaneIsometry& t, double tolerance) const;
+
   /// The fraction of samples that T and T⁻¹ send onto unknown cells (the larger of the two); 0 without
   /// unknown cells.
   double unknown_share(const PlaneIsometry& t) const;
@@ -54,6 +65,7 @@ class NearestGeometry {
  private:
   struct Index;
   bool on_unknown(const Eigen::Vector2d& q) const;
+  double quantile_residual(const PlaneIsometry& t, double give_up) const;
   double directed_unknown_share(const PlaneIsometry& t) const;
 
   const LabelledGeometry& geometry_;
@@ -61,6 +73,7 @@ class NearestGeometry {
   /// The unknown cells grown by the margin, and the grid's placement (cos, sin of its yaw).
   std::optional<UnknownCells> unknown_;
   double cos_{1}, sin_{0};
+  double coverage_{1};
 };
 
 }  // namespace reorient::analysis

@@ -8,7 +8,8 @@
 /// symmetry. A candidate isometry g is a symmetry when the Hausdorff distance between g(M) and M, taken per label
 /// (every element must land on geometry of its own label), is at most ε. The test is a maximum, never
 /// an average: one door gap or one unique landmark must break a symmetry however large the rest of the
-/// map is. docs/map-analysis.md describes the algorithm, its guarantees and its complexity.
+/// map is — unless AnalyzeParams::coverage asks for a partial symmetry, whose unmatched parts are then
+/// reported. docs/map-analysis.md describes the algorithm, its guarantees and its complexity.
 
 #include <cstddef>
 #include <optional>
@@ -29,6 +30,10 @@ struct AnalyzeParams {
   double sample_spacing_fraction{0.25};
   /// Upper bound on the number of samples (the spacing grows beyond it; the result reports the spacing).
   std::size_t max_samples{std::size_t(1) << 21};
+  /// F ∈ (0, 1]: a group element holds when at least the fraction F of the map (by sampled length)
+  /// lies within ε of its image — partial symmetry, e.g. a warehouse whose racks repeat except for one
+  /// desk. 1: every part must match (the strict answer).
+  double coverage{1};
 
   /// Throws InvalidArgument naming the first bad field.
   void validate() const;
@@ -40,6 +45,14 @@ struct RejectedSymmetry {
   double residual{0};
 };
 
+/// A region of the map that a group element does not reproduce within ε (the samples without a
+/// counterpart, clustered on a grid of 5ε).
+struct Mismatch {
+  Eigen::Vector2d center{Eigen::Vector2d::Zero()};
+  double extent_m{0};  ///< diagonal of the region's bounding box
+  double fraction{0};  ///< of the map's samples
+};
+
 /// A group element that was tried and did not hold within ε: a rotation order above the one found (it
 /// passed the coarse test about some centre hypothesis, then failed after refinement), or a mirror axis
 /// the group's closure needed and the data did not support.
@@ -48,7 +61,19 @@ struct NearestMiss {
   Kind kind{Kind::rotation};
   int order{0};      ///< rotation: the order rejected
   double angle{0};   ///< mirror: the axis direction, rad in [0, π)
+  Eigen::Vector2d center{Eigen::Vector2d::Zero()};  ///< the refined centre (rotations) or the axis' point
   double residual{0};  ///< Hausdorff residual after refinement (metres)
+  double coverage{0};  ///< fraction of the map within ε of its image (the rotation by 2π/order for rotations)
+  std::vector<Mismatch> mismatches;  ///< the largest regions without a counterpart, largest first (≤ 5)
+};
+
+/// How one element of the group found matches the map: the rotation by 2πm/n, or a mirror axis.
+struct ElementMatch {
+  NearestMiss::Kind kind{NearestMiss::Kind::rotation};
+  int m{0};          ///< rotation: the multiple of 2π/n
+  double angle{0};   ///< mirror: the axis direction
+  double coverage{1};  ///< fraction of the map within ε of its image (1 at coverage = 1)
+  std::vector<Mismatch> mismatches;  ///< largest first (≤ 5); none at coverage = 1
 };
 
 struct MapSymmetry {
@@ -67,6 +92,8 @@ struct MapSymmetry {
   /// Effective sample spacing (metres); residuals are exact to within half of it.
   double sample_spacing{0};
   std::size_t elements{0};
+  /// Per element of the group (rotations m = 1 … n−1, then the mirror axes): how it matches.
+  std::vector<ElementMatch> element_matches;
   /// Grid maps with unknown cells: the largest fraction of the map that an element of the group sends
   /// onto unknown cells, where it was neither confirmed nor refuted (0 without unknown cells).
   double unknown_fraction{0};
