@@ -9,7 +9,7 @@ add_executable(reorient cli/main.cpp cli/analyze_command.cpp cli/trials_command.
   cli/calibrate_cylinder_command.cpp
   cli/calibrate_confidences_command.cpp)
 target_include_directories(reorient PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(reorient PRIVATE reorient::symmetry reorient::trials CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(reorient PRIVATE reorient::symmetry reorient::trials reorient::plots CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(reorient PRIVATE ${REORIENT_WARNINGS})
 add_subdirectory(data)
 add_subdirectory(vision)

@@ -1,4 +1,5 @@
-// `reorient analyze MAP [--tolerance METRES] [--max-order N] [--coverage F] [--min-blob CELLS] [--json]`: the symmetry group of a map.
+// `reorient analyze MAP [--tolerance METRES] [--max-order N] [--coverage F] [--min-blob CELLS] [--plot FILE.png] [--json]`: the symmetry group of a map.
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -11,6 +12,8 @@
 #include "cli/commands.hpp"
 #include "reorient/geometry/angle.hpp"
 #include "reorient/map/analyze.hpp"
+#include "reorient/plots/map_symmetry.hpp"
+#include "reorient/plots/output.hpp"
 #include "reorient/map/map.hpp"
 
 namespace reorient::cli {
@@ -23,6 +26,7 @@ struct AnalyzeOptions {
   int max_order{AnalyzeParams{}.max_order};
   int min_blob{GridReadParams{}.min_blob_cells};
   double coverage{AnalyzeParams{}.coverage};
+  std::string plot;
   bool json{false};
 };
 
@@ -76,6 +80,40 @@ nlohmann::json to_json(const MapSymmetry& s) {
   return out;
 }
 
+std::string group_name(const MapSymmetry& s);
+
+/// The map with what the group leaves unmatched (or, when it matches everything, what the closest miss
+/// left), its centre and its axes.
+plots::MapDrawing drawing_of(const Map& map, const MapSymmetry& s) {
+  plots::MapDrawing d;
+  const auto ring = [&](const Ring& r) {
+    for (std::size_t i = 0; i < r.size(); ++i) d.segments.emplace_back(r[i], r[(i + 1) % r.size()]);
+  };
+  for (const MapElement& e : map.elements) {
+    if (e.kind == MapElement::Kind::Point) d.points.push_back(e.vertices.front());
+    if (e.kind == MapElement::Kind::Polyline)
+      for (std::size_t i = 0; i + 1 < e.vertices.size(); ++i) d.segments.emplace_back(e.vertices[i], e.vertices[i + 1]);
+    if (e.kind == MapElement::Kind::Polygon) {
+      ring(e.polygon.outer);
+      for (const Ring& h : e.polygon.holes) ring(h);
+    }
+  }
+  for (const ElementMatch& e : s.element_matches)
+    for (const Mismatch& m : e.mismatches) d.unmatched.emplace_back(m.center, m.extent_m);
+  std::string missed;
+  if (d.unmatched.empty() && !s.nearest_misses.empty()) {
+    const NearestMiss& m = s.nearest_misses.front();
+    for (const Mismatch& r : m.mismatches) d.unmatched.emplace_back(r.center, r.extent_m);
+    missed = m.kind == NearestMiss::Kind::rotation ? "; red: what order " + std::to_string(m.order) + " misses"
+                                                   : "; red: what a missed mirror misses";
+  }
+  if (s.group.order() > 1) d.center = s.group.center();
+  if (!s.group.mirror_axes().empty()) d.axis_point = s.group.mirror_axes().front().point;
+  for (const auto& a : s.group.mirror_axes()) d.axis_angles.push_back(a.angle);
+  d.title = map.source + ": " + group_name(s) + missed;
+  return d;
+}
+
 std::string group_name(const MapSymmetry& s) {
   const int n = s.group.order();
   if (s.continuous) return s.continuous_mirror ? "O(2) (continuous, with every mirror)" : "SO(2) (continuous)";
@@ -108,13 +146,21 @@ void print_human(const std::string& path, const MapSymmetry& s, bool default_tol
   if (s.nearest_miss)
     out << "nearest miss:   order " << s.nearest_miss->order << " rejected with residual " << s.nearest_miss->residual
         << " m > tolerance\n";
+  // A region most elements leave unmatched (a desk) is one line, with how many elements leave it.
+  std::vector<std::pair<Mismatch, int>> regions;
   for (const ElementMatch& e : s.element_matches)
-    if (e.coverage < 1)
-      for (const Mismatch& m : e.mismatches)
-        out << "unmatched:      " << std::setprecision(1) << 100 * m.fraction << " % of the map around (" << std::setprecision(2)
-            << m.center.x() << ", " << m.center.y() << "), " << m.extent_m << " m across, under the "
-            << (e.kind == NearestMiss::Kind::rotation ? "rotation" : "mirror") << "\n"
-            << std::setprecision(4);
+    for (const Mismatch& m : e.mismatches) {
+      const auto same = std::find_if(regions.begin(), regions.end(), [&](const auto& r) {
+        return (r.first.center - m.center).norm() <= s.tolerance;
+      });
+      if (same == regions.end()) regions.emplace_back(m, 1);
+      else ++same->second;
+    }
+  for (const auto& [m, elements] : regions)
+    out << "unmatched:      " << std::setprecision(1) << 100 * m.fraction << " % of the map around (" << std::setprecision(2)
+        << m.center.x() << ", " << m.center.y() << "), " << m.extent_m << " m across, by " << elements << " of "
+        << s.element_matches.size() << " group elements\n"
+        << std::setprecision(4);
   for (const NearestMiss& m : s.nearest_misses)
     if (m.kind == NearestMiss::Kind::mirror)
       out << "missed mirror:  at " << std::setprecision(3) << degrees(m.angle) << "° with residual " << std::setprecision(4)
@@ -141,6 +187,9 @@ std::function<int()> add_analyze_command(CLI::App& app) {
   cmd->add_option("--min-blob", opt->min_blob,
                   "ROS grids: occupied blobs of fewer cells are speckle and dropped (1 keeps every cell)")
       ->capture_default_str();
+  cmd->add_option("--plot", opt->plot,
+                  "Also draw the map as PNG: matched geometry green, unmatched regions red, the centre and the "
+                  "mirror axes blue");
   cmd->add_flag("--json", opt->json, "Print one JSON object instead of the human-readable report");
   return [opt, cmd]() {
     GridReadParams grid;
@@ -152,6 +201,7 @@ std::function<int()> add_analyze_command(CLI::App& app) {
     params.max_order = opt->max_order;
     params.coverage = opt->coverage;
     const MapSymmetry s = analyze(map, params);
+    if (!opt->plot.empty()) plots::write_png(opt->plot, plots::plot_map_symmetry(drawing_of(map, s)));
     if (opt->json) {
       nlohmann::json j = to_json(s);
       j["speckle"] = {{"blobs", map.speckle_blobs}, {"cells", map.speckle_cells}};

@@ -123,6 +123,12 @@ TEST_CASE("analyze --coverage reports each element's coverage and what it leaves
     CHECK(desk.contains("fraction"));
   }
   CHECK(run("analyze " + map + " --coverage 1.5").status == 2);
+  // The picture of it.
+  const auto png = dir / "hall_with_desk.png";
+  std::filesystem::remove(png);
+  REQUIRE(run("analyze " + map + " --coverage 0.85 --plot '" + png.string() + "'", false).status == 0);
+  CHECK(png_size(png).first == 900);
+  CHECK(run("analyze " + map + " --plot /nonexistent/dir/x.png").status == 2);
 }
 
 TEST_CASE("analyze: human-readable report names the group", "[cli]") {
