@@ -87,7 +87,8 @@ struct MapSymmetry {
   bool continuous_mirror{false};
   /// The tolerance used (metres).
   double tolerance{0};
-  /// Largest Hausdorff residual over the reported symmetries after refinement (0 for the trivial group).
+  /// Largest Hausdorff residual over the reported symmetries after refinement (0 for the trivial group);
+  /// with AnalyzeParams::coverage F < 1, the largest F-quantile of the samples' distances instead.
   double residual{0};
   /// Effective sample spacing (metres); residuals are exact to within half of it.
   double sample_spacing{0};
