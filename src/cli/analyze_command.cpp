@@ -80,7 +80,13 @@ nlohmann::json to_json(const MapSymmetry& s) {
   return out;
 }
 
-std::string group_name(const MapSymmetry& s);
+std::string group_name(const MapSymmetry& s) {
+  const int n = s.group.order();
+  if (s.continuous) return s.continuous_mirror ? "O(2) (continuous, with every mirror)" : "SO(2) (continuous)";
+  const std::size_t k = s.group.mirror_axes().size();
+  if (k == 0) return n == 1 ? "trivial" : "C_" + std::to_string(n) + " (chiral: no mirror)";
+  return n == 1 && k == 1 ? "D_1 (one mirror axis, no rotation)" : "D_" + std::to_string(n);
+}
 
 /// The map with what the group leaves unmatched (or, when it matches everything, what the closest miss
 /// left), its centre and its axes.
@@ -112,14 +118,6 @@ plots::MapDrawing drawing_of(const Map& map, const MapSymmetry& s) {
   for (const auto& a : s.group.mirror_axes()) d.axis_angles.push_back(a.angle);
   d.title = map.source + ": " + group_name(s) + missed;
   return d;
-}
-
-std::string group_name(const MapSymmetry& s) {
-  const int n = s.group.order();
-  if (s.continuous) return s.continuous_mirror ? "O(2) (continuous, with every mirror)" : "SO(2) (continuous)";
-  const std::size_t k = s.group.mirror_axes().size();
-  if (k == 0) return n == 1 ? "trivial" : "C_" + std::to_string(n) + " (chiral: no mirror)";
-  return n == 1 && k == 1 ? "D_1 (one mirror axis, no rotation)" : "D_" + std::to_string(n);
 }
 
 void print_human(const std::string& path, const MapSymmetry& s, bool default_tolerance, std::ostream& out) {

@@ -238,7 +238,8 @@ class Run {
     if (observer_ && feature_fresh_) feature_start = std::make_shared<const RoomAwarenessd>(robot_.feature());
     feature_fresh_ = false;
 
-    if (s_.calibrate_cylinder && !trial_time && !yuyv.empty()) {
+    const bool keeps_view = s_.calibrate_cylinder && !trial_time && !yuyv.empty();
+    if (keeps_view) {
       training_images_.push_back(yuyv);
       training_views_.push_back(TrainingView<double>{*in.image, Pose2d(), yaw, pitch, in.obstacles});
     }
@@ -247,7 +248,7 @@ class Run {
     const LocalizationCycle<double>& c = see_ball(truth, true_yaw, t, away, in);
     // The pose the localization holds for this frame, once it has seen it.
     if (lines_seen) line_frames_.back().pose = c.estimate.pose;
-    if (s_.calibrate_cylinder && !trial_time && !yuyv.empty()) training_views_.back().pose = c.estimate.pose;
+    if (keeps_view) training_views_.back().pose = c.estimate.pose;
     if (active) {
       const LookSuggestion<double> look = robot_.suggest_look(yaw, pitch);
       look_target_ = look.train_here ? std::nullopt : std::optional<double>(look.head_yaw);

@@ -167,7 +167,6 @@ MirrorSearch mirror_group(const NearestGeometry& nearest, const analysis::Labell
                           const SymmetryEstimate& rotations, const Eigen::Vector2d& center, double eps,
                           double match_radius, double radius) {
   const int n = rotations.order;
-  const double coarse_mirror = match_radius;
   const double angular_tol = std::max(eps / std::max(radius, eps), kPi / kBins);
   MirrorSearch out;
   struct Axis {
@@ -178,7 +177,7 @@ MirrorSearch mirror_group(const NearestGeometry& nearest, const analysis::Labell
   std::vector<Axis> axes;  // the axes holding on their own
   for (double beta : mirror_candidates(geometry, center, static_cast<std::size_t>(4 * std::max(n, 2) + 8))) {
     if (std::any_of(axes.begin(), axes.end(), [&](const Axis& a) { return same_axis(a.angle(), beta, 2 * angular_tol); })) continue;
-    if (nearest.residual(PlaneIsometry::reflection(center, beta), coarse_mirror) > coarse_mirror) continue;
+    if (nearest.residual(PlaneIsometry::reflection(center, beta), match_radius) > match_radius) continue;
     // Polished on its own with a free point on it: with noise, the centre fitted to the rotations can
     // leave a true axis just outside ε; the joint polish below reconciles both.
     const auto [single, r] = polished(nearest, {center, 1, {beta}}, eps, match_radius);
@@ -346,35 +345,37 @@ MapSymmetry analyze(const Map& map, const AnalyzeParams& params) {
 
   result.residual = result.continuous ? generic_residual(found.center, std::numeric_limits<double>::infinity())
                                       : estimate_residual(nearest, found, std::numeric_limits<double>::infinity());
-  // How each element matches: exact at coverage 1 (every sample within ε), measured otherwise; and what
+  // How each element matches, measured where it can differ from "all of it": below coverage 1, or
+  // with unknown cells (how much lands on them); at coverage 1 every known sample is within ε. And what
   // each miss left without a counterpart.
   const std::size_t total = geometry.samples.size();
-  const auto report = [&](const PlaneIsometry& t, double& coverage, std::vector<Mismatch>& mismatches) {
-    const NearestGeometry::MatchReport r = nearest.match_report(t, eps);
-    coverage = r.coverage;
-    mismatches = mismatch_regions(r.unmatched, 5 * eps, total);
-  };
   if (!result.continuous) {
-    for (int m = 1; m < found.order; ++m) {
-      ElementMatch e{NearestMiss::Kind::rotation, m, 0.0, 1.0, {}};
-      if (params.coverage < 1) report(PlaneIsometry::rotation(found.center, 2 * kPi * m / found.order), e.coverage, e.mismatches);
-      result.element_matches.push_back(std::move(e));
-    }
-    for (double b : found.mirror_angles) {
-      ElementMatch e{NearestMiss::Kind::mirror, 0, b, 1.0, {}};
-      if (params.coverage < 1) report(PlaneIsometry::reflection(found.center, b), e.coverage, e.mismatches);
+    const std::vector<PlaneIsometry> elements = analysis::isometries(found);
+    const auto rotations = static_cast<std::size_t>(found.order - 1);
+    for (std::size_t i = 0; i < elements.size(); ++i) {
+      ElementMatch e;
+      if (i < rotations) e.m = static_cast<int>(i) + 1;
+      else {
+        e.kind = NearestMiss::Kind::mirror;
+        e.angle = found.mirror_angles[i - rotations];
+      }
+      if (params.coverage < 1 || map.unknown) {
+        const NearestGeometry::MatchReport r = nearest.match_report(elements[i], eps);
+        e.coverage = r.coverage;
+        e.mismatches = mismatch_regions(r.unmatched, 5 * eps, total);
+        result.unknown_fraction = std::max(result.unknown_fraction, r.unknown_share);
+      }
       result.element_matches.push_back(std::move(e));
     }
     for (NearestMiss& miss : result.nearest_misses) {
       const PlaneIsometry t = miss.kind == NearestMiss::Kind::rotation
                                   ? PlaneIsometry::rotation(miss.center, 2 * kPi / miss.order)
                                   : PlaneIsometry::reflection(miss.center, miss.angle);
-      report(t, miss.coverage, miss.mismatches);
+      const NearestGeometry::MatchReport r = nearest.match_report(t, eps);
+      miss.coverage = r.coverage;
+      miss.mismatches = mismatch_regions(r.unmatched, 5 * eps, total);
     }
   }
-  if (map.unknown && !result.continuous)
-    for (const PlaneIsometry& t : analysis::isometries(found))
-      result.unknown_fraction = std::max(result.unknown_fraction, nearest.unknown_share(t));
   std::vector<MirrorAxisd> mirror_axes;
   for (double b : found.mirror_angles) mirror_axes.emplace_back(found.center, b);
   result.group = SymmetryGroupd(found.order, found.center, std::move(mirror_axes));

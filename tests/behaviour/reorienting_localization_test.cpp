@@ -276,19 +276,26 @@ TEST_CASE("reorienting localization - restart_feature keeps the background and d
 
 namespace {
 
-/// Trains `seconds` with the pose trusted and keeps every frame as relearn_background takes it.
-std::vector<TrainingView<double>> train_keeping_views(Rig& rig, double seconds, std::vector<cv::Mat>& images) {
+/// A rig trained `seconds` with the pose trusted, every frame kept as relearn_background takes it, and
+/// the background the training built.
+struct KeptTraining {
+  Rig rig;
+  std::vector<cv::Mat> images;  // the bytes the views point into
   std::vector<TrainingView<double>> views;
-  for (long i = 0; i < std::lround(seconds * kRate); ++i) {
-    SplPercepts<double> z;
-    const LocalizationFrame<double> f = rig.frame(true, z);
-    const LocalizationCycle<double>& c = rig.loc.cycle(f, z, rig.mcl_rng);
-    images.push_back(rig.yuyv);
-    views.push_back(TrainingView<double>{*f.image, c.estimate.pose, f.head_yaw, f.head_pitch, f.obstacles});
-    rig.advance();
+  BackgroundModel<double> trained{1, 1};
+
+  explicit KeptTraining(double seconds) {
+    for (long i = 0; i < std::lround(seconds * kRate); ++i) {
+      SplPercepts<double> z;
+      const LocalizationFrame<double> f = rig.frame(true, z);
+      const LocalizationCycle<double>& c = rig.loc.cycle(f, z, rig.mcl_rng);
+      images.push_back(rig.yuyv);
+      views.push_back(TrainingView<double>{*f.image, c.estimate.pose, f.head_yaw, f.head_pitch, f.obstacles});
+      rig.advance();
+    }
+    trained = rig.loc.feature().model();
   }
-  return views;
-}
+};
 
 void require_same_model(const BackgroundModel<double>& a, const BackgroundModel<double>& b) {
   REQUIRE(a.tiles() == b.tiles());
@@ -304,21 +311,18 @@ void require_same_model(const BackgroundModel<double>& a, const BackgroundModel<
 
 TEST_CASE("reorienting localization - relearn_background on the training's own cylinder gives the training's model",
           "[behaviour][reorienting]") {
-  Rig rig;
-  std::vector<cv::Mat> images;
-  const std::vector<TrainingView<double>> views = train_keeping_views(rig, 8, images);
-  const BackgroundModel<double> trained = rig.loc.feature().model();
-  REQUIRE(rig.loc.feature().trained_fraction() > 0.0);
-  rig.loc.relearn_background(rig.loc.params().room_awareness.cylinder, views);
-  require_same_model(rig.loc.feature().model(), trained);
+  KeptTraining k(8);
+  REQUIRE(k.rig.loc.feature().trained_fraction() > 0.0);
+  k.rig.loc.relearn_background(k.rig.loc.params().room_awareness.cylinder, k.views);
+  require_same_model(k.rig.loc.feature().model(), k.trained);
 }
 
 TEST_CASE("reorienting localization - relearn_background moves to the new cylinder and leaves the belief alone",
           "[behaviour][reorienting]") {
-  Rig rig;
-  std::vector<cv::Mat> images;
-  const std::vector<TrainingView<double>> views = train_keeping_views(rig, 8, images);
-  const BackgroundModel<double> trained = rig.loc.feature().model();
+  KeptTraining k(8);
+  Rig& rig = k.rig;
+  const std::vector<TrainingView<double>>& views = k.views;
+  const BackgroundModel<double>& trained = k.trained;
   const std::vector<Pose2d> poses = [&] {
     std::vector<Pose2d> out;
     for (const auto& p : rig.loc.localization().particles()) out.push_back(p.pose);
@@ -344,10 +348,9 @@ TEST_CASE("reorienting localization - relearn_background moves to the new cylind
 
 TEST_CASE("reorienting localization - relearn_background refuses a bad view or cylinder and changes nothing",
           "[behaviour][reorienting]") {
-  Rig rig;
-  std::vector<cv::Mat> images;
-  std::vector<TrainingView<double>> views = train_keeping_views(rig, 3, images);
-  const BackgroundModel<double> trained = rig.loc.feature().model();
+  KeptTraining k(3);
+  Rig& rig = k.rig;
+  const std::vector<TrainingView<double>>& views = k.views;
   const CylinderParams<double> configured = rig.loc.params().room_awareness.cylinder;
   CylinderParams<double> wider = configured;
   wider.radius = 6.0;
@@ -356,7 +359,7 @@ TEST_CASE("reorienting localization - relearn_background refuses a bad view or c
   nan_yaw[3].head_yaw = std::nan("");
   REQUIRE_THROWS_WITH(rig.loc.relearn_background(wider, nan_yaw), Catch::Contains("view 3") && Catch::Contains("finite"));
   std::vector<TrainingView<double>> small = views;
-  small[5].image = ImageView(images[5].data, 80, 60, 160, PixelFormat::yuyv);
+  small[5].image = ImageView(k.images[5].data, 80, 60, 160, PixelFormat::yuyv);
   REQUIRE_THROWS_WITH(rig.loc.relearn_background(wider, small), Catch::Contains("view 5"));
   CylinderParams<double> odd = configured;
   odd.columns = 15;  // not a multiple of the field's n = 2
@@ -364,7 +367,7 @@ TEST_CASE("reorienting localization - relearn_background refuses a bad view or c
 
   CHECK(rig.loc.feature().cylinder().params().radius == configured.radius);
   CHECK(rig.loc.params().room_awareness.cylinder.radius == configured.radius);
-  require_same_model(rig.loc.feature().model(), trained);
+  require_same_model(rig.loc.feature().model(), k.trained);
 }
 
 TEST_CASE("reorienting localization - the goal-confidence gate needs goal regions and reports their confidences",

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -87,18 +88,23 @@ inline Map replicated_wedge(const WedgeSpec& spec) {
   return map;
 }
 
+/// Applies `f` to every vertex of the map: points, polylines, outer rings and holes.
+template <class F>
+Map with_every_vertex(Map map, F&& f) {
+  for (MapElement& e : map.elements) {
+    for (auto& p : e.vertices) f(p);
+    for (auto& p : e.polygon.outer) f(p);
+    for (auto& h : e.polygon.holes)
+      for (auto& p : h) f(p);
+  }
+  return map;
+}
+
 /// Adds independent uniform noise of at most `amplitude` metres (per coordinate / sqrt 2) to every vertex.
 inline Map jittered(Map map, double amplitude, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-amplitude / std::sqrt(2.0), amplitude / std::sqrt(2.0));
-  auto jit = [&](Eigen::Vector2d& p) { p += Eigen::Vector2d(u(rng), u(rng)); };
-  for (MapElement& e : map.elements) {
-    for (auto& p : e.vertices) jit(p);
-    for (auto& p : e.polygon.outer) jit(p);
-    for (auto& h : e.polygon.holes)
-      for (auto& p : h) jit(p);
-  }
-  return map;
+  return with_every_vertex(std::move(map), [&](Eigen::Vector2d& p) { p += Eigen::Vector2d(u(rng), u(rng)); });
 }
 
 /// Applies `f` to every vertex sequence of the map: polylines, outer rings and holes.
@@ -159,14 +165,7 @@ inline Map renamed_and_shuffled(Map map, unsigned seed) {
 
 /// The map seen in a mirror: y → −y (an improper rigid motion).
 inline Map mirrored(Map map) {
-  auto flip = [](Eigen::Vector2d& p) { p.y() = -p.y(); };
-  for (MapElement& e : map.elements) {
-    for (auto& p : e.vertices) flip(p);
-    for (auto& p : e.polygon.outer) flip(p);
-    for (auto& h : e.polygon.holes)
-      for (auto& p : h) flip(p);
-  }
-  return map;
+  return with_every_vertex(std::move(map), [](Eigen::Vector2d& p) { p.y() = -p.y(); });
 }
 
 }  // namespace reorient::testing

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
 
 #include "reorient/error.hpp"
 #include "reorient/trials/batch.hpp"
@@ -12,6 +13,21 @@
 using namespace reorient;
 using namespace reorient::trials;
 using Catch::Contains;
+
+namespace {
+
+/// A short trial of `name` in the realistic hall with its camera offsets, but without what moves the
+/// camera or the pose per frame (sway, head readings' errors, percepts' errors, people, robots).
+Scenario realistic_without_per_frame_geometry(const std::string& name) {
+  Scenario s = testing::shortened_scenario(name, 5.0, 1.0);
+  s.conditions = Conditions::realistic;
+  s.conditions_without = {sim::ConditionPart::body_motion, sim::ConditionPart::head_readings,
+                          sim::ConditionPart::percept_residual, sim::ConditionPart::percept_errors,
+                          sim::ConditionPart::crowd, sim::ConditionPart::field_robots};
+  return s;
+}
+
+}  // namespace
 
 TEST_CASE("Scenario files turn the camera calibration on with their vision's levels", "[trials][calibration][scenario]") {
   CHECK_FALSE(parse_scenario("base: wrong-side-head\n", "x.yaml").calibrate);
@@ -35,11 +51,7 @@ TEST_CASE("Scenario files turn the camera calibration on with their vision's lev
 TEST_CASE("A trial that calibrates finds the world's camera", "[trials][calibration]") {
   // The realistic world's camera offsets, without the parts that move the camera per frame or the pose:
   // the calibration must find the trial's offsets.
-  Scenario s = testing::shortened_scenario("wrong-side-head", 5.0, 1.0);
-  s.conditions = Conditions::realistic;
-  s.conditions_without = {sim::ConditionPart::body_motion, sim::ConditionPart::head_readings,
-                          sim::ConditionPart::percept_residual, sim::ConditionPart::percept_errors,
-                          sim::ConditionPart::crowd, sim::ConditionPart::field_robots};
+  Scenario s = realistic_without_per_frame_geometry("wrong-side-head");
   s.calibrate = sim::LinePixelParams{};
   const BatchStats b = run_trials(s, 2, 3, 4u, 1);
   CHECK(b.calibrated == 2);
@@ -80,11 +92,7 @@ TEST_CASE("Scenario files turn the cylinder fit on, and only for a training that
 TEST_CASE("A trial that fits its cylinder relearns its background on it", "[trials][calibration]") {
   // The realistic hall and camera with the poses the training holds near the truth (no per-frame
   // geometry): the fitted cylinder must make a tile look more alike from the training's places.
-  Scenario s = testing::shortened_scenario("wrong-side-walk", 5.0, 1.0);
-  s.conditions = Conditions::realistic;
-  s.conditions_without = {sim::ConditionPart::body_motion, sim::ConditionPart::head_readings,
-                          sim::ConditionPart::percept_residual, sim::ConditionPart::percept_errors,
-                          sim::ConditionPart::crowd, sim::ConditionPart::field_robots};
+  Scenario s = realistic_without_per_frame_geometry("wrong-side-walk");
   s.known_mount = true;
   s.calibrate_cylinder = Scenario::CylinderFit{};
   const BatchStats b = run_trials(s, 2, 3, 4u, 1);

@@ -164,11 +164,9 @@ class ReorientingLocalization {
 
     // The feature sees the camera of the estimate, not of the truth: its twins are the estimate's.
     const CameraView<Scalar> now = camera_view(est, in.head_yaw, in.head_pitch, params_.mount);
-    out_.motion = last_view_ ? CameraMotion<Scalar>{*last_view_, now} : CameraMotion<Scalar>::stationary(now);
+    out_.motion = motion_to(last_view_, now);
     seen_.tiles.clear();
-    if (in.image)
-      perceive(*in.image, feature_.cylinder(), est, head_extrinsics(params_.mount, in.head_yaw, in.head_pitch),
-               camera_, params_.perception, in.obstacles, seen_);
+    if (in.image) perceive_on(feature_, *in.image, est, in.head_yaw, in.head_pitch, in.obstacles, seen_);
     const bool autonomous = !in.pose_trusted;
     out_.trained = !in.fallen && !in.penalised && (in.pose_trusted || trusted_next_);
     feature_.update(seen_.tiles, out_.motion, est, out_.trained);
@@ -267,11 +265,9 @@ class ReorientingLocalization {
                      "ReorientingLocalization::relearn_background: view ", i, " has head readings (", v.head_yaw,
                      ", ", v.head_pitch, "), which must be finite");
       const CameraView<Scalar> now = camera_view(v.pose, v.head_yaw, v.head_pitch, params_.mount);
-      const CameraMotion<Scalar> motion = last ? CameraMotion<Scalar>{*last, now} : CameraMotion<Scalar>::stationary(now);
       try {
-        perceive(v.image, fresh.cylinder(), v.pose, head_extrinsics(params_.mount, v.head_yaw, v.head_pitch), camera_,
-                 params_.perception, v.obstacles, seen);
-        fresh.update(seen.tiles, motion, v.pose, true);
+        perceive_on(fresh, v.image, v.pose, v.head_yaw, v.head_pitch, v.obstacles, seen);
+        fresh.update(seen.tiles, motion_to(last, now), v.pose, true);
       } catch (const InvalidArgument& e) {
         throw InvalidArgument(detail::concat("ReorientingLocalization::relearn_background: view ", i, ": ", e.what()));
       }
@@ -309,6 +305,17 @@ class ReorientingLocalization {
                    "ReorientingLocalization: controller.injection_gate is goal_confidences but no goal regions were "
                    "given (pass the wall regions of the goals to the constructor)");
     return p;
+  }
+
+  static CameraMotion<Scalar> motion_to(const std::optional<CameraView<Scalar>>& last, const CameraView<Scalar>& now) {
+    return last ? CameraMotion<Scalar>{*last, now} : CameraMotion<Scalar>::stationary(now);
+  }
+
+  /// The image cut into `feature`'s tiles (§3.4.1–3.4.2) as seen from `pose` with these head readings.
+  void perceive_on(const Feature& feature, const ImageView& image, const Pose& pose, Scalar head_yaw,
+                   Scalar head_pitch, const std::vector<ObstacleDisc<Scalar>>& obstacles, Perception<Scalar>& out) const {
+    perceive(image, feature.cylinder(), pose, head_extrinsics(params_.mount, head_yaw, head_pitch), camera_,
+             params_.perception, obstacles, out);
   }
 
   void apply(const ReorientationDecision& d) {

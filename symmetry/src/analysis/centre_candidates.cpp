@@ -4,7 +4,6 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
-#include <optional>
 #include <tuple>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -53,24 +52,6 @@ Eigen::Vector2d enclosing_circle_centre(const LabelledGeometry& g) {
   return {CGAL::to_double(c.x()), CGAL::to_double(c.y())};
 }
 
-/// The length-weighted centroid of a label's segments and the mean of its points, weighted together as
-/// LabelledGeometry::centroid weighs them; empty for a label without either.
-std::optional<Eigen::Vector2d> label_centroid(const LabelGeometry& l) {
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  double weight = 0;
-  for (const Segment& s : l.segments) {
-    const double len = (s.b - s.a).norm();
-    sum += len * 0.5 * (s.a + s.b);
-    weight += len;
-  }
-  for (const Eigen::Vector2d& p : l.points) {
-    sum += p;
-    weight += 1;
-  }
-  if (weight <= 0) return std::nullopt;
-  return sum / weight;
-}
-
 /// The centres c for which the rotation by `angle` about c takes p to q.
 Eigen::Vector2d rotation_centre(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double angle) {
   // q − c = R(p − c)  ⇔  (I − R) c = q − R p; I − R is invertible for angle ≠ 0.
@@ -85,18 +66,17 @@ bool lex_less(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 }  // namespace
 
 std::vector<Eigen::Vector2d> centre_candidates(const LabelledGeometry& g, double merge_distance) {
-  std::vector<Eigen::Vector2d> ordered{g.centroid};
-  bool any_vertex = false;
-  for (const LabelGeometry& l : g.labels) any_vertex = any_vertex || !l.segments.empty() || !l.points.empty();
-  if (any_vertex) ordered.push_back(enclosing_circle_centre(g));
+  std::vector<Eigen::Vector2d> ordered{g.centroid, enclosing_circle_centre(g)};
   if (g.area_centroid) ordered.push_back(*g.area_centroid);
 
   // Per label, and from the rare labels' point pairs: in coordinate order, so that neither the labels'
   // names nor the elements' order decide which of two equally good candidates is tried first.
   std::vector<Eigen::Vector2d> labelled, pairs;
   for (const LabelGeometry& l : g.labels) {
-    if (g.labels.size() > 1)
-      if (const auto c = label_centroid(l)) labelled.push_back(*c);
+    if (g.labels.size() > 1) {
+      const CentroidMoment m = centroid_moment(l);
+      if (m.weight() > 0) labelled.push_back(m.sum / m.weight());
+    }
     if (l.points.size() < 2 || l.points.size() > kRarePoints) continue;
     for (std::size_t i = 0; i < l.points.size(); ++i)
       for (std::size_t j = i + 1; j < l.points.size(); ++j) {
@@ -120,7 +100,7 @@ std::vector<Eigen::Vector2d> centre_candidates(const LabelledGeometry& g, double
     lo = lo.cwiseMin(s.p);
     hi = hi.cwiseMax(s.p);
   }
-  if (!g.samples.empty()) ordered.push_back(0.5 * (lo + hi));
+  ordered.push_back(0.5 * (lo + hi));
   ordered.insert(ordered.end(), pairs.begin(), pairs.end());
 
   std::vector<Eigen::Vector2d> out;

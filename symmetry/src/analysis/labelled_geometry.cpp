@@ -39,6 +39,18 @@ std::pair<double, Eigen::Vector2d> ring_moments(const Ring& ring) {
 
 }  // namespace
 
+CentroidMoment centroid_moment(const LabelGeometry& g) {
+  CentroidMoment m;
+  for (const Segment& s : g.segments) {
+    const double l = (s.b - s.a).norm();
+    m.sum += l * 0.5 * (s.a + s.b);
+    m.length += l;
+  }
+  for (const Eigen::Vector2d& p : g.points) m.sum += p;
+  m.points = g.points.size();
+  return m;
+}
+
 LabelledGeometry make_labelled_geometry(const Map& map, double spacing, std::size_t max_samples) {
   LabelledGeometry out;
   out.element_count = map.size();
@@ -87,24 +99,17 @@ LabelledGeometry make_labelled_geometry(const Map& map, double spacing, std::siz
   // Σ 6A·c over twice the areas: the centroid is moment / (3 · 2A).
   if (area > 0) out.area_centroid = area_moment / (3 * area);
 
-  double length = 0, total_weight = 0;
-  Eigen::Vector2d weighted = Eigen::Vector2d::Zero();
+  CentroidMoment all;
   for (const LabelGeometry& g : out.labels) {
-    for (const Segment& s : g.segments) {
-      const double l = (s.b - s.a).norm();
-      length += l;
-      weighted += l * 0.5 * (s.a + s.b);
-      total_weight += l;
-    }
-    for (const Eigen::Vector2d& p : g.points) {
-      weighted += p;
-      total_weight += 1;
-    }
+    const CentroidMoment m = centroid_moment(g);
+    all.sum += m.sum;
+    all.length += m.length;
+    all.points += m.points;
   }
-  out.centroid = weighted / total_weight;
+  out.centroid = all.sum / all.weight();
 
-  std::size_t point_count = 0;
-  for (const LabelGeometry& g : out.labels) point_count += g.points.size();
+  const double length = all.length;
+  const std::size_t point_count = all.points;
   double step = spacing;
   const double budget = static_cast<double>(max_samples > point_count ? max_samples - point_count : 1);
   if (length / step > budget) step = length / budget;

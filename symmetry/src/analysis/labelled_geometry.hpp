@@ -47,6 +47,16 @@ struct LabelledGeometry {
   std::size_t element_count{0};
 };
 
+/// What LabelledGeometry::centroid is made of, for one label: the length-weighted sum of its segments'
+/// midpoints plus the sum of its points, its drawn length and its point count.
+struct CentroidMoment {
+  Eigen::Vector2d sum{Eigen::Vector2d::Zero()};
+  double length{0};
+  std::size_t points{0};
+  double weight() const { return length + static_cast<double>(points); }
+};
+CentroidMoment centroid_moment(const LabelGeometry& g);
+
 /// Builds the per-label geometry. `spacing` is the requested sample spacing; it grows if the map would
 /// need more than `max_samples` samples (the effective value is stored in the result).
 LabelledGeometry make_labelled_geometry(const Map& map, double spacing, std::size_t max_samples);

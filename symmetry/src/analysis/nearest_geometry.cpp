@@ -39,8 +39,6 @@ NearestGeometry::NearestGeometry(const LabelledGeometry& geometry, const Unknown
     : geometry_(geometry), coverage_(coverage) {
   if (unknown) {
     unknown_ = *unknown;
-    cos_ = std::cos(unknown->yaw);
-    sin_ = std::sin(unknown->yaw);
     const int grow = static_cast<int>(std::ceil(std::max(0.0, margin) / unknown->resolution));
     if (grow > 0) {
       cv::Mat cells(unknown->height, unknown->width, CV_8UC1, unknown_->cells.data());
@@ -85,25 +83,18 @@ NearestGeometry::Match NearestGeometry::closest_match(int label, const Eigen::Ve
   return best;
 }
 
-bool NearestGeometry::on_unknown(const Eigen::Vector2d& q) const {
-  const UnknownCells& u = *unknown_;
-  const Eigen::Vector2d d = q - u.origin;
-  const double gx = (cos_ * d.x() + sin_ * d.y()) / u.resolution, gy = (-sin_ * d.x() + cos_ * d.y()) / u.resolution;
-  if (!(gx >= 0 && gy >= 0 && gx < u.width && gy < u.height)) return false;
-  const auto row = static_cast<std::size_t>(u.height - 1 - static_cast<int>(gy));
-  return u.cells[row * static_cast<std::size_t>(u.width) + static_cast<std::size_t>(gx)] != 0;
-}
+bool NearestGeometry::on_unknown(const Eigen::Vector2d& q) const { return unknown_ && unknown_->unknown_at(q); }
 
-/// The F-quantile of the distances: the smallest of the k = ⌊(1 − F)·N⌋ + 1 largest, kept in a min-heap;
-/// once the heap is full and its least is beyond give_up, so is the quantile.
-double NearestGeometry::quantile_residual(const PlaneIsometry& t, double give_up) const {
+/// The F-quantile of the distances (F = 1: their maximum): the smallest of the k = ⌊(1 − F)·N⌋ + 1
+/// largest, kept in a min-heap; once the heap is full and its least is beyond give_up, so is the quantile.
+double NearestGeometry::directed_residual(const PlaneIsometry& t, double give_up) const {
   const std::size_t n = geometry_.samples.size();
   const auto k = static_cast<std::size_t>(std::floor((1 - coverage_) * static_cast<double>(n))) + 1;
   std::priority_queue<double, std::vector<double>, std::greater<double>> largest;
   std::size_t skipped = 0;
   for (const Sample& s : geometry_.samples) {
     const Eigen::Vector2d q = t(s.p);
-    if (unknown_ && on_unknown(q)) {
+    if (on_unknown(q)) {
       ++skipped;
       continue;
     }
@@ -121,51 +112,20 @@ double NearestGeometry::quantile_residual(const PlaneIsometry& t, double give_up
 
 NearestGeometry::MatchReport NearestGeometry::match_report(const PlaneIsometry& t, double tolerance) const {
   MatchReport out;
-  double worst_coverage = 1;
+  const double n = static_cast<double>(std::max<std::size_t>(geometry_.samples.size(), 1));
   for (const PlaneIsometry& u : {t, t.inverse()}) {
     std::size_t seen = 0, matched = 0;
     for (const Sample& s : geometry_.samples) {
       const Eigen::Vector2d q = u(s.p);
-      if (unknown_ && on_unknown(q)) continue;
+      if (on_unknown(q)) continue;
       ++seen;
       if ((closest(s.label, q) - q).norm() <= tolerance) ++matched;
       else out.unmatched.push_back(s.p);
     }
-    if (seen > 0) worst_coverage = std::min(worst_coverage, static_cast<double>(matched) / static_cast<double>(seen));
+    if (seen > 0) out.coverage = std::min(out.coverage, static_cast<double>(matched) / static_cast<double>(seen));
+    out.unknown_share = std::max(out.unknown_share, static_cast<double>(geometry_.samples.size() - seen) / n);
   }
-  out.coverage = worst_coverage;
   return out;
-}
-
-double NearestGeometry::directed_residual(const PlaneIsometry& t, double give_up) const {
-  if (coverage_ < 1) return quantile_residual(t, give_up);
-  double worst = 0;
-  std::size_t skipped = 0;
-  for (const Sample& s : geometry_.samples) {
-    const Eigen::Vector2d q = t(s.p);
-    if (unknown_ && on_unknown(q)) {
-      ++skipped;
-      continue;
-    }
-    const double d = (closest(s.label, q) - q).norm();
-    if (d > worst) {
-      worst = d;
-      if (worst > give_up) break;
-    }
-  }
-  if (2 * skipped > geometry_.samples.size()) return std::numeric_limits<double>::infinity();
-  return worst;
-}
-
-double NearestGeometry::directed_unknown_share(const PlaneIsometry& t) const {
-  if (!unknown_ || geometry_.samples.empty()) return 0;
-  std::size_t on = 0;
-  for (const Sample& s : geometry_.samples) on += on_unknown(t(s.p)) ? 1 : 0;
-  return static_cast<double>(on) / static_cast<double>(geometry_.samples.size());
-}
-
-double NearestGeometry::unknown_share(const PlaneIsometry& t) const {
-  return std::max(directed_unknown_share(t), directed_unknown_share(t.inverse()));
 }
 
 double NearestGeometry::residual(const PlaneIsometry& t, double give_up) const {

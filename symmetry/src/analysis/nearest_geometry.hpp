@@ -37,24 +37,24 @@ class NearestGeometry {
   };
   Match closest_match(int label, const Eigen::Vector2d& q) const;
 
-  /// Directed residual max over samples s of dist(T(s), geometry of s's label), stopping at the first
-  /// sample farther than `give_up` (the returned value is then a lower bound above `give_up`). Samples
+  /// Directed residual: the coverage-quantile (at coverage 1 the max) over samples s of dist(T(s),
+  /// geometry of s's label), stopping once it is beyond `give_up` (the returned value is then a lower
+  /// bound above `give_up`). Samples
   /// sent onto unknown cells are skipped; when more than half of them are, nothing confirms T and the
   /// residual is infinite.
   double directed_residual(const PlaneIsometry& t, double give_up) const;
 
-  /// How T matches the map within `tolerance`: the fraction of the samples sent onto unknown cells
-  /// excluded, the smaller over T and T⁻¹; and the samples of the map that T or T⁻¹ sends farther (the
-  /// parts without a counterpart), in the map's frame.
+  /// How T matches the map within `tolerance`, one pass over the samples in each direction.
   struct MatchReport {
+    /// Of the samples not sent onto unknown cells, the fraction within `tolerance`; the smaller over T
+    /// and T⁻¹.
     double coverage{1};
+    /// The fraction of samples sent onto unknown cells, the larger over T and T⁻¹ (0 without any).
+    double unknown_share{0};
+    /// The samples of the map that T or T⁻¹ sends farther (the parts without a counterpart).
     std::vector<Eigen::Vector2d> unmatched;
   };
   MatchReport match_report(const PlaneIsometry& t, double tolerance) const;
-
-  /// The fraction of samples that T and T⁻¹ send onto unknown cells (the larger of the two); 0 without
-  /// unknown cells.
-  double unknown_share(const PlaneIsometry& t) const;
 
   /// Symmetric residual: the larger of the directed residuals of T and T⁻¹ — for an isometry this is the
   /// Hausdorff distance between T(M) and M with labels respected, up to half the sample spacing.
@@ -65,14 +65,10 @@ class NearestGeometry {
  private:
   struct Index;
   bool on_unknown(const Eigen::Vector2d& q) const;
-  double quantile_residual(const PlaneIsometry& t, double give_up) const;
-  double directed_unknown_share(const PlaneIsometry& t) const;
 
   const LabelledGeometry& geometry_;
   std::vector<std::unique_ptr<Index>> per_label_;
-  /// The unknown cells grown by the margin, and the grid's placement (cos, sin of its yaw).
-  std::optional<UnknownCells> unknown_;
-  double cos_{1}, sin_{0};
+  std::optional<UnknownCells> unknown_;  ///< grown by the margin
   double coverage_{1};
 };
 
