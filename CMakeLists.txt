@@ -15,6 +15,9 @@ option(REORIENT_BUILD_EXAMPLES "Build the examples and the map generator" ON)
 # The header-only core alone (target reorient::core): needs a C++17 compiler, CMake and Eigen, nothing else.
 # No wing, example, test or benchmark is configured, so none of their packages is looked for.
 option(REORIENT_CORE_ONLY "Configure, build and install only the header-only core (Eigen only)" OFF)
+# libFuzzer targets for the map readers (tests/fuzz/, run by scripts/fuzz): a configuration of its own that
+# builds them and nothing else, so that a sanitized build stays quick.
+option(REORIENT_FUZZ "Build only the map readers' libFuzzer targets (clang, ASan + UBSan)" OFF)
 
 # The one package the top level finds: each wing finds its own in its CMakeLists.txt.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -35,6 +38,13 @@ set(REORIENT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 
 if(REORIENT_CORE_ONLY)
   message(STATUS "reorient: REORIENT_CORE_ONLY: the header-only core alone (no wings, examples, tests, benchmarks)")
+elseif(REORIENT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "REORIENT_FUZZ needs clang for libFuzzer, found ${CMAKE_CXX_COMPILER_ID}: configure a fresh "
+      "build directory with CC=clang CXX=clang++ (scripts/fuzz does)")
+  endif()
+  message(STATUS "reorient: REORIENT_FUZZ: the map readers' fuzz targets alone (no wings, examples, tests, benchmarks)")
+  add_subdirectory(tests/fuzz)
 else()
   add_subdirectory(symmetry)
   add_subdirectory(src)

@@ -12,6 +12,14 @@ REORIENT_PACKAGES=(
   catch2 librapidcheck-dev libbenchmark-dev
 )
 
+# What scripts/fuzz needs on top of cmake and the readers' libraries: clang, its libFuzzer, ASan and UBSan
+# runtimes (libclang-rt-14-dev, which clang only recommends) and llvm-symbolizer (llvm) for reports with
+# file and line.
+REORIENT_FUZZ_PACKAGES=(
+  clang libclang-rt-14-dev llvm
+  cmake make libeigen3-dev libopencv-dev libyaml-cpp-dev nlohmann-json3-dev
+)
+
 # What only the wings, examples and tests look for: the core-only build configures with every one of them
 # disabled (CMAKE_DISABLE_FIND_PACKAGE_<name>=ON), which shows it needs none of them.
 REORIENT_WING_PACKAGES=(CGAL Ceres OpenCV yaml-cpp nlohmann_json CLI11 Catch2 rapidcheck benchmark)
@@ -29,14 +37,17 @@ reorient_quietly() {
   fi
 }
 
-# Installs whichever packages are missing; does nothing (and needs no network) when all are present.
+# Installs whichever of the given packages (default: REORIENT_PACKAGES) are missing; does nothing (and
+# needs no network) when all are present.
 reorient_ensure_packages() {
+  local wanted=("$@")
+  [ ${#wanted[@]} -gt 0 ] || wanted=("${REORIENT_PACKAGES[@]}")
   local missing=()
-  for p in "${REORIENT_PACKAGES[@]}"; do
+  for p in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   if [ ${#missing[@]} -eq 0 ]; then
-    reorient_log "all ${#REORIENT_PACKAGES[@]} Debian packages present"
+    reorient_log "all ${#wanted[@]} Debian packages present"
     return 0
   fi
   reorient_log "installing missing Debian packages: ${missing[*]}"

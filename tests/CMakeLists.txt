@@ -41,6 +41,7 @@ reorient_test(symmetry_tests LIBS reorient::symmetry ${OpenCV_LIBS} SOURCES
   symmetry/geojson_reader_test.cpp
   symmetry/ros_grid_reader_test.cpp
   symmetry/readers_test.cpp
+  symmetry/reader_fuzz_regressions_test.cpp
   symmetry/analyze_test.cpp
   symmetry/analyze_properties_test.cpp
   symmetry/analyze_representation_test.cpp

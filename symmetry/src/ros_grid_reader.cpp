@@ -1,8 +1,12 @@
 #include <algorithm>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -139,20 +143,19 @@ class MetaReader {
   const std::string& yaml_;
 };
 
-YAML::Node load_yaml(const std::string& yaml_path) {
-  const std::string text = detail::read_text_file(yaml_path);
+YAML::Node parse_yaml(const std::string& text, const std::string& source) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(
-        detail::concat(yaml_path, ":", e.mark.line + 1, ":", e.mark.column + 1, ": invalid YAML: ", e.msg));
+        detail::concat(source, ":", e.mark.line + 1, ":", e.mark.column + 1, ": invalid YAML: ", e.msg));
   } catch (const YAML::Exception& e) {
-    throw InputError(detail::concat(yaml_path, ": invalid YAML: ", e.msg));
+    throw InputError(detail::concat(source, ": invalid YAML: ", e.msg));
   }
   if (!root.IsMap())
-    throw InputError(detail::concat(yaml_path, ": expected a mapping with the map_server keys "
-                                               "(image, resolution, origin, negate, occupied_thresh, free_thresh)"));
+    throw InputError(detail::concat(source, ": expected a mapping with the map_server keys "
+                                            "(image, resolution, origin, negate, occupied_thresh, free_thresh)"));
   return root;
 }
 
@@ -185,10 +188,14 @@ void cell_states(const cv::Mat& image, const GridMeta& meta, cv::Mat& occupied, 
   }
 }
 
-std::vector<Eigen::Vector2d> distinct_in_order(const std::vector<Eigen::Vector2d>& ring) {
+// The first three distinct vertices, in order: all that tells a point, a polyline and a ring apart. Stopping
+// at three keeps this linear; a contour of a long jagged wall has tens of thousands of vertices.
+std::vector<Eigen::Vector2d> first_distinct(const std::vector<Eigen::Vector2d>& ring) {
   std::vector<Eigen::Vector2d> out;
-  for (const auto& p : ring)
+  for (const auto& p : ring) {
     if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+    if (out.size() == 3) break;
+  }
   return out;
 }
 
@@ -212,9 +219,9 @@ class ContourTracer {
     std::vector<cv::Point> simplified;
     cv::approxPolyDP(contour, simplified, 1.0, /*closed=*/true);
     Ring out = to_world(simplified);
-    if (distinct_in_order(out).size() < 3) {
+    if (first_distinct(out).size() < 3) {
       Ring full = to_world(contour);
-      if (distinct_in_order(full).size() >= 3) return full;
+      if (first_distinct(full).size() >= 3) return full;
     }
     return out;
   }
@@ -231,24 +238,146 @@ class ContourTracer {
   int rows_;
 };
 
-cv::Mat load_image(const std::string& yaml_path, const std::string& image_path) {
+// A grid of more cells is refused before it is decoded: decoders allocate the whole image from the size in
+// its header, so a few hostile bytes could otherwise ask for gigabytes. 2^28 cells (16384 × 16384, 820 m
+// square at 5 cm) is far beyond any map the analysis can use.
+constexpr std::uint64_t kMaxGridCells = std::uint64_t{1} << 28;
+
+bool pnm_space(char ch) { return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r' || ch == '\f' || ch == '\v'; }
+
+// The formats map_server maps come in, told apart by their first bytes as OpenCV does: PNG, and netpbm
+// P1–P6 (PBM, PGM, PPM; a whitespace after the magic number). Nothing else reaches a decoder: given other
+// bytes, OpenCV tries every decoder it was built with, and the DICOM one (GDCM) aborts the process on some
+// malformed files.
+enum class ImageFormat { Png, Netpbm, Other };
+
+ImageFormat image_format(const std::string& bytes) {
+  if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n", 8) == 0) return ImageFormat::Png;
+  if (bytes.size() >= 3 && bytes[0] == 'P' && bytes[1] >= '1' && bytes[1] <= '6' && pnm_space(bytes[2]))
+    return ImageFormat::Netpbm;
+  return ImageFormat::Other;
+}
+
+// What an image header says before any pixel is decoded; nullopt when the header is too broken to say
+// (the decoder then refuses it).
+struct ImageHeader {
+  std::uint64_t width{0}, height{0};
+  bool eight_bit{true};
+};
+
+// A netpbm header number exactly as OpenCV reads it, so that both see the same size: whitespace and '#'
+// comments (to the end of the line) first, and the byte that ends the digits is swallowed, even a '#'.
+// Saturates instead of overflowing, so that a huge size is still reported as huge.
+std::optional<std::uint64_t> pnm_number(const std::string& bytes, std::size_t& pos) {
+  while (pos < bytes.size() && (pnm_space(bytes[pos]) || bytes[pos] == '#')) {
+    if (bytes[pos] == '#') {
+      while (pos < bytes.size() && bytes[pos] != '\n' && bytes[pos] != '\r') ++pos;
+    } else {
+      ++pos;
+    }
+  }
+  if (pos >= bytes.size() || bytes[pos] < '0' || bytes[pos] > '9') return std::nullopt;
+  constexpr std::uint64_t saturated = std::uint64_t{1} << 40;
+  std::uint64_t value = 0;
+  for (; pos < bytes.size() && bytes[pos] >= '0' && bytes[pos] <= '9'; ++pos)
+    value = std::min(saturated, value * 10 + static_cast<std::uint64_t>(bytes[pos] - '0'));
+  if (pos < bytes.size()) ++pos;
+  return value;
+}
+
+std::optional<ImageHeader> image_header(const std::string& bytes, ImageFormat format) {
+  if (format == ImageFormat::Png) {
+    // The IHDR chunk comes first: length, "IHDR", width, height (big-endian), bit depth.
+    if (bytes.size() < 25 || bytes.compare(12, 4, "IHDR") != 0) return std::nullopt;
+    const auto be32 = [&](std::size_t at) {
+      std::uint64_t v = 0;
+      for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+      return v;
+    };
+    return ImageHeader{be32(16), be32(20), static_cast<unsigned char>(bytes[24]) <= 8};
+  }
+  if (format != ImageFormat::Netpbm) return std::nullopt;
+  std::size_t pos = 2;
+  const auto width = pnm_number(bytes, pos);
+  const auto height = width ? pnm_number(bytes, pos) : std::nullopt;
+  if (!height) return std::nullopt;
+  ImageHeader header{*width, *height, true};
+  // P1 and P4 are bitmaps without a maximum value; a maximum above 255 means 16-bit samples.
+  if (bytes[1] != '1' && bytes[1] != '4') {
+    const auto maxval = pnm_number(bytes, pos);
+    if (!maxval) return std::nullopt;
+    header.eight_bit = *maxval <= 255;
+  }
+  return header;
+}
+
+cv::Mat decode_image(const std::string& bytes, const std::string& source, const std::string& image_name) {
+  const auto fail = [&](const std::string& problem) {
+    throw InputError(detail::concat(source, ": key 'image': ", problem));
+  };
+  const std::string quoted = "'" + image_name + "'";
+  const auto check_size = [&](std::uint64_t width, std::uint64_t height) {
+    if (width > kMaxGridCells || height > kMaxGridCells || width * height > kMaxGridCells)
+      fail(detail::concat(quoted, " is ", width, " x ", height, " cells; a grid may have at most ", kMaxGridCells,
+                          " (2^28)"));
+  };
+  const std::string undecodable = "cannot decode " + quoted + " (empty, truncated or not an image)";
+  const std::string not_eight_bit = quoted + " is not an 8-bit image; map_server maps are 8-bit";
+  if (bytes.empty()) fail(undecodable);
+  if (bytes.size() > static_cast<std::size_t>(INT_MAX)) fail(quoted + " is larger than 2 GiB");
+  const ImageFormat format = image_format(bytes);
+  if (format == ImageFormat::Other)
+    fail(quoted + " is neither a PNG nor a netpbm (PGM, PPM, PBM) image; map_server maps are PGM or PNG");
+  if (const auto header = image_header(bytes, format)) {
+    if (!header->eight_bit) fail(not_eight_bit);
+    check_size(header->width, header->height);
+  }
+  cv::Mat image;
+  try {
+    // imdecode only reads the buffer; cv::Mat has no constructor from const data.
+    const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
+    image = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    fail(detail::concat("cannot read ", quoted, ": ", e.what()));
+  }
+  if (image.empty()) fail(undecodable);
+  if (image.depth() != CV_8U) fail(not_eight_bit);
+  check_size(static_cast<std::uint64_t>(image.cols), static_cast<std::uint64_t>(image.rows));
+  return image;
+}
+
+std::string read_image_file(const std::string& yaml_path, const std::string& image_path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(image_path, ec))
     throw InputError(detail::concat(yaml_path, ": key 'image': image file '", image_path,
                                     "' does not exist or is not a regular file"));
-  cv::Mat image;
   try {
-    image = cv::imread(image_path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    throw InputError(detail::concat(yaml_path, ": key 'image': cannot read '", image_path, "': ", e.what()));
+    return detail::read_text_file(image_path);
+  } catch (const InputError& e) {
+    throw InputError(detail::concat(yaml_path, ": key 'image': ", e.what()));
   }
-  if (image.empty())
-    throw InputError(detail::concat(yaml_path, ": key 'image': cannot decode '", image_path,
-                                    "' (empty, truncated or not an image)"));
-  if (image.depth() != CV_8U)
-    throw InputError(detail::concat(yaml_path, ": key 'image': '", image_path,
-                                    "' is not an 8-bit image; map_server maps are 8-bit"));
-  return image;
+}
+
+// Grid cells must have finite world coordinates that a double can tell apart: a huge origin or resolution
+// would otherwise give non-finite vertices, or collapse each wall into a point without a word.
+void check_placement(const GridMeta& meta, int cols, int rows, const std::string& source) {
+  const ContourTracer tracer(meta, rows);
+  double magnitude = std::max(std::abs(meta.origin.x()), std::abs(meta.origin.y()));
+  for (const cv::Point corner :
+       {cv::Point(0, 0), cv::Point(cols - 1, 0), cv::Point(0, rows - 1), cv::Point(cols - 1, rows - 1)}) {
+    const Eigen::Vector2d w = tracer.world(corner);
+    if (!w.allFinite())
+      throw InputError(detail::concat(source, ": keys 'origin' and 'resolution': the ", cols, " x ", rows,
+                                      " cells of the image do not all have finite world coordinates"));
+    magnitude = std::max({magnitude, std::abs(w.x()), std::abs(w.y())});
+  }
+  // A cell must span at least 2^20 steps of a double at the map's coordinates: 5 cm cells are fine up to
+  // 200 000 km from the origin.
+  const double step = std::nextafter(magnitude, std::numeric_limits<double>::infinity()) - magnitude;
+  if (meta.resolution < std::ldexp(step, 20))
+    throw InputError(detail::concat(source, ": key 'resolution': cells of ", meta.resolution,
+                                    " m cannot be told apart at coordinates as large as ", magnitude,
+                                    " (origin and image size); a double's step there is ", step, " m"));
 }
 
 /// Zeroes the 8-connected blobs of fewer than `min_cells` cells; returns how many blobs and cells.
@@ -275,26 +404,16 @@ std::pair<std::size_t, std::size_t> remove_speckle(cv::Mat& mask, int min_cells)
   return {blobs, cells};
 }
 
-}  // namespace
-
-Map read_ros_grid(const std::string& yaml_path, const GridReadParams& params) {
-  params.validate();
-  const YAML::Node root = load_yaml(yaml_path);
-  const GridMeta meta = MetaReader(root, yaml_path).read();
-
-  const std::filesystem::path image_rel(meta.image);
-  const std::string image_path = image_rel.is_absolute()
-                                     ? image_rel.string()
-                                     : (std::filesystem::path(yaml_path).parent_path() / image_rel).string();
-  const cv::Mat image = load_image(yaml_path, image_path);
-
+// Everything after the image is decoded; `image_name` names the image in messages.
+Map grid_map(const cv::Mat& image, const GridMeta& meta, const std::string& source, const std::string& image_name,
+             const GridReadParams& params) {
+  check_placement(meta, image.cols, image.rows, source);
   cv::Mat mask, unknown;
   cell_states(image, meta, mask, unknown);
-  if (cv::countNonZero(mask) == 0)
-    throw InputError(detail::concat(yaml_path, ": no occupied cells in ", image_path));
+  if (cv::countNonZero(mask) == 0) throw InputError(detail::concat(source, ": no occupied cells in ", image_name));
   const auto [speckle_blobs, speckle_cells] = remove_speckle(mask, params.min_blob_cells);
   if (cv::countNonZero(mask) == 0)
-    throw InputError(detail::concat(yaml_path, ": every occupied cell of ", image_path, " is in a blob of fewer than ",
+    throw InputError(detail::concat(source, ": every occupied cell of ", image_name, " is in a blob of fewer than ",
                                     params.min_blob_cells, " cells (min_blob_cells); nothing is left"));
 
   // The zero border keeps contours of cells on the image edge closed; the offset undoes it.
@@ -306,7 +425,7 @@ Map read_ros_grid(const std::string& yaml_path, const GridReadParams& params) {
 
   Map map;
   map.resolution = meta.resolution;
-  map.source = yaml_path;
+  map.source = source;
   map.speckle_blobs = speckle_blobs;
   map.speckle_cells = speckle_cells;
   if (cv::countNonZero(unknown) > 0) {
@@ -322,9 +441,9 @@ Map read_ros_grid(const std::string& yaml_path, const GridReadParams& params) {
   const ContourTracer tracer(meta, image.rows);
   for (std::size_t k = 0; k < contours.size(); ++k) {
     if (hierarchy[k][3] != -1) continue;  // a hole; handled with its outer contour
-    const std::string src = detail::concat(yaml_path, ": contour ", k);
+    const std::string src = detail::concat(source, ": contour ", k);
     Ring outer = tracer.ring(contours[k]);
-    const std::vector<Eigen::Vector2d> distinct = distinct_in_order(outer);
+    const std::vector<Eigen::Vector2d> distinct = first_distinct(outer);
     if (distinct.size() == 1) {
       map.add_point(distinct.front(), "wall", src);
       continue;
@@ -338,11 +457,32 @@ Map read_ros_grid(const std::string& yaml_path, const GridReadParams& params) {
     for (int child = hierarchy[k][2]; child >= 0; child = hierarchy[static_cast<std::size_t>(child)][0]) {
       Ring hole = tracer.ring(contours[static_cast<std::size_t>(child)]);
       // A hole that cannot be a ring is narrower than a cell; dropping it changes nothing at this resolution.
-      if (distinct_in_order(hole).size() >= 3) polygon.holes.push_back(std::move(hole));
+      if (first_distinct(hole).size() >= 3) polygon.holes.push_back(std::move(hole));
     }
     map.add_polygon(std::move(polygon), "wall", src);
   }
   return map;
+}
+
+}  // namespace
+
+Map read_ros_grid(const std::string& yaml_path, const GridReadParams& params) {
+  params.validate();
+  const GridMeta meta = MetaReader(parse_yaml(detail::read_text_file(yaml_path), yaml_path), yaml_path).read();
+  const std::filesystem::path image_rel(meta.image);
+  const std::string image_path = image_rel.is_absolute()
+                                     ? image_rel.string()
+                                     : (std::filesystem::path(yaml_path).parent_path() / image_rel).string();
+  const cv::Mat image = decode_image(read_image_file(yaml_path, image_path), yaml_path, image_path);
+  return grid_map(image, meta, yaml_path, image_path, params);
+}
+
+Map read_ros_grid_from_memory(const std::string& yaml_text, const std::string& image_bytes, const std::string& source,
+                              const GridReadParams& params) {
+  params.validate();
+  const GridMeta meta = MetaReader(parse_yaml(yaml_text, source), source).read();
+  const cv::Mat image = decode_image(image_bytes, source, meta.image);
+  return grid_map(image, meta, source, meta.image, params);
 }
 
 }  // namespace reorient

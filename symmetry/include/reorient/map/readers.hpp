@@ -32,8 +32,18 @@ Map read_geojson_file(const std::string& path);
 /// Occupied cells become polygons with holes (label "wall") traced with OpenCV contours through the
 /// centres of the boundary cells; a contour of one cell becomes a point, a one-cell-wide straight run a
 /// polyline. Occupied blobs smaller than `params.min_blob_cells` are dropped as speckle and counted in
-/// Map::speckle_blobs / speckle_cells. Map::resolution is set to the grid's resolution. Throws
+/// Map::speckle_blobs / speckle_cells. Map::resolution is set to the grid's resolution. The image must be
+/// a PNG or netpbm (PGM, PPM, PBM) image, told by its first bytes: no other decoder sees the bytes (OpenCV's
+/// DICOM decoder aborts the process on some malformed files). An image of more than 2^28 cells is refused
+/// from its header, before decoding, and so is a placement whose cells would not have finite,
+/// distinguishable world coordinates (a cell must span 2^20 steps of a double there). Throws
 /// InvalidArgument for bad params.
 Map read_ros_grid(const std::string& yaml_path, const GridReadParams& params = {});
+
+/// The same from memory: `yaml_text` is the YAML and `image_bytes` the encoded image; the `image` key is
+/// still required but only names the image in messages. `source` names the YAML in messages and element
+/// sources. read_ros_grid is this after reading the two files, with the image named by its resolved path.
+Map read_ros_grid_from_memory(const std::string& yaml_text, const std::string& image_bytes,
+                              const std::string& source = "<ros grid>", const GridReadParams& params = {});
 
 }  // namespace reorient
