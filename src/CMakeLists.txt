@@ -4,6 +4,8 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(reorient cli/main.cpp cli/analyze_command.cpp cli/trials_command.cpp cli/simulate_command.cpp cli/replay_command.cpp
   cli/world_options.cpp
+  cli/batch_json.cpp
+  cli/merge_command.cpp
   cli/calibrate_command.cpp
   cli/calibrate_camera_command.cpp
   cli/calibrate_cylinder_command.cpp

@@ -4,6 +4,8 @@ find_package(Ceres REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# The residual evaluation shares its work among the cores (GCC's and Clang's OpenMP runtime).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_library(reorient_symmetry STATIC
   src/map.cpp
@@ -25,6 +27,7 @@ target_include_directories(reorient_symmetry PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(reorient_symmetry
   PUBLIC reorient::core
   PRIVATE CGAL::CGAL Ceres::ceres ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(reorient_symmetry PRIVATE OpenMP::OpenMP_CXX)
 target_compile_options(reorient_symmetry PRIVATE ${REORIENT_WARNINGS})
 set_target_properties(reorient_symmetry PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME symmetry)
 

@@ -45,6 +45,7 @@ reorient_test(symmetry_tests LIBS reorient::symmetry ${OpenCV_LIBS} SOURCES
   symmetry/analyze_test.cpp
   symmetry/analyze_properties_test.cpp
   symmetry/analyze_representation_test.cpp
+  symmetry/analyze_grid_test.cpp
   symmetry/bundled_maps_test.cpp)
 target_compile_definitions(symmetry_tests PRIVATE REORIENT_MAKE_MAPS="$<TARGET_FILE:reorient_make_maps>")
 add_dependencies(symmetry_tests reorient_make_maps)
@@ -84,7 +85,9 @@ reorient_test(trials_tests LIBS reorient::trials SOURCES trials/trials_test.cpp 
 reorient_test(data_tests LIBS reorient::data SOURCES data/data_path_test.cpp)
 
 # The command-line tool, end to end.
-reorient_test(cli_tests LIBS nlohmann_json::nlohmann_json SOURCES cli/cli_test.cpp)
+reorient_test(cli_tests LIBS nlohmann_json::nlohmann_json reorient::trials SOURCES cli/cli_test.cpp cli/batch_json_test.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/batch_json.cpp)
+target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(cli_tests PRIVATE REORIENT_CLI="$<TARGET_FILE:reorient>")
 add_dependencies(cli_tests reorient)
 

@@ -120,7 +120,8 @@ plots::MapDrawing drawing_of(const Map& map, const MapSymmetry& s) {
   return d;
 }
 
-void print_human(const std::string& path, const MapSymmetry& s, bool default_tolerance, std::ostream& out) {
+void print_human(const std::string& path, const MapSymmetry& s, bool default_tolerance, double coverage,
+                 bool grid, std::ostream& out) {
   const SymmetryGroupd& g = s.group;
   out << std::fixed << std::setprecision(4);
   out << "map:            " << path << " (" << s.elements << " elements)\n";
@@ -137,10 +138,16 @@ void print_human(const std::string& path, const MapSymmetry& s, bool default_tol
   for (const auto& a : g.mirror_axes())
     out << "  through (" << a.point.x() << ", " << a.point.y() << ") at " << std::setprecision(3) << degrees(a.angle)
         << "°" << std::setprecision(4) << "\n";
-  out << "residual:       " << s.residual << " m (largest Hausdorff distance over the symmetries found)\n";
+  // What the residual is: the Hausdorff distance, or under --coverage F its F-quantile; for a grid
+  // measured between occupied cells.
+  std::ostringstream measure;
+  if (coverage < 1) measure << std::fixed << std::setprecision(0) << 100 * coverage << " % quantile of the distances";
+  else measure << "Hausdorff distance";
+  if (grid) measure << " between occupied cells";
+  out << "residual:       " << s.residual << " m (largest " << measure.str() << " over the symmetries found)\n";
   if (s.unknown_fraction > 0)
     out << "unknown:        " << std::setprecision(1) << 100 * s.unknown_fraction << std::setprecision(4)
-        << " % of the map lands on unknown cells under some symmetry (neither confirmed nor refuted)\n";
+        << " % of the map misses onto unknown cells under some symmetry (excused: neither confirmed nor refuted)\n";
   if (s.nearest_miss)
     out << "nearest miss:   order " << s.nearest_miss->order << " rejected with residual " << s.nearest_miss->residual
         << " m > tolerance\n";
@@ -205,7 +212,7 @@ std::function<int()> add_analyze_command(CLI::App& app) {
       j["speckle"] = {{"blobs", map.speckle_blobs}, {"cells", map.speckle_cells}};
       std::cout << j.dump() << "\n";
     } else {
-      print_human(opt->map, s, !user_tolerance, std::cout);
+      print_human(opt->map, s, !user_tolerance, params.coverage, map.occupied.has_value(), std::cout);
       if (map.speckle_blobs > 0)
         std::cout << "speckle:        " << map.speckle_blobs << " blobs (" << map.speckle_cells
                   << " cells) smaller than " << opt->min_blob << " cells dropped\n";

@@ -19,6 +19,9 @@ std::function<int()> add_analyze_command(CLI::App& app);
 /// Adds `reorient trials` (batches of closed-loop reorientation trials) to `app`.
 std::function<int()> add_trials_command(CLI::App& app);
 
+/// Adds `reorient merge` (the parts of a sharded `reorient trials` batch combined) to `app`.
+std::function<int()> add_merge_command(CLI::App& app);
+
 /// Adds `reorient simulate` (one trial written as PNG plots and history.csv) to `app`.
 std::function<int()> add_simulate_command(CLI::App& app);
 

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const auto analyze = add_analyze_command(app);
   const auto trials = add_trials_command(app);
+  const auto merge = add_merge_command(app);
   const auto simulate = add_simulate_command(app);
   const auto replay = add_replay_command(app);
   const auto calibrate = add_calibrate_command(app);
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("analyze")) return analyze();
     if (app.got_subcommand("trials")) return trials();
+    if (app.got_subcommand("merge")) return merge();
     if (app.got_subcommand("simulate")) return simulate();
     if (app.got_subcommand("replay")) return replay();
     if (app.got_subcommand("calibrate")) return calibrate();

@@ -1,4 +1,4 @@
-// `reorient replay STREAM [--config FILE] [--json]`: reruns the room-awareness offline on a stream
+// `reorient replay STREAM [--config FILE] [--json] [--csv OUT.csv]`: reruns the room-awareness offline on a stream
 // recorded by `reorient simulate` and reports whether the recorded confidences are reproduced bit for
 // bit and the view-direction errors e_mθ (thesis §4.2, eq. 4.1–4.4). See docs/trials.md.
 #include <cmath>
@@ -25,6 +25,7 @@ namespace {
 struct ReplayOptions {
   std::string stream;
   std::string config;
+  std::string csv;
   bool json{false};
 };
 
@@ -48,6 +49,30 @@ void print_stats(std::ostream& out, const char* label, const trials::ErrorStats&
       << " frames\n";
 }
 
+/// One line per replayed frame, so that each of the thesis' filter figures (§4.2) is a plot of a replay:
+/// the view-direction error e_mθ (eq. 4.2, degrees), the error along the wall e_m (eq. 4.3, m), the
+/// angular variance (eq. 4.4, deg²), the fused confidence per twin and the perceived tiles. Undefined
+/// errors are empty fields.
+void write_csv(const std::string& path, const trials::ReplayResult& r) {
+  std::ofstream out(path);
+  if (!out) throw InputError("replay: cannot write '" + path + "'");
+  const std::size_t twins = r.frames.empty() ? 0 : r.frames.front().confidence.size();
+  out << "frame,time_s,phase,view_error_deg,wall_error_m,angular_variance_deg2,evidence";
+  for (std::size_t m = 0; m < twins; ++m) out << ",confidence_" << m;
+  out << ",perceived_tiles\n";
+  out << std::setprecision(10);
+  for (const trials::ReplayFrame& f : r.frames) {
+    out << f.frame << "," << f.time << "," << phase_name(f.phase) << ",";
+    if (f.view_error) out << *f.view_error * kDeg;
+    out << ",";
+    if (f.wall_error) out << *f.wall_error;
+    out << "," << f.angular_variance * kDeg * kDeg << "," << (f.evidence_available ? 1 : 0);
+    for (std::size_t m = 0; m < twins; ++m) out << "," << (m < f.confidence.size() ? f.confidence[m] : 0.0);
+    out << "," << f.perceived_tiles << "\n";
+  }
+  if (!out) throw InputError("replay: writing '" + path + "' failed");
+}
+
 /// The room_awareness section of a robot configuration file, the parameters to replay with.
 std::optional<RoomAwarenessParams<double>> load_override(const std::string& path) {
   if (path.empty()) return std::nullopt;
@@ -68,12 +93,16 @@ std::function<int()> add_replay_command(CLI::App& app) {
                   "recorded parameters; its cylinder must be the recorded one, each segment keeps its recorded "
                   "seed and background model");
   cmd->add_flag("--json", opt->json, "Print one JSON object instead of the human-readable report");
+  cmd->add_option("--csv", opt->csv,
+                  "Also write one line per frame to this CSV file: frame, time, phase, e_mθ (deg), e_m (m), "
+                  "angular variance (deg²), evidence, the confidence per twin, the perceived tiles");
   return [opt]() {
     const std::optional<RoomAwarenessParams<double>> override = load_override(opt->config);
     std::ifstream in(opt->stream, std::ios::binary);
     if (!in) throw InputError("replay: cannot open '" + opt->stream + "'");
     const trials::Stream stream = trials::read_stream(in, opt->stream);
     const trials::ReplayResult r = trials::replay(stream, override);
+    if (!opt->csv.empty()) write_csv(opt->csv, r);
     const double fps = r.seconds > 0 ? static_cast<double>(r.frames.size()) / r.seconds : 0.0;
     std::size_t training = 0;
     for (const auto& f : r.frames) training += f.phase == trials::TrialPhase::training ? 1 : 0;

@@ -1,14 +1,16 @@
-// `reorient trials --scenario NAME|FILE [--config FILE] --trials N --seed S [--room-seed R] [--room-image PATH] [--threads T] [--json]` and
+// `reorient trials --scenario NAME|FILE [--config FILE] --trials N --seed S [--room-seed R] [--room-image PATH] [--threads T] [--shard K/N] [--json]` and
 // `reorient trials --list`: batches of closed-loop reorientation trials (docs/trials.md).
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "cli/batch_json.hpp"
 #include "cli/commands.hpp"
 #include "cli/world_options.hpp"
 #include "reorient/error.hpp"
@@ -26,83 +28,27 @@ struct TrialsOptions {
   int trials{20};
   std::uint64_t seed{1};
   int threads{0};
+  std::string shard;
   bool json{false};
   bool list{false};
 };
 
-nlohmann::json opt_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
-
-nlohmann::json without_json(const std::vector<sim::ConditionPart>& parts) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const sim::ConditionPart p : parts) out.push_back(to_string(p));
-  return out;
-}
-
-/// With --calibrate: how many trials calibrated and the RMS of the calibrated minus the true offsets;
-/// null without it.
-nlohmann::json calibration_json(const trials::BatchStats& s) {
-  if (s.calibrated == 0 && s.calibration_failed == 0) return nullptr;
-  nlohmann::json j{{"calibrated", s.calibrated}, {"refused", s.calibration_failed}};
-  if (const auto& e = s.calibration_rms_error) {
-    const double deg = 180 / pi_v<double>;
-    j["rms_error"] = {{"camera_yaw_deg", e->yaw * deg},
-                      {"camera_pitch_deg", e->pitch * deg},
-                      {"camera_roll_deg", e->roll * deg},
-                      {"neck_height_m", e->neck_height}};
+/// "K/N" → the K-th of N parts.
+trials::Shard parse_shard(const std::string& text) {
+  trials::Shard s;
+  const auto slash = text.find('/');
+  std::size_t used_k = 0, used_n = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    s.index = std::stoi(text.substr(0, slash), &used_k);
+    s.count = std::stoi(text.substr(slash + 1), &used_n);
+  } catch (const std::exception&) {
+    throw InvalidArgument("trials: --shard expects K/N (e.g. 0/4), got '" + text + "'");
   }
-  return j;
-}
-
-/// With --calibrate-cylinder: how many trials fitted their cylinder, the fitted radii and the mean tile
-/// spread before and after; null without it.
-nlohmann::json cylinder_fit_json(const trials::BatchStats& s) {
-  if (s.cylinders_fitted == 0 && s.cylinder_fit_failed == 0) return nullptr;
-  nlohmann::json j{{"fitted", s.cylinders_fitted}, {"refused", s.cylinder_fit_failed}};
-  const trials::Summary& r = s.fitted_radius_m;
-  if (r.median) j["radius_m"] = {{"min", *r.min}, {"median", *r.median}, {"max", *r.max}};
-  if (s.spread_before) j["spread_before"] = *s.spread_before;
-  if (s.spread_after) j["spread_after"] = *s.spread_after;
-  return j;
-}
-
-nlohmann::json to_json(const trials::BatchStats& s) {
-  return {{"scenario", s.scenario},
-          {"trials", s.trials},
-          {"correct", s.correct},
-          {"flip", s.flip},
-          {"purge", s.purge},
-          {"none", s.none},
-          {"failed", s.failed},
-          {"wrong_command", s.wrong_command},
-          {"false_flip", s.false_flip},
-          {"later_wrong_command", s.later_wrong_command},
-          {"time_to_command_s",
-           {{"median", opt_json(s.time_to_command_s.median)},
-            {"p90", opt_json(s.time_to_command_s.p90)},
-            {"max", opt_json(s.time_to_command_s.max)}}},
-          {"final_pose_error_m",
-           {{"median", opt_json(s.final_pose_error_m.median)}, {"p90", opt_json(s.final_pose_error_m.p90)}}},
-          {"rooms", s.per_room.size()},
-          {"conditions", to_string(s.conditions)},
-          {"conditions_without", without_json(s.conditions_without)},
-          {"head", to_string(s.head)},
-          {"features", s.team_ball ? nlohmann::json::array({"room", "ball"}) : nlohmann::json::array({"room"})},
-          {"calibration", calibration_json(s)},
-          {"cylinder_calibration", cylinder_fit_json(s)},
-          {"wall_s", s.wall_s}};
-}
-
-/// The counts per hall, for batches over at most 50 halls.
-nlohmann::json per_room_json(const trials::BatchStats& s) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& r : s.per_room)
-    out.push_back({{"room", r.room},
-                   {"trials", r.trials},
-                   {"correct", r.correct},
-                   {"failed", r.failed},
-                   {"wrong_command", r.wrong_command},
-                   {"false_flip", r.false_flip}});
-  return out;
+  if (used_k != slash || used_n != text.size() - slash - 1)
+    throw InvalidArgument("trials: --shard expects K/N (e.g. 0/4), got '" + text + "'");
+  s.validate();
+  return s;
 }
 
 std::string seconds(const std::optional<double>& v, const char* unit) {
@@ -149,6 +95,9 @@ std::function<int()> add_trials_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--threads", opt->threads, "Worker threads T, >= 0 (0: all cores); results do not depend on T")
       ->capture_default_str();
+  cmd->add_option("--shard", opt->shard,
+                  "Run only part K of N (K/N, 0 <= K < N): trial i belongs to part i mod N; the parts' --json "
+                  "outputs combine with `reorient merge` into the whole batch's");
   cmd->add_flag("--json", opt->json, "Print one JSON object instead of the human-readable summary");
   return [opt]() {
     if (opt->list) {
@@ -168,13 +117,11 @@ std::function<int()> add_trials_command(CLI::App& app) {
                 << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << done << "/" << total
                 << (done == total ? "\n" : "") << std::flush;
     };
+    const trials::Shard shard = opt->shard.empty() ? trials::Shard{} : parse_shard(opt->shard);
+    if (!opt->shard.empty() && !opt->json) throw InvalidArgument("trials: --shard needs --json (its output is for `reorient merge`)");
     const trials::BatchStats s =
-        trials::run_trials(scenario, opt->trials, opt->seed, halls, opt->threads, progress);
-    if (opt->json) {
-      nlohmann::json j = to_json(s);
-      if (s.per_room.size() <= 50) j["per_room"] = per_room_json(s);
-      std::cout << j.dump() << "\n";
-    }
+        trials::run_trials(scenario, opt->trials, opt->seed, halls, opt->threads, progress, shard);
+    if (opt->json) std::cout << batch_json(s, !opt->shard.empty()).dump() << "\n";
     else print_human(s, std::cout);
     return static_cast<int>(kOk);
   };

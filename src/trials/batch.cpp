@@ -42,13 +42,26 @@ BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, 
   return run_trials(scenario, trials, seed, halls, threads, progress);
 }
 
+void Shard::validate() const {
+  REORIENT_CHECK(count >= 1 && index >= 0 && index < count, "shard ", index, "/", count,
+                 ": expected K/N with N >= 1 and 0 <= K < N");
+}
+
 BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, const Halls& halls, int threads,
-                      const Progress& progress) {
+                      const Progress& progress, const Shard& shard) {
   REORIENT_CHECK(trials >= 1, "run_trials: trials must be >= 1, got ", trials);
   REORIENT_CHECK(threads >= 0, "run_trials: threads must be >= 0, got ", threads);
+  shard.validate();
   scenario.validate();
+  // The trials of this part, by their index in the whole batch.
+  std::vector<int> mine;
+  for (int i = 0; i < trials; ++i)
+    if (shard.holds(i)) mine.push_back(i);
+  REORIENT_CHECK(!mine.empty(), "run_trials: shard ", shard.index, "/", shard.count, " of ", trials,
+                 " trials holds none of them");
+  const int count = static_cast<int>(mine.size());
   if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, trials);
+  threads = std::min(threads, count);
   const auto t0 = std::chrono::steady_clock::now();
   // Read-only from here on, shared by the workers; a batch whose halls vary builds each trial's from it.
   const TrialWorld base = make_world(scenario, halls.room_seed.value_or(1));
@@ -61,8 +74,10 @@ BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, 
   out.conditions_without = scenario.conditions_without;
   out.head = scenario.head;
   out.team_ball = scenario.team_ball.has_value();
-  out.trials = trials;
-  out.results.resize(static_cast<std::size_t>(trials));
+  out.seed = seed;
+  out.batch_trials = trials;
+  out.shard = shard;
+  std::vector<TrialResult> results(static_cast<std::size_t>(count));
   std::atomic<int> next{0};
   std::atomic<bool> stop{false};
   std::mutex mutex;  // guards `done`, `error` and the progress callback
@@ -70,11 +85,11 @@ BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, 
   std::exception_ptr error;
   const auto work = [&] {
     for (;;) {
-      const int i = next.fetch_add(1);
-      if (i >= trials || stop) return;
+      const int k = next.fetch_add(1);
+      if (k >= count || stop) return;
       try {
-        const std::uint64_t trial_seed = seed + static_cast<std::uint64_t>(i);
-        out.results[static_cast<std::size_t>(i)] =
+        const std::uint64_t trial_seed = seed + static_cast<std::uint64_t>(mine[static_cast<std::size_t>(k)]);
+        results[static_cast<std::size_t>(k)] =
             shared ? run_trial(scenario, *shared, trial_seed)
                    : run_trial(scenario, in_hall(base, scenario, halls, trial_seed), trial_seed);
       } catch (...) {
@@ -85,7 +100,7 @@ BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, 
       }
       std::lock_guard<std::mutex> lock(mutex);
       ++done;
-      if (progress) progress(done, trials);
+      if (progress) progress(done, count);
     }
   };
   std::vector<std::thread> pool;
@@ -93,6 +108,26 @@ BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, 
   work();
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
+  out = tally(std::move(out), std::move(results));
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+BatchStats tally(BatchStats header, std::vector<TrialResult> results) {
+  std::stable_sort(results.begin(), results.end(),
+                   [](const TrialResult& a, const TrialResult& b) { return a.seed < b.seed; });
+  BatchStats out;
+  out.scenario = std::move(header.scenario);
+  out.conditions = header.conditions;
+  out.conditions_without = std::move(header.conditions_without);
+  out.head = header.head;
+  out.team_ball = header.team_ball;
+  out.seed = header.seed;
+  out.batch_trials = header.batch_trials;
+  out.shard = header.shard;
+  out.wall_s = header.wall_s;
+  out.trials = static_cast<int>(results.size());
+  out.results = std::move(results);
 
   std::vector<double> times, errors, radii;
   double before = 0, after = 0;
@@ -144,7 +179,6 @@ BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, 
   out.fitted_radius_m = Summary::of(radii);
   out.time_to_command_s = Summary::of(times);
   out.final_pose_error_m = Summary::of(errors);
-  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
 

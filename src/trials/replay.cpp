@@ -114,6 +114,7 @@ ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParam
     rf.frame = f.frame;
     rf.phase = f.phase;
     rf.time = f.time;
+    rf.perceived_tiles = f.perceived.size();
     // The controller saw the fused evidence; fusing the one feature's raw evidence the same way gives
     // the values the stream recorded.
     const SymmetryEvidence<double> fused = combine(feature.evidences(), seg.combine);

@@ -127,7 +127,7 @@ double Scenario::observe_after_s() const {
 std::vector<std::string> list_scenarios() {
   return {"wrong-side-head", "wrong-side-head-goal-known", "wrong-side-walk", "wrong-side-walk-goal-known",
           "correct-start",   "penalised",                  "fall-centre",     "kidnap-twin",
-          "hexagon-wrong-twin"};
+          "hexagon-wrong-twin", "evaluation-stream"};
 }
 
 Scenario builtin_scenario(const std::string& name) {
@@ -167,6 +167,17 @@ Scenario builtin_scenario(const std::string& name) {
     s.event = TrialEvent::fall;
     s.start = Pose2d(0.3, 0.2, 0.4);
     s.goal_known = true;
+    return s;
+  }
+  if (name == "evaluation-stream") {
+    // §4.2's recording (Fig. 4.4), for `reorient simulate` to record and `reorient replay` to rerun: the
+    // robot starts on the sideline, walks onto the field to a penalty mark and then between the marks,
+    // the head sweeping ±π/2; its localization is right all along. 30 s of training and 300 s of walk at
+    // 10 Hz: 3300 cycles, more than the thesis' 3000.
+    s.event = TrialEvent::none;
+    s.motion = TrialMotion::walk;
+    s.timeout_s = 300.0;
+    s.observe_after_command_s = 300.0;  // a false flip does not cut the stream short
     return s;
   }
   if (name == "kidnap-twin") {

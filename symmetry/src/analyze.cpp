@@ -7,6 +7,8 @@
 #include <optional>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "analysis/centre_candidates.hpp"
 #include "analysis/labelled_geometry.hpp"
 #include "analysis/nearest_geometry.hpp"
@@ -48,12 +50,12 @@ std::vector<double> mirror_candidates(const analysis::LabelledGeometry& g, const
     h[static_cast<std::size_t>(b0)] += r * (1 - f);
     h[static_cast<std::size_t>((b0 + 1) % kBins)] += r * f;
   }
-  std::vector<double> conv(kBins, 0.0);
-  for (int k = 0; k < kBins; ++k) {
-    double sum = 0;
-    for (int b = 0; b < kBins; ++b) sum += h[static_cast<std::size_t>(b)] * h[static_cast<std::size_t>((k - b + kBins) % kBins)];
-    conv[static_cast<std::size_t>(k)] = sum;
-  }
+  // The circular self-convolution through the DFT: O(B log B) instead of B² per hypothesis.
+  cv::Mat spectrum, product, convolved;
+  cv::dft(cv::Mat(1, kBins, CV_64F, h.data()), spectrum, cv::DFT_COMPLEX_OUTPUT);
+  cv::mulSpectrums(spectrum, spectrum, product, 0);
+  cv::idft(product, convolved, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
+  const std::vector<double> conv(convolved.begin<double>(), convolved.end<double>());
   const double top = *std::max_element(conv.begin(), conv.end());
   std::vector<std::pair<double, int>> peaks;
   for (int k = 0; k < kBins; ++k) {
@@ -88,8 +90,19 @@ double estimate_residual(const NearestGeometry& nearest, const SymmetryEstimate&
 /// A returned residual above 2ε is only a lower bound (the evaluation stops there).
 std::pair<SymmetryEstimate, double> polished(const NearestGeometry& nearest, const SymmetryEstimate& candidate,
                                              double eps, double match_radius) {
-  const SymmetryEstimate e = analysis::refine(nearest, candidate, eps, match_radius);
-  const double r = estimate_residual(nearest, e, 2 * eps);
+  SymmetryEstimate e = analysis::refine(nearest, candidate, eps, match_radius);
+  double r = estimate_residual(nearest, e, 2 * eps);
+  if (nearest.measures_cells() && r <= 2 * eps) {
+    // A grid's residuals are measured on its cells: matching cells from here can do better, or worse
+    // (least squares is not the largest residual) — the smaller is kept.
+    const SymmetryEstimate c =
+        analysis::refine(nearest, e, eps, match_radius, analysis::Objective::LeastSquares, analysis::Matches::OccupiedCells);
+    const double rc = estimate_residual(nearest, c, 2 * eps);
+    if (rc < r) {
+      e = c;
+      r = rc;
+    }
+  }
   if (r <= eps || r > 2 * eps) return {e, r};
   const SymmetryEstimate m = analysis::refine(nearest, e, eps, match_radius, analysis::Objective::NearMinimax);
   const double rm = estimate_residual(nearest, m, 2 * eps);
@@ -156,6 +169,7 @@ double axis_angle(double a) {
 
 struct MirrorSearch {
   std::optional<SymmetryEstimate> estimate;  ///< the rotations with their n axes, when D_n holds
+  double residual{0};                        ///< the estimate's (complete: it is within ε)
   std::vector<NearestMiss> misses;           ///< otherwise the axes that did not hold (for n ≥ 2)
 };
 
@@ -164,6 +178,7 @@ struct MirrorSearch {
 /// one; the first that holds fixes the closure b + kπ/n, which is then polished jointly with the
 /// rotations and accepted only as a whole. For n = 1 the best single axis is kept, the others missed.
 MirrorSearch mirror_group(const NearestGeometry& nearest, const analysis::LabelledGeometry& geometry,
+                          const std::vector<std::vector<Eigen::Vector2d>>& features,
                           const SymmetryEstimate& rotations, const Eigen::Vector2d& center, double eps,
                           double match_radius, double radius) {
   const int n = rotations.order;
@@ -175,7 +190,18 @@ MirrorSearch mirror_group(const NearestGeometry& nearest, const analysis::Labell
     double angle() const { return estimate.mirror_angles.front(); }
   };
   std::vector<Axis> axes;  // the axes holding on their own
-  for (double beta : mirror_candidates(geometry, center, static_cast<std::size_t>(4 * std::max(n, 2) + 8))) {
+  std::vector<double> candidates = mirror_candidates(geometry, center, static_cast<std::size_t>(4 * std::max(n, 2) + 8));
+  // Then the directions rare features give: an axis passes through each feature it maps onto itself and
+  // through the midpoint of each pair it swaps — found even where clutter dominates the histogram.
+  const auto through = [&](const Eigen::Vector2d& p) {
+    if ((p - center).norm() > eps) candidates.push_back(axis_angle(std::atan2(p.y() - center.y(), p.x() - center.x())));
+  };
+  for (const auto& kind : features)
+    for (std::size_t i = 0; i < kind.size(); ++i) {
+      through(kind[i]);
+      for (std::size_t j = i + 1; j < kind.size(); ++j) through(0.5 * (kind[i] + kind[j]));
+    }
+  for (double beta : candidates) {
     if (std::any_of(axes.begin(), axes.end(), [&](const Axis& a) { return same_axis(a.angle(), beta, 2 * angular_tol); })) continue;
     if (nearest.residual(PlaneIsometry::reflection(center, beta), match_radius) > match_radius) continue;
     // Polished on its own with a free point on it: with noise, the centre fitted to the rotations can
@@ -194,6 +220,7 @@ MirrorSearch mirror_group(const NearestGeometry& nearest, const analysis::Labell
     const auto best = std::min_element(axes.begin(), axes.end(), [](const Axis& a, const Axis& b) { return a.residual < b.residual; });
     out.estimate = best->estimate;
     out.estimate->mirror_angles.front() = axis_angle(best->angle());
+    out.residual = best->residual;
     for (auto it = axes.begin(); it != axes.end(); ++it)
       if (it != best) out.misses.push_back(NearestMiss{NearestMiss::Kind::mirror, 0, axis_angle(it->angle()),
                                                          it->estimate.center, it->residual, 0.0, {}});
@@ -214,6 +241,7 @@ MirrorSearch mirror_group(const NearestGeometry& nearest, const analysis::Labell
     SymmetryEstimate kept = rs <= eps ? spaced : joint;
     for (double& b : kept.mirror_angles) b = axis_angle(b);
     out.estimate = kept;
+    out.residual = rs <= eps ? rs : r;
     return out;
   }
   for (double b : closure.mirror_angles)
@@ -254,24 +282,40 @@ MapSymmetry analyze(const Map& map, const AnalyzeParams& params) {
   result.elements = map.size();
   const double eps = params.tolerance ? *params.tolerance : default_tolerance(map);
   result.tolerance = eps;
+  {
+    // A tolerance as wide as the map lets every isometry about the map pass: nothing would be measured.
+    const auto [lo, hi] = bounding_box(map);
+    const double extent = (hi - lo).norm();
+    REORIENT_CHECK(!params.tolerance || extent == 0 || eps < extent, "analyze: tolerance ", eps,
+                   " m is not smaller than the map", map.source.empty() ? "" : " '" + map.source + "'",
+                   " (bounding-box diagonal ", extent, " m)");
+  }
 
   const analysis::LabelledGeometry geometry =
       analysis::make_labelled_geometry(map, params.sample_spacing_fraction * eps, params.max_samples);
   result.sample_spacing = geometry.sample_spacing;
-  // Unknown cells within ε of where a sample lands may hide the geometry that would confirm it.
-  const NearestGeometry nearest(geometry, map.unknown ? &*map.unknown : nullptr, eps, params.coverage);
+  NearestGeometry::Options options;
+  options.unknown = map.unknown ? &*map.unknown : nullptr;
+  options.tolerance = eps;
+  options.coverage = params.coverage;
+  options.occupied = map.occupied ? &*map.occupied : nullptr;
+  const NearestGeometry nearest(geometry, options);
   const Eigen::Vector2d c0 = geometry.centroid;
   const double radius = geometry.radius;
   // A hypothesis is only as good as the map's symmetry; coarse tests allow for its error and for the
   // histogram's angular quantisation before refinement tightens everything to ε.
   const double coarse = 3 * eps;
   const std::vector<Eigen::Vector2d> centres = analysis::centre_candidates(geometry, 0.25 * eps);
+  const std::vector<std::vector<Eigen::Vector2d>> features = analysis::rare_features(geometry);
   // The map's extent about a hypothesis bounds how far a small turn of an axis moves it.
   const auto match_radius_about = [&](const Eigen::Vector2d& c) {
     return coarse + 2 * (radius + (c - c0).norm()) * kPi / kBins;
   };
 
   SymmetryEstimate found{c0, 1, {}};
+  // Every residual below ε was evaluated to the end (the evaluation only stops beyond its give-up), so
+  // the accepted estimate's needs no second pass.
+  double found_residual = 0;
   const int max_order = params.max_order;
   auto generic_residual = [&](const Eigen::Vector2d& c, double give_up) {
     double r = 0;
@@ -305,6 +349,7 @@ MapSymmetry analyze(const Map& map, const AnalyzeParams& params) {
         const auto [e, r] = polished(nearest, {c, n, {}}, eps, match_radius_about(c));
         if (r <= eps) {
           found = e;
+          found_residual = r;
           break;
         }
         const auto same = std::find_if(misses.begin(), misses.end(), [&](const auto& m) { return m.first.order == n; });
@@ -317,6 +362,9 @@ MapSymmetry analyze(const Map& map, const AnalyzeParams& params) {
     std::sort(misses.begin(), misses.end(), [](const auto& a, const auto& b) { return a.first.order > b.first.order; });
     for (const auto& [e, r] : misses) {
       const double full = estimate_residual(nearest, e, std::numeric_limits<double>::infinity());
+      // A turn by 2π/n moves the outermost geometry by 2ρ·sin(π/n); a miss no closer than that says only
+      // that the map is roundish (a hexagonal hall "misses" C_40), not that it nearly has order n.
+      if (full >= 2 * (radius + (e.center - c0).norm()) * std::sin(kPi / e.order)) continue;
       result.nearest_misses.push_back(NearestMiss{NearestMiss::Kind::rotation, e.order, 0.0, e.center, full, 0.0, {}});
       if (!result.nearest_miss || full < result.nearest_miss->residual) result.nearest_miss = RejectedSymmetry{e.order, full};
     }
@@ -330,9 +378,11 @@ MapSymmetry analyze(const Map& map, const AnalyzeParams& params) {
   } else {
     const std::vector<Eigen::Vector2d> about = found.order > 1 ? std::vector<Eigen::Vector2d>{found.center} : centres;
     for (const Eigen::Vector2d& c : about) {
-      const MirrorSearch m = mirror_group(nearest, geometry, found, c, eps, match_radius_about(c), radius + (c - c0).norm());
+      const MirrorSearch m =
+          mirror_group(nearest, geometry, features, found, c, eps, match_radius_about(c), radius + (c - c0).norm());
       if (m.estimate) {
         found = *m.estimate;
+        found_residual = m.residual;
         result.nearest_misses.insert(result.nearest_misses.end(), m.misses.begin(), m.misses.end());
         break;
       }
@@ -344,7 +394,7 @@ MapSymmetry analyze(const Map& map, const AnalyzeParams& params) {
   std::sort(found.mirror_angles.begin(), found.mirror_angles.end());
 
   result.residual = result.continuous ? generic_residual(found.center, std::numeric_limits<double>::infinity())
-                                      : estimate_residual(nearest, found, std::numeric_limits<double>::infinity());
+                                      : found_residual;
   // How each element matches, measured where it can differ from "all of it": below coverage 1, or
   // with unknown cells (how much lands on them); at coverage 1 every known sample is within ε. And what
   // each miss left without a counterpart.

@@ -121,10 +121,11 @@ Map transformed(const Map& map, double angle, const Eigen::Vector2d& t) {
     for (auto& v : vertices) v = Eigen::Vector2d(c * v.x() - s * v.y() + t.x(), s * v.x() + c * v.y() + t.y());
   };
   Map out = map;
-  if (out.unknown) {
-    out.unknown->origin = Eigen::Vector2d(c * map.unknown->origin.x() - s * map.unknown->origin.y(),
-                                          s * map.unknown->origin.x() + c * map.unknown->origin.y()) + t;
-    out.unknown->yaw += angle;
+  for (std::optional<GridCells>* cells : {&out.unknown, &out.occupied}) {
+    if (!*cells) continue;
+    GridCells& g = **cells;
+    g.origin = Eigen::Vector2d(c * g.origin.x() - s * g.origin.y(), s * g.origin.x() + c * g.origin.y()) + t;
+    g.yaw += angle;
   }
   for (auto& e : out.elements) {
     move(e.vertices);
@@ -134,7 +135,7 @@ Map transformed(const Map& map, double angle, const Eigen::Vector2d& t) {
   return out;
 }
 
-std::optional<std::pair<int, int>> UnknownCells::cell_of(const Eigen::Vector2d& p) const {
+std::optional<std::pair<int, int>> GridCells::cell_of(const Eigen::Vector2d& p) const {
   const double c = std::cos(yaw), s = std::sin(yaw);
   const Eigen::Vector2d d = p - origin;
   const double gx = (c * d.x() + s * d.y()) / resolution, gy = (-s * d.x() + c * d.y()) / resolution;

@@ -428,16 +428,18 @@ Map grid_map(const cv::Mat& image, const GridMeta& meta, const std::string& sour
   map.source = source;
   map.speckle_blobs = speckle_blobs;
   map.speckle_cells = speckle_cells;
-  if (cv::countNonZero(unknown) > 0) {
-    UnknownCells u;
-    u.origin = meta.origin.head<2>();
-    u.yaw = meta.origin.z();
-    u.resolution = meta.resolution;
-    u.width = unknown.cols;
-    u.height = unknown.rows;
-    u.cells.assign(unknown.datastart, unknown.dataend);
-    map.unknown = std::move(u);
-  }
+  const auto cells_of = [&](const cv::Mat& set) {
+    GridCells g;
+    g.origin = meta.origin.head<2>();
+    g.yaw = meta.origin.z();
+    g.resolution = meta.resolution;
+    g.width = set.cols;
+    g.height = set.rows;
+    g.cells.assign(set.datastart, set.dataend);
+    return g;
+  };
+  if (cv::countNonZero(unknown) > 0) map.unknown = cells_of(unknown);
+  map.occupied = cells_of(mask);
   const ContourTracer tracer(meta, image.rows);
   for (std::size_t k = 0; k < contours.size(); ++k) {
     if (hierarchy[k][3] != -1) continue;  // a hole; handled with its outer contour

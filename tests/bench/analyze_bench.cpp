@@ -3,10 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include "map_builders.hpp"
 #include "reorient/map/analyze.hpp"
+#include "reorient/map/readers.hpp"
+#include "warehouse_grid.hpp"
 
 namespace {
 
@@ -51,5 +55,40 @@ void BM_AnalyzeBaseline(benchmark::State& state) {
 }
 BENCHMARK(BM_Analyze)->RangeMultiplier(10)->Range(100, 100000)->Unit(benchmark::kMillisecond)->Complexity();
 BENCHMARK(BM_AnalyzeBaseline)->RangeMultiplier(10)->Range(100, 100000)->Unit(benchmark::kMillisecond)->Complexity();
+
+/// The warehouse grid (argument 0: plain racks, 1: shelving with bays) written once per process.
+std::string warehouse_yaml(bool dense) {
+  static std::string paths[2];
+  std::string& path = paths[dense ? 1 : 0];
+  if (path.empty()) {
+    testing::WarehouseGrid spec;
+    spec.dense = dense;
+    path = testing::write_warehouse(spec, std::filesystem::temp_directory_path() / "reorient_bench_maps",
+                                    dense ? "warehouse_dense" : "warehouse");
+  }
+  return path;
+}
+
+/// `reorient analyze --tolerance 0.1` on the 4000 × 4000 warehouse, reading included: C_2, no mirror.
+void BM_AnalyzeGrid(benchmark::State& state) {
+  const std::string yaml = warehouse_yaml(state.range(0) != 0);
+  AnalyzeParams params;
+  params.tolerance = 0.1;
+  for (auto _ : state) {
+    const MapSymmetry s = analyze(read_ros_grid(yaml), params);
+    if (s.group.order() != 2 || !s.group.mirror_axes().empty()) state.SkipWithError("wrong group");
+    benchmark::DoNotOptimize(s);
+  }
+}
+/// Reading the same grid alone: decoding the image and tracing its contours.
+void BM_AnalyzeGridBaseline(benchmark::State& state) {
+  const std::string yaml = warehouse_yaml(state.range(0) != 0);
+  for (auto _ : state) {
+    const Map map = read_ros_grid(yaml);
+    benchmark::DoNotOptimize(map.elements.data());
+  }
+}
+BENCHMARK(BM_AnalyzeGrid)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_AnalyzeGridBaseline)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

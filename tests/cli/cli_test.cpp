@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -123,6 +124,9 @@ TEST_CASE("analyze --coverage reports each element's coverage and what it leaves
     CHECK(desk.contains("fraction"));
   }
   CHECK(run("analyze " + map + " --coverage 1.5").status == 2);
+  const Run wide = run("analyze '" + (dir / "hall_with_desk.wkt").string() + "' --tolerance 100");
+  CHECK(wide.status == 2);
+  CHECK_THAT(wide.out, Catch::Contains("not smaller than the map"));
   // The picture of it.
   const auto png = dir / "hall_with_desk.png";
   std::filesystem::remove(png);
@@ -194,6 +198,34 @@ TEST_CASE("trials --features fuses the teammates' ball and refuses unknown featu
   const Run alone = run("trials --scenario wrong-side-head --trials 1 --features ball");
   CHECK(alone.status == 2);
   CHECK_THAT(alone.out, Catch::Contains("--features") && Catch::Contains("room"));
+}
+
+TEST_CASE("trials --shard K/N parts merge into the whole batch's JSON", "[cli][merge]") {
+  const std::string batch = "trials --scenario wrong-side-head --trials 3 --seed 5 --conditions ideal --threads 2 --json";
+  const Run whole = run(batch, false);
+  REQUIRE(whole.status == 0);
+  const auto dir = std::filesystem::temp_directory_path() / "reorient_cli_shards";
+  std::filesystem::create_directories(dir);
+  std::string parts;
+  for (int k : {1, 0}) {  // the files in either order
+    const Run part = run(batch + " --shard " + std::to_string(k) + "/2", false);
+    REQUIRE(part.status == 0);
+    const auto file = dir / ("part" + std::to_string(k) + ".json");
+    std::ofstream(file) << part.out;
+    parts += " '" + file.string() + "'";
+  }
+  const Run merged = run("merge" + parts, false);
+  REQUIRE(merged.status == 0);
+  nlohmann::json a = nlohmann::json::parse(whole.out), b = nlohmann::json::parse(merged.out);
+  a.erase("wall_s");
+  b.erase("wall_s");
+  CHECK(a == b);
+  CHECK(a.at("trials") == 3);
+  CHECK(run(batch + " --shard 2/2").status == 2);
+  CHECK(run("trials --scenario wrong-side-head --trials 3 --shard 0/2").status == 2);  // a part is JSON only
+  const Run one = run("merge '" + (dir / "part0.json").string() + "'");
+  CHECK(one.status == 2);
+  CHECK_THAT(one.out, Catch::Contains("parts missing: 1/2"));
 }
 
 TEST_CASE("trials and simulate take photographed halls in turn, a bad room image exits 2 with the reason, "
@@ -322,6 +354,38 @@ TEST_CASE("replay reruns the stream simulate recorded bit for bit and reads othe
   CHECK(j.at("view_error_deg").at("count").get<int>() > 0);
   CHECK(j.at("trial_view_error_deg").at("rms").get<double>() >= j.at("trial_view_error_deg").at("mean").get<double>());
   CHECK(j.at("config").is_null());
+
+  // --csv: one line per frame, its errors those the JSON summarises.
+  const fs::path frames_csv = dir / "frames.csv";
+  REQUIRE(run("replay '" + stream + "' --csv '" + frames_csv.string() + "'", false).status == 0);
+  {
+    std::ifstream csv(frames_csv);
+    std::string header, line;
+    REQUIRE(std::getline(csv, header));
+    CHECK(header == "frame,time_s,phase,view_error_deg,wall_error_m,angular_variance_deg2,evidence,confidence_0,"
+                    "confidence_1,perceived_tiles");
+    int lines = 0, with_error = 0, trial = 0;
+    double largest = 0;
+    while (std::getline(csv, line)) {
+      ++lines;
+      std::vector<std::string> fields;
+      std::stringstream cells(line);
+      for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
+      if (line.back() == ',') fields.emplace_back();
+      REQUIRE(fields.size() == 10);
+      trial += fields[2] == "trial";
+      if (!fields[3].empty()) {
+        ++with_error;
+        largest = std::max(largest, std::stod(fields[3]));
+      }
+      CHECK(std::stod(fields[7]) + std::stod(fields[8]) == Approx(1.0).margin(1e-6));
+    }
+    CHECK(lines == history_lines);
+    CHECK(trial == history_lines - 300);
+    CHECK(with_error == j.at("view_error_deg").at("count").get<int>());
+    CHECK(largest == Approx(j.at("view_error_deg").at("max").get<double>()).epsilon(1e-6));
+  }
+  CHECK(run("replay '" + stream + "' --csv '" + (dir / "no" / "such" / "dir.csv").string() + "'").status == 2);
 
   const Run human = run("replay '" + stream + "'");
   CHECK(human.status == 0);

@@ -175,6 +175,26 @@ TEST_CASE("partial symmetry: a desk in a square hall is reported as the part tha
   CHECK_THROWS_WITH(analyze(m, partial), Catch::Contains("coverage"));
 }
 
+TEST_CASE("corners give the centre and the axes where clutter moves every centroid", "[analyze]") {
+  // A 10 m square hall with a 9 m line of one label running out of it: the centroids, the bounding box
+  // and the enclosing circle all move by metres, and the line's far half dominates the angular
+  // histogram. The hall's four corners (one kind: 90°) imply its centre as the midpoint of either
+  // diagonal pair, and the axes through them and through their pairs' midpoints.
+  Map m = square_line_string(10.0);
+  m.add_polyline({{5, 2}, {8, 2.6}, {11, 2.2}, {14, 3.1}}, "wall");
+  AnalyzeParams partial{0.05};
+  partial.coverage = 0.8;
+  const MapSymmetry s = analyze(m, partial);
+  CHECK(s.group.order() == 4);
+  CHECK(s.group.mirror_axes().size() == 4);
+  CHECK(s.group.center().norm() < 0.01);
+  // The same with the hall moved and mirrored.
+  const MapSymmetry moved = analyze(transformed(testing::mirrored(m), 0.4, Eigen::Vector2d(-7, 3)), partial);
+  CHECK(moved.group.order() == 4);
+  CHECK(moved.group.mirror_axes().size() == 4);
+  CHECK((moved.group.center() - Eigen::Vector2d(-7, 3)).norm() < 0.01);
+}
+
 TEST_CASE("at coverage 1 every element found matches the whole map", "[analyze][property]") {
   rc::prop("element_matches: coverage 1, no mismatches, one per element", [] {
     const WedgeSpec spec = random_spec();

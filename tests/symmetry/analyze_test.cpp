@@ -128,6 +128,9 @@ TEST_CASE("degenerate input and bad parameters give clear errors", "[analyze]") 
   Map m = polygon_room(4, 2.0);
   CHECK_THROWS_WITH(analyze(m, AnalyzeParams{-1.0}), Catch::Contains("tolerance"));
   CHECK_THROWS_WITH(analyze(m, AnalyzeParams{std::nan("")}), Catch::Contains("tolerance"));
+  // A tolerance as wide as the room (4 m across, 5.66 m diagonal) would let anything pass.
+  CHECK_THROWS_WITH(analyze(m, AnalyzeParams{6.0}), Catch::Contains("not smaller than the map") && Catch::Contains("diagonal"));
+  CHECK_NOTHROW(analyze(m, AnalyzeParams{5.0}));
   AnalyzeParams bad;
   bad.max_order = 1;
   CHECK_THROWS_WITH(analyze(m, bad), Catch::Contains("max_order"));

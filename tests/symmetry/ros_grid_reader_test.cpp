@@ -284,8 +284,8 @@ TEST_CASE("ROS grid: unknown cells neither confirm nor refute a symmetry", "[rea
   const Map unknown = reorient::read_ros_grid(write_grid(unknown_dir, hall(205), keys));
   REQUIRE(unknown.unknown);
   CHECK(unknown.unknown->width == 220);
-  CHECK(unknown.unknown->unknown_at(V2(5.0, 5.0)));
-  CHECK_FALSE(unknown.unknown->unknown_at(V2(0.0, 0.0)));
+  CHECK(unknown.unknown->contains(V2(5.0, 5.0)));
+  CHECK_FALSE(unknown.unknown->contains(V2(0.0, 0.0)));
   const reorient::MapSymmetry s = reorient::analyze(unknown, reorient::AnalyzeParams{0.1});
   CHECK(s.group.order() == 4);
   CHECK(s.group.mirror_axes().size() == 4);
@@ -299,7 +299,7 @@ TEST_CASE("ROS grid: unknown cells neither confirm nor refute a symmetry", "[rea
   CHECK(f.unknown_fraction == 0);
   // The unknown cells move with the map.
   const Map moved = reorient::transformed(unknown, 0.7, V2(3, -2));
-  CHECK(moved.unknown->unknown_at(Eigen::Rotation2Dd(0.7) * V2(5.0, 5.0) + V2(3, -2)));
+  CHECK(moved.unknown->contains(Eigen::Rotation2Dd(0.7) * V2(5.0, 5.0) + V2(3, -2)));
 }
 
 TEST_CASE("ROS grid: walls on the image border and image paths", "[readers]") {

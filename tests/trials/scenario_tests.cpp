@@ -57,6 +57,13 @@ TEST_CASE("Every built-in scenario validates and names itself", "[trials][scenar
   CHECK(builtin_scenario("wrong-side-walk").motion == TrialMotion::walk);
   CHECK(builtin_scenario("wrong-side-walk-goal-known").goal_known);
   CHECK(builtin_scenario("hexagon-wrong-twin").world == "hexagon_arena");
+  // §4.2's evaluation stream: more than 3000 cycles, walking with the localization right, the head ±π/2.
+  const Scenario e = builtin_scenario("evaluation-stream");
+  CHECK((e.training_s + e.timeout_s) * e.frame_rate > 3000);
+  CHECK(e.motion == TrialMotion::walk);
+  CHECK(e.event == TrialEvent::none);
+  CHECK(e.head_amplitude == Approx(pi_v<double> / 2));
+  CHECK(e.start.y() < -1.9);  // on the sideline, off the walk between the penalty marks
 }
 
 TEST_CASE("A walking robot goes back and forth between the penalty marks with noisy odometry", "[trials][scenario]") {

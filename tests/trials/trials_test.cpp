@@ -125,11 +125,15 @@ TEST_CASE("Unknown scenarios and bad batch arguments are rejected with the value
   CHECK_THROWS_WITH(builtin_scenario("nope"), Contains("nope") && Contains("wrong-side-head") &&
                                                   Contains("wrong-side-head-goal-known") && Contains("correct-start"));
   const auto names = list_scenarios();
-  REQUIRE(names.size() == 9);
+  REQUIRE(names.size() == 10);
   for (const auto& n : names) CHECK(builtin_scenario(n).name == n);
   const Scenario s = quick("correct-start");
   CHECK_THROWS_WITH(run_trials(s, 0, 1, 1, 1), Contains("trials") && Contains("0"));
   CHECK_THROWS_WITH(run_trials(s, 1, 1, 1, -1), Contains("threads"));
+  Halls halls;
+  halls.room_seed = 1;
+  CHECK_THROWS_WITH(run_trials(s, 4, 1, halls, 1, {}, Shard{4, 4}), Contains("shard 4/4"));
+  CHECK_THROWS_WITH(run_trials(s, 2, 1, halls, 1, {}, Shard{2, 3}), Contains("holds none"));
   Scenario bad = s;
   bad.frame_rate = 5;
   CHECK_THROWS_WITH(run_trial(bad, 1, 1), Contains("frame_rate") && Contains("5"));

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <map>
+#include <utility>
 #include <tuple>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -20,7 +22,8 @@ namespace reorient::analysis {
 
 namespace {
 
-/// Labels with at most this many points are "rare": each pair of their points may be twins.
+/// Kinds of feature (a label's points, its line ends, its corners of one angle) with at most this many
+/// members are "rare": each pair of them may be twins.
 constexpr std::size_t kRarePoints = 6;
 /// Rotation orders whose centre a pair of twin points implies (beyond the half turn's midpoint).
 constexpr int kPairOrders = 8;
@@ -63,7 +66,52 @@ bool lex_less(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return std::make_tuple(a.x(), a.y()) < std::make_tuple(b.x(), b.y());
 }
 
+/// The centres a pair of twin features implies: their midpoint for a half turn, and the two apexes for
+/// turns by ±2π/k, k = 3 … kPairOrders.
+void pair_centres(const Eigen::Vector2d& p, const Eigen::Vector2d& q, std::vector<Eigen::Vector2d>& out) {
+  out.push_back(0.5 * (p + q));
+  for (int n = 3; n <= kPairOrders; ++n) {
+    out.push_back(rotation_centre(p, q, 2 * pi_v<double> / n));
+    out.push_back(rotation_centre(p, q, -2 * pi_v<double> / n));
+  }
+}
+
+/// Salient places of a label's drawing, by kind: the open ends of its lines (door jambs, the ends of a
+/// free-standing wall) and its corners, binned by the angle between their two edges (15° bins; a joint
+/// of a split edge turns by nothing and is no corner). Every isometry maps a kind onto itself, and
+/// neither the order, direction nor subdivision of the drawing changes what is found.
+std::map<int, std::vector<Eigen::Vector2d>> salient_places(const LabelGeometry& l) {
+  std::map<std::pair<double, double>, std::vector<Eigen::Vector2d>> edges;  // per vertex: unit directions away from it
+  for (const Segment& s : l.segments) {
+    const Eigen::Vector2d d = (s.b - s.a).normalized();
+    edges[{s.a.x(), s.a.y()}].push_back(d);
+    edges[{s.b.x(), s.b.y()}].push_back(-d);
+  }
+  constexpr int kEnd = -1;
+  std::map<int, std::vector<Eigen::Vector2d>> out;
+  for (const auto& [v, directions] : edges) {
+    const Eigen::Vector2d p(v.first, v.second);
+    if (directions.size() == 1) out[kEnd].push_back(p);
+    if (directions.size() != 2) continue;
+    const double between = std::acos(std::clamp(directions[0].dot(directions[1]), -1.0, 1.0));
+    const int bin = static_cast<int>(std::floor(between / (pi_v<double> / 12)));
+    if (bin < 11) out[bin].push_back(p);  // below 165°: a corner
+  }
+  return out;
+}
+
 }  // namespace
+
+std::vector<std::vector<Eigen::Vector2d>> rare_features(const LabelledGeometry& g) {
+  std::vector<std::vector<Eigen::Vector2d>> out;
+  for (const LabelGeometry& l : g.labels) {
+    std::vector<std::vector<Eigen::Vector2d>> kinds{l.points};
+    for (auto& [bin, places] : salient_places(l)) kinds.push_back(std::move(places));
+    for (std::vector<Eigen::Vector2d>& kind : kinds)
+      if (!kind.empty() && kind.size() <= kRarePoints) out.push_back(std::move(kind));
+  }
+  return out;
+}
 
 std::vector<Eigen::Vector2d> centre_candidates(const LabelledGeometry& g, double merge_distance) {
   std::vector<Eigen::Vector2d> ordered{g.centroid, enclosing_circle_centre(g)};
@@ -77,18 +125,12 @@ std::vector<Eigen::Vector2d> centre_candidates(const LabelledGeometry& g, double
       const CentroidMoment m = centroid_moment(l);
       if (m.weight() > 0) labelled.push_back(m.sum / m.weight());
     }
-    if (l.points.size() < 2 || l.points.size() > kRarePoints) continue;
-    for (std::size_t i = 0; i < l.points.size(); ++i)
-      for (std::size_t j = i + 1; j < l.points.size(); ++j) {
-        const Eigen::Vector2d& p = l.points[i];
-        const Eigen::Vector2d& q = l.points[j];
-        if ((q - p).norm() <= merge_distance) continue;
-        pairs.push_back(0.5 * (p + q));
-        for (int n = 3; n <= kPairOrders; ++n) {
-          pairs.push_back(rotation_centre(p, q, 2 * pi_v<double> / n));
-          pairs.push_back(rotation_centre(p, q, -2 * pi_v<double> / n));
-        }
-      }
+  }
+  for (const std::vector<Eigen::Vector2d>& kind : rare_features(g)) {
+    if (kind.size() < 2) continue;
+    for (std::size_t i = 0; i < kind.size(); ++i)
+      for (std::size_t j = i + 1; j < kind.size(); ++j)
+        if ((kind[j] - kind[i]).norm() > merge_distance) pair_centres(kind[i], kind[j], pairs);
   }
   std::sort(labelled.begin(), labelled.end(), lex_less);
   std::sort(pairs.begin(), pairs.end(), lex_less);

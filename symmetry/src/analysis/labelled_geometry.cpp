@@ -2,9 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <map>
 #include <random>
 #include <utility>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace reorient::analysis {
 
@@ -35,6 +40,95 @@ std::pair<double, Eigen::Vector2d> ring_moments(const Ring& ring) {
     c += cross * (p + q);
   }
   return {a2, c};
+}
+
+/// Samples along every segment at spacing ≤ `step`, endpoints included, and every point.
+void contour_samples(LabelledGeometry& out, double step) {
+  const auto pieces_of = [&](const Segment& s) { return std::max(1, static_cast<int>(std::ceil((s.b - s.a).norm() / step))); };
+  std::size_t count = 0;
+  for (const LabelGeometry& g : out.labels) {
+    for (const Segment& s : g.segments) count += static_cast<std::size_t>(pieces_of(s)) + 1;
+    count += g.points.size();
+  }
+  out.samples.reserve(count);
+  for (int li = 0; li < static_cast<int>(out.labels.size()); ++li) {
+    const LabelGeometry& g = out.labels[static_cast<std::size_t>(li)];
+    for (const Segment& s : g.segments) {
+      const int pieces = pieces_of(s);
+      for (int k = 0; k <= pieces; ++k) out.samples.push_back({s.a + (s.b - s.a) * (double(k) / pieces), li});
+    }
+    for (const Eigen::Vector2d& p : g.points) out.samples.push_back({p, li});
+  }
+}
+
+/// A grid's samples are the centres of its occupied cells on the border of the occupied set (a cell with
+/// a 4-neighbour that is not occupied): the data themselves, where the traced contours cut corners
+/// between cell centres.
+void grid_samples(LabelledGeometry& out, const GridCells& occupied) {
+  const cv::Mat cells(occupied.height, occupied.width, CV_8UC1, const_cast<unsigned char*>(occupied.cells.data()));
+  const cv::Mat set = cells != 0;
+  cv::Mat inner;
+  cv::erode(set, inner, cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(3, 3)), cv::Point(-1, -1), 1,
+            cv::BORDER_CONSTANT, cv::Scalar(0));
+  std::vector<cv::Point> border;
+  cv::findNonZero(set & ~inner, border);
+  const double c = std::cos(occupied.yaw), s = std::sin(occupied.yaw), res = occupied.resolution;
+  out.samples.reserve(border.size());
+  for (const cv::Point& cell : border) {
+    const Eigen::Vector2d g((cell.x + 0.5) * res, (occupied.height - cell.y - 0.5) * res);
+    out.samples.push_back({occupied.origin + Eigen::Vector2d(c * g.x() - s * g.y(), s * g.x() + c * g.y()), 0});
+  }
+  out.sample_spacing = res;
+}
+
+/// Position along a Z-order curve over the samples' bounding box, 2¹⁶ cells a side.
+class SpatialKey {
+ public:
+  explicit SpatialKey(const LabelledGeometry& g) {
+    lo_ = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector2d hi = -lo_;
+    for (const Sample& s : g.samples) {
+      lo_ = lo_.cwiseMin(s.p);
+      hi = hi.cwiseMax(s.p);
+    }
+    scale_ = 65535.0 / std::max((hi - lo_).maxCoeff(), 1e-300);
+  }
+  std::uint64_t operator()(const Eigen::Vector2d& p) const {
+    const auto cell = [&](double v, double lo) {
+      return static_cast<std::uint32_t>(std::clamp((v - lo) * scale_, 0.0, 65535.0));
+    };
+    return spread(cell(p.x(), lo_.x())) | (spread(cell(p.y(), lo_.y())) << 1);
+  }
+
+ private:
+  static std::uint64_t spread(std::uint64_t v) {
+    v = (v | (v << 16)) & 0x0000FFFF0000FFFFULL;
+    v = (v | (v << 8)) & 0x00FF00FF00FF00FFULL;
+    v = (v | (v << 4)) & 0x0F0F0F0F0F0F0F0FULL;
+    v = (v | (v << 2)) & 0x3333333333333333ULL;
+    return (v | (v << 1)) & 0x5555555555555555ULL;
+  }
+  Eigen::Vector2d lo_;
+  double scale_{1};
+};
+
+/// A uniformly random draw of kShuffledPrefix items moved to the front (partial Fisher–Yates).
+template <class T>
+void shuffled_prefix(std::vector<T>& items, std::mt19937& rng) {
+  const std::size_t n = items.size();
+  for (std::size_t i = 0; i < std::min(n, kShuffledPrefix); ++i)
+    std::swap(items[i], items[i + static_cast<std::size_t>(rng() % (n - i))]);
+}
+
+/// Everything after the shuffled prefix in spatial order (stable: the same order on every run).
+template <class T, class Key>
+void spatial_tail(std::vector<T>& items, Key key) {
+  if (items.size() <= kShuffledPrefix) return;
+  std::vector<std::pair<std::uint64_t, T>> keyed;
+  keyed.reserve(items.size() - kShuffledPrefix);
+  for (std::size_t i = kShuffledPrefix; i < items.size(); ++i) keyed.emplace_back(key(items[i]), items[i]);
+  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t i = 0; i < keyed.size(); ++i) items[kShuffledPrefix + i] = keyed[i].second;
 }
 
 }  // namespace
@@ -115,21 +209,40 @@ LabelledGeometry make_labelled_geometry(const Map& map, double spacing, std::siz
   if (length / step > budget) step = length / budget;
   out.sample_spacing = step;
 
+  const bool grid = map.occupied && out.labels.size() == 1;
+  if (grid) grid_samples(out, *map.occupied);
+  else contour_samples(out, step);
   for (int li = 0; li < static_cast<int>(out.labels.size()); ++li) {
     const LabelGeometry& g = out.labels[static_cast<std::size_t>(li)];
-    for (const Segment& s : g.segments) {
-      const double l = (s.b - s.a).norm();
-      const int pieces = std::max(1, static_cast<int>(std::ceil(l / step)));
-      for (int k = 0; k <= pieces; ++k) out.samples.push_back({s.a + (s.b - s.a) * (double(k) / pieces), li});
+    for (const Segment& s : g.segments)
       out.radius = std::max({out.radius, (s.a - out.centroid).norm(), (s.b - out.centroid).norm()});
-    }
-    for (const Eigen::Vector2d& p : g.points) {
-      out.samples.push_back({p, li});
-      out.radius = std::max(out.radius, (p - out.centroid).norm());
-    }
+    for (const Eigen::Vector2d& p : g.points) out.radius = std::max(out.radius, (p - out.centroid).norm());
+  }
+  for (int li = 0; li < static_cast<int>(out.labels.size()); ++li) {
+    const LabelGeometry& g = out.labels[static_cast<std::size_t>(li)];
+    for (std::size_t i = 0; i < g.segments.size() + g.points.size(); ++i) out.primitives.push_back({li, static_cast<int>(i)});
   }
   std::mt19937 rng(12345);
-  std::shuffle(out.samples.begin(), out.samples.end(), rng);
+  if (grid && out.samples.size() > max_samples) {
+    // A contour's spacing grew to fit the budget; a grid's cells are thinned to a shuffled subset, which
+    // keeps them spread over the whole map.
+    std::shuffle(out.samples.begin(), out.samples.end(), rng);
+    out.sample_spacing *= std::sqrt(static_cast<double>(out.samples.size()) / static_cast<double>(max_samples));
+    out.samples.resize(max_samples);
+    const SpatialKey key(out);
+    spatial_tail(out.samples, [&](const Sample& s) { return key(s.p); });
+  } else {
+    // Samples come along the drawing or in the grid's raster order, both spatial already: a random
+    // prefix drawn to the front leaves the rest as it is.
+    shuffled_prefix(out.samples, rng);
+  }
+  std::shuffle(out.primitives.begin(), out.primitives.end(), rng);
+  const SpatialKey key(out);
+  spatial_tail(out.primitives, [&](const Primitive& p) {
+    const LabelGeometry& g = out.labels[static_cast<std::size_t>(p.label)];
+    const auto i = static_cast<std::size_t>(p.index);
+    return key(i < g.segments.size() ? g.segments[i].a : g.points[i - g.segments.size()]);
+  });
   return out;
 }
 

@@ -28,10 +28,26 @@ struct Sample {
   int label;  ///< index into LabelledGeometry::labels
 };
 
+/// One segment or isolated point of a label: `index` counts the label's segments, then its points.
+struct Primitive {
+  int label;
+  int index;
+};
+
+/// How many samples (and primitives) come first in random order: enough for an early-exit check to
+/// reject a wrong candidate; the rest follow in spatial order (the primitives sorted along a Z-curve),
+/// so that consecutive nearest-geometry queries touch nearby parts of the search tree.
+constexpr std::size_t kShuffledPrefix = 4096;
+
 struct LabelledGeometry {
   std::vector<LabelGeometry> labels;
-  /// Samples along every segment at spacing ≤ `sample_spacing`, endpoints included, and every point;
-  /// shuffled with a fixed seed so that early-exit verification rejects a wrong candidate after a few.
+  /// Every segment and point, ordered like the samples.
+  std::vector<Primitive> primitives;
+  /// Samples along every segment at spacing ≤ `sample_spacing`, endpoints included, and every point —
+  /// or, for a grid (Map::occupied, one label), the centres of the occupied cells on the border of the
+  /// occupied set. The first kShuffledPrefix are a random draw (fixed seed) so that early-exit
+  /// verification rejects a wrong candidate after a few; the rest follow the drawing or the grid's rows,
+  /// so that any subset taken at a stride is spread over the map.
   std::vector<Sample> samples;
   double sample_spacing{0};
   /// Length-weighted centroid of segments and unit-weighted centroid of points: invariant under every
@@ -58,7 +74,8 @@ struct CentroidMoment {
 CentroidMoment centroid_moment(const LabelGeometry& g);
 
 /// Builds the per-label geometry. `spacing` is the requested sample spacing; it grows if the map would
-/// need more than `max_samples` samples (the effective value is stored in the result).
+/// need more than `max_samples` samples (the effective value is stored in the result; a grid's is its
+/// cell size, grown likewise when its border cells are thinned to `max_samples`).
 LabelledGeometry make_labelled_geometry(const Map& map, double spacing, std::size_t max_samples);
 
 }  // namespace reorient::analysis

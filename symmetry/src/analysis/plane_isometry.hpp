@@ -17,6 +17,9 @@ struct PlaneIsometry {
     return {inv, -(inv * offset)};
   }
 
+  /// Its own inverse (a reflection or a half turn): then T⁻¹ need not be checked apart from T.
+  bool involution() const { return (linear * linear - Eigen::Matrix2d::Identity()).cwiseAbs().maxCoeff() < 1e-12; }
+
   /// Rotation by `angle` about `center`.
   static PlaneIsometry rotation(const Eigen::Vector2d& center, double angle) {
     const Eigen::Matrix2d r = Eigen::Rotation2Dd(angle).toRotationMatrix();

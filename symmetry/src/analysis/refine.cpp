@@ -84,7 +84,7 @@ std::vector<std::size_t> matched_samples(const NearestGeometry& nearest, const P
   d.reserve(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const Eigen::Vector2d tp = t(samples[i].p);
-    d.emplace_back((nearest.closest(samples[i].label, tp) - tp).norm(), i);
+    d.emplace_back(nearest.distance(samples[i].label, tp), i);
   }
   const std::size_t k = std::min(kWorstPerIsometry, d.size());
   std::partial_sort(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(k), d.end(),
@@ -103,18 +103,20 @@ std::vector<PlaneIsometry> isometries(const SymmetryEstimate& e) {
 }
 
 SymmetryEstimate refine(const NearestGeometry& nearest, SymmetryEstimate estimate, double tolerance,
-                        double match_radius, Objective objective) {
+                        double match_radius, Objective objective, Matches matches) {
   const auto& samples = nearest.geometry().samples;
   const int rotations = estimate.order - 1;
   const std::size_t count = static_cast<std::size_t>(rotations) + estimate.mirror_angles.size();
   if (samples.empty() || count == 0) return estimate;
   const std::size_t per_isometry = std::max<std::size_t>(64, kMatchBudget / count);
   const std::size_t stride = std::max<std::size_t>(1, samples.size() / per_isometry);
-  // Samples are stored shuffled, so a stride picks an unbiased subset.
+  // Samples are stored along the drawing (after a random prefix), so a stride picks a subset spread over
+  // the whole map.
   std::unique_ptr<ceres::LossFunction> loss;
   if (objective == Objective::LeastSquares) loss = std::make_unique<ceres::HuberLoss>(tolerance);
   else loss = std::make_unique<PowerLoss>(tolerance);
 
+  const bool cells = matches == Matches::OccupiedCells && nearest.measures_cells();
   for (int round = 0; round < kMaxRounds; ++round) {
     ceres::Problem::Options problem_options;
     problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -123,12 +125,12 @@ SymmetryEstimate refine(const NearestGeometry& nearest, SymmetryEstimate estimat
     std::vector<double> angles = estimate.mirror_angles;
     problem.AddParameterBlock(center, 2);
     for (double& a : angles) problem.AddParameterBlock(&a, 1);
-    int matches = 0;
+    int matched = 0;
     const std::vector<PlaneIsometry> current = isometries(estimate);
     for (std::size_t k = 0; k < current.size(); ++k) {
       for (std::size_t i : matched_samples(nearest, current[k], stride, objective)) {
         const Eigen::Vector2d tp = current[k](samples[i].p);
-        const NearestGeometry::Match m = nearest.closest_match(samples[i].label, tp);
+        const NearestGeometry::Match m = cells ? *nearest.closest_cell_match(tp) : nearest.closest_match(samples[i].label, tp);
         if ((m.point - tp).norm() > match_radius) continue;
         if (static_cast<int>(k) < rotations) {
           const double alpha = 2 * pi_v<double> * static_cast<double>(k + 1) / estimate.order;
@@ -140,10 +142,10 @@ SymmetryEstimate refine(const NearestGeometry& nearest, SymmetryEstimate estimat
               new ceres::AutoDiffCostFunction<ReflectionMatch, 2, 2, 1>(new ReflectionMatch(samples[i].p, m)), loss.get(),
               center, &angles[k - static_cast<std::size_t>(rotations)]);
         }
-        ++matches;
+        ++matched;
       }
     }
-    if (matches == 0) break;
+    if (matched == 0) break;
     ceres::Solver::Options options;
     options.linear_solver_type = ceres::DENSE_QR;
     options.max_num_iterations = 20;

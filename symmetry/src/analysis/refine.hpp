@@ -24,8 +24,13 @@ struct SymmetryEstimate {
 /// of every isometry under a high-power loss, approximating the minimisation of the largest residual —
 /// which is what "symmetric within ε" asks for; used when least squares leaves a candidate just above ε.
 enum class Objective { LeastSquares, NearMinimax };
+/// What a moved sample is matched with: the nearest point of the map's segments and points, or — for a
+/// grid measured by its cells (NearestGeometry::measures_cells) — the nearest occupied cell centre,
+/// which only converges from within half a cell of the answer.
+enum class Matches { Geometry, OccupiedCells };
 SymmetryEstimate refine(const NearestGeometry& nearest, SymmetryEstimate estimate, double tolerance,
-                        double match_radius, Objective objective = Objective::LeastSquares);
+                        double match_radius, Objective objective = Objective::LeastSquares,
+                        Matches matches = Matches::Geometry);
 
 /// The isometries of an estimate: the rotations m = 1 … n−1, then the reflections.
 std::vector<PlaneIsometry> isometries(const SymmetryEstimate& estimate);

@@ -88,7 +88,8 @@ struct MapSymmetry {
   /// The tolerance used (metres).
   double tolerance{0};
   /// Largest Hausdorff residual over the reported symmetries after refinement (0 for the trivial group);
-  /// with AnalyzeParams::coverage F < 1, the largest F-quantile of the samples' distances instead.
+  /// with AnalyzeParams::coverage F < 1, the largest F-quantile of the samples' distances instead. A
+  /// grid's is measured between its occupied cells (docs/map-formats.md).
   double residual{0};
   /// Effective sample spacing (metres); residuals are exact to within half of it.
   double sample_spacing{0};
@@ -96,7 +97,8 @@ struct MapSymmetry {
   /// Per element of the group (rotations m = 1 … n−1, then the mirror axes): how it matches.
   std::vector<ElementMatch> element_matches;
   /// Grid maps with unknown cells: the largest fraction of the map that an element of the group sends
-  /// onto unknown cells, where it was neither confirmed nor refuted (0 without unknown cells).
+  /// farther than ε from any wall but onto (or beside) unknown cells, where it was neither confirmed
+  /// nor refuted (0 without unknown cells).
   double unknown_fraction{0};
   /// The rejected rotation order above the one found that came closest (smallest residual), if any
   /// passed the coarse test: explains "why not more symmetric" on near-symmetric maps (a nearly square

@@ -37,20 +37,21 @@ struct MapElement {
   std::string source;
 };
 
-/// The cells of an occupancy grid that are neither free nor occupied (never observed): to the analysis
-/// they are "don't care" (docs/map-analysis.md). Cell (c, r), row 0 at the top of the image, has its
-/// centre at (c + ½, H − r − ½)·resolution in the grid frame, placed in the map frame at `origin` turned
-/// by `yaw` (the ROS map_server convention, docs/map-formats.md).
-struct UnknownCells {
+/// A set of cells of an occupancy grid, placed in the map frame: the never-observed cells (which the
+/// analysis treats as "don't care") or the occupied ones (docs/map-analysis.md). Cell (c, r), row 0 at
+/// the top of the image, has its centre at (c + ½, H − r − ½)·resolution in the grid frame, placed in the
+/// map frame at `origin` turned by `yaw` (the ROS map_server convention, docs/map-formats.md).
+struct GridCells {
   Eigen::Vector2d origin{Eigen::Vector2d::Zero()};
   double yaw{0};
   double resolution{0};
   int width{0}, height{0};
-  std::vector<unsigned char> cells;  ///< row-major, width × height, non-zero = unknown
+  std::vector<unsigned char> cells;  ///< row-major, width × height, non-zero = in the set
 
   /// The cell holding map-frame point `p`, or nullopt outside the grid: (column, row).
   std::optional<std::pair<int, int>> cell_of(const Eigen::Vector2d& p) const;
-  bool unknown_at(const Eigen::Vector2d& p) const {
+  /// Whether `p` lies in a cell of the set.
+  bool contains(const Eigen::Vector2d& p) const {
     const auto c = cell_of(p);
     return c && cells[static_cast<std::size_t>(c->second) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c->first)] != 0;
   }
@@ -59,7 +60,11 @@ struct UnknownCells {
 struct Map {
   std::vector<MapElement> elements;
   /// Grid maps with unknown cells: where they are. Absent for vector maps and fully explored grids.
-  std::optional<UnknownCells> unknown;
+  std::optional<GridCells> unknown;
+  /// Grid maps: the occupied cells the geometry was traced from (speckle dropped). The analysis measures
+  /// how far a moved sample is from them, so that a wall a few cells thick matches wherever it is hit.
+  /// Absent for vector maps.
+  std::optional<GridCells> occupied;
   /// Cell size of the raster the map was extracted from (0 for vector maps); a floor for the tolerance.
   double resolution{0};
   /// File or description the map came from.
@@ -83,7 +88,7 @@ void validate(const Map& map);
 /// Axis-aligned bounding box of every vertex: (min, max). Throws InvalidArgument on an empty map.
 std::pair<Eigen::Vector2d, Eigen::Vector2d> bounding_box(const Map& map);
 
-/// Applies a rigid motion x ↦ R(angle) x + t to every vertex and to the unknown cells' placement (used by
+/// Applies a rigid motion x ↦ R(angle) x + t to every vertex and to the grid cells' placement (used by
 /// tests and map generators).
 Map transformed(const Map& map, double angle, const Eigen::Vector2d& t);
 

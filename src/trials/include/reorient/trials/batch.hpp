@@ -26,6 +26,17 @@ struct Summary {
   }
 };
 
+/// The K-th of N disjoint parts of a batch (`reorient trials --shard K/N`): trial i belongs to part
+/// i mod N. Parts merged by tally() give exactly the statistics of the whole batch.
+struct Shard {
+  int index{0};
+  int count{1};
+  bool whole() const { return count == 1; }
+  /// Throws InvalidArgument unless 0 ≤ index < count.
+  void validate() const;
+  bool holds(int trial) const { return trial % count == index; }
+};
+
 struct BatchStats {
   std::string scenario;
   Conditions conditions{Conditions::realistic};  ///< the scenario's
@@ -64,6 +75,10 @@ struct BatchStats {
   std::vector<Room> per_room;  ///< one per distinct hall, in order of first appearance
   double wall_s{0};            ///< wall-clock time of the batch (not part of the comparison below)
   std::vector<TrialResult> results;  ///< per trial, in seed order
+  /// The batch these trials are part of: its first seed, its size and this part of it.
+  std::uint64_t seed{0};
+  int batch_trials{0};
+  Shard shard;
 
   /// Equality of every count and statistic (wall_s and the per-trial list excluded).
   bool same_outcome(const BatchStats& o) const;
@@ -73,10 +88,15 @@ struct BatchStats {
 using Progress = std::function<void(int, int)>;
 
 /// Runs trials i = 0 … trials−1 with seeds seed + i in the halls of `halls`, on `threads` threads
-/// (0: std::thread::hardware_concurrency()). Each trial depends on its seed only, so the statistics are
-/// the same for any thread count. Throws InvalidArgument for trials < 1, threads < 0 or a bad scenario.
+/// (0: std::thread::hardware_concurrency()) — of them only those `shard` holds. Each trial depends on its
+/// seed only, so the statistics are the same for any thread count. Throws InvalidArgument for
+/// trials < 1, threads < 0, a bad shard or a bad scenario.
 BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, const Halls& halls, int threads,
-                      const Progress& progress = {});
+                      const Progress& progress = {}, const Shard& shard = {});
+/// Every count and statistic of `header` (whose scenario fields are kept) recomputed from `results`,
+/// which are put in seed order first: the statistics of run_trials, and how parts of a batch merge.
+BatchStats tally(BatchStats header, std::vector<TrialResult> results);
+
 /// The same, every trial in the generated hall of `room_seed`.
 BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, std::uint32_t room_seed, int threads,
                       const Progress& progress = {});

@@ -62,6 +62,7 @@ struct ReplayFrame {
   std::optional<double> view_error;
   std::optional<double> wall_error;  ///< e_m (eq. 4.3) [m], when view_error is defined
   double angular_variance{0};        ///< eq. 4.4 as a mean over the particles [rad²], 0 when undefined
+  std::size_t perceived_tiles{0};    ///< tiles the frame's image gave a histogram for
 };
 
 struct ReplaySegment {
