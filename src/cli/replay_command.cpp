@@ -1,4 +1,5 @@
-// `reorient replay STREAM [--config FILE] [--json] [--csv OUT.csv]`: reruns the room-awareness offline on a stream
+// `reorient replay STREAM [--config FILE] [--json] [--csv OUT.csv] [--measurement ideal] [--init true-view]
+// [--particles N]`: reruns the room-awareness offline on a stream
 // recorded by `reorient simulate` and reports whether the recorded confidences are reproduced bit for
 // bit and the view-direction errors e_mθ (thesis §4.2, eq. 4.1–4.4). See docs/trials.md.
 #include <cmath>
@@ -26,8 +27,23 @@ struct ReplayOptions {
   std::string stream;
   std::string config;
   std::string csv;
+  std::string measurement{"recorded"};
+  std::string init{"recorded"};
+  int particles{0};
   bool json{false};
 };
+
+trials::ReplayMode mode_of(const ReplayOptions& o) {
+  trials::ReplayMode m;
+  if (o.measurement == "ideal") m.measurement = trials::Measurement::ideal;
+  else if (o.measurement != "recorded")
+    throw InvalidArgument("replay: --measurement must be recorded or ideal, got '" + o.measurement + "'");
+  if (o.init == "true-view") m.init_true_view = true;
+  else if (o.init != "recorded") throw InvalidArgument("replay: --init must be recorded or true-view, got '" + o.init + "'");
+  if (o.particles < 0) throw InvalidArgument("replay: --particles must be >= 1, got " + std::to_string(o.particles));
+  if (o.particles > 0) m.particles = o.particles;
+  return m;
+}
 
 constexpr double kDeg = 180.0 / pi_v<double>;
 
@@ -96,12 +112,22 @@ std::function<int()> add_replay_command(CLI::App& app) {
   cmd->add_option("--csv", opt->csv,
                   "Also write one line per frame to this CSV file: frame, time, phase, e_mθ (deg), e_m (m), "
                   "angular variance (deg²), evidence, the confidence per twin, the perceived tiles");
+  cmd->add_option("--measurement", opt->measurement,
+                  "recorded (the images' histograms) or ideal: the view filter alone, measured by the artificial "
+                  "ideal measurement from the true camera (thesis eq. 3.24, 4.5-4.7)")
+      ->capture_default_str();
+  cmd->add_option("--init", opt->init,
+                  "recorded (the parameters' initialisation) or true-view: every segment's view particles start on "
+                  "the true view point of its first frame (thesis Fig. 4.7)")
+      ->capture_default_str();
+  cmd->add_option("--particles", opt->particles, "View particles instead of the parameters' count (>= 1)");
   return [opt]() {
+    const trials::ReplayMode mode = mode_of(*opt);
     const std::optional<RoomAwarenessParams<double>> override = load_override(opt->config);
     std::ifstream in(opt->stream, std::ios::binary);
     if (!in) throw InputError("replay: cannot open '" + opt->stream + "'");
     const trials::Stream stream = trials::read_stream(in, opt->stream);
-    const trials::ReplayResult r = trials::replay(stream, override);
+    const trials::ReplayResult r = trials::replay(stream, override, trials::SeedPolicy::recorded, mode);
     if (!opt->csv.empty()) write_csv(opt->csv, r);
     const double fps = r.seconds > 0 ? static_cast<double>(r.frames.size()) / r.seconds : 0.0;
     std::size_t training = 0;
@@ -119,6 +145,8 @@ std::function<int()> add_replay_command(CLI::App& app) {
                             {"wall_error_m", stats_json(s.wall_error, 1.0)}});
       const nlohmann::json j = {{"stream", opt->stream},
                                 {"config", opt->config.empty() ? nlohmann::json(nullptr) : nlohmann::json(opt->config)},
+                                {"measurement", opt->measurement},
+                                {"init", opt->init},
                                 {"frames", r.frames.size()},
                                 {"training_frames", training},
                                 {"trial_frames", r.frames.size() - training},

@@ -7,7 +7,9 @@
 #include <utility>
 
 #include "reorient/error.hpp"
+#include "reorient/features/room_awareness/distances.hpp"
 #include "reorient/features/room_awareness/evaluation.hpp"
+#include "reorient/geometry/angle.hpp"
 #include "reorient/features/symmetry_breaking_feature.hpp"
 #include "reorient/trials/batch.hpp"
 
@@ -56,7 +58,7 @@ ErrorStats error_stats(std::vector<double> values) {
 }
 
 void rerun_room_awareness(const Stream& stream, const std::string& who, const SegmentParams& params_of,
-                          const SegmentStart& on_segment, const FrameRerun& on_frame) {
+                          const SegmentStart& on_segment, const FrameRerun& on_frame, const FrameStep& step) {
   for (std::size_t si = 0; si < stream.segments.size(); ++si) {
     const StreamSegment& seg = stream.segments[si];
     RoomAwarenessd feature(stream.group, params_of(si, seg), seg.regions);
@@ -65,7 +67,8 @@ void rerun_room_awareness(const Stream& stream, const std::string& who, const Se
     for (const StreamFrame& f : seg.frames) {
       try {
         if (f.localization_reset) feature.reset_confidences();
-        feature.update(f.perceived, f.motion, f.estimate, f.train_background);
+        if (step) step(f, feature);
+        else feature.update(f.perceived, f.motion, f.estimate, f.train_background);
         on_frame(si, f, feature);
         if (f.reset_confidences) feature.reset_confidences();
       } catch (const InvalidArgument& e) {
@@ -77,8 +80,12 @@ void rerun_room_awareness(const Stream& stream, const std::string& who, const Se
 }
 
 ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParams<double>>& override,
-                    SeedPolicy seeds) {
+                    SeedPolicy seeds, const ReplayMode& mode) {
   if (override) override->validate();
+  REORIENT_CHECK(!mode.particles || *mode.particles >= 1, "replay: particles must be >= 1, got ",
+                 mode.particles.value_or(0));
+  REORIENT_CHECK(std::isfinite(mode.ideal_sigma_m) && mode.ideal_sigma_m >= 0,
+                 "replay: ideal_sigma_m must be >= 0 (0: one tile width), got ", mode.ideal_sigma_m);
   ReplayResult out;
   out.frames.reserve(stream.frames());
   std::vector<double> all_view, trial_view, all_wall;
@@ -97,7 +104,27 @@ ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParam
                                            "window ",
                                            seg.model.window()));
     }
+    if (mode.particles) params.filter.particles = *mode.particles;
+    if (mode.init_true_view && !seg.frames.empty()) {
+      const Cylinder<double> cylinder(params.cylinder);
+      if (const auto truth = expected_view_point(cylinder, seg.frames.front().true_camera)) {
+        params.filter.initialization = ViewInitialization::given;
+        params.filter.initial_theta = truth->theta;
+        params.filter.initial_z = truth->z;
+      }
+    }
     return params;
+  };
+  // The ideal measurement from the true camera, σ one tile width unless given.
+  std::vector<double> table;
+  const auto ideal_step = [&](const StreamFrame& f, RoomAwarenessd& feature) {
+    const Cylinder<double>& cylinder = feature.cylinder();
+    const double sigma = mode.ideal_sigma_m > 0
+                             ? mode.ideal_sigma_m
+                             : 2 * pi_v<double> * cylinder.radius() / cylinder.params().columns;
+    const auto truth = expected_view_point(cylinder, f.true_camera);
+    if (truth) ideal_distances(cylinder, *truth, sigma, table);
+    feature.update_view_only(f.motion, truth ? &table : nullptr);
   };
   const auto on_segment = [&](std::size_t si, const RoomAwarenessd& feature) {
     const StreamSegment& seg = stream.segments[si];
@@ -141,7 +168,8 @@ ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParam
     }
     out.frames.push_back(std::move(rf));
   };
-  rerun_room_awareness(stream, "replay", params_of, on_segment, on_frame);
+  rerun_room_awareness(stream, "replay", params_of, on_segment, on_frame,
+                       mode.measurement == Measurement::ideal ? FrameStep(ideal_step) : FrameStep());
 
   for (std::size_t si = 0; si < out.segments.size(); ++si) {
     ReplaySegment& rs = out.segments[si];

@@ -386,6 +386,15 @@ TEST_CASE("replay reruns the stream simulate recorded bit for bit and reads othe
     CHECK(largest == Approx(j.at("view_error_deg").at("max").get<double>()).epsilon(1e-6));
   }
   CHECK(run("replay '" + stream + "' --csv '" + (dir / "no" / "such" / "dir.csv").string() + "'").status == 2);
+  const Run ideal = run("replay '" + stream + "' --measurement ideal --init true-view --particles 5 --json", false);
+  REQUIRE(ideal.status == 0);
+  const auto ij = nlohmann::json::parse(ideal.out);
+  CHECK(ij.at("measurement") == "ideal");
+  CHECK(ij.at("segments")[0].at("particles") == 5);
+  const Run perfect = run("replay '" + stream + "' --measurement perfect");
+  CHECK(perfect.status == 2);
+  CHECK_THAT(perfect.out, Catch::Contains("--measurement") && Catch::Contains("perfect"));
+  CHECK(run("replay '" + stream + "' --init somewhere").status == 2);
 
   const Run human = run("replay '" + stream + "'");
   CHECK(human.status == 0);

@@ -643,3 +643,38 @@ TEST_CASE("Line pixels or views without a camera record, or views of another siz
   std::ostringstream ignored(std::ios::binary);
   CHECK_THROWS_AS(write_stream(ignored, orphan), InvalidArgument);
 }
+
+TEST_CASE("Replay modes for the filter experiments: particle count, a start on the true view, the ideal measurement",
+          "[trials][stream][replay]") {
+  const Stream s = read(recording().bytes);
+  ReplayMode few;
+  few.particles = 7;
+  const ReplayResult r7 = replay(s, std::nullopt, SeedPolicy::recorded, few);
+  for (const auto& seg : r7.segments) CHECK(seg.params.filter.particles == 7);
+  CHECK_FALSE(r7.bit_identical);
+
+  // One particle on the true view point: the first frame's view error is only what one cycle's motion
+  // noise and measurement moved it (Fig. 4.7's setup).
+  ReplayMode start;
+  start.init_true_view = true;
+  start.particles = 1;
+  const ReplayResult one = replay(s, std::nullopt, SeedPolicy::recorded, start);
+  REQUIRE_FALSE(one.frames.empty());
+  REQUIRE(one.frames.front().view_error);
+  CHECK(*one.frames.front().view_error < 0.1);
+  for (const auto& seg : one.segments) CHECK(seg.params.filter.initialization == ViewInitialization::given);
+
+  // The ideal measurement runs the view filter alone: the confidences stay at their reset values, the
+  // view errors are its own.
+  ReplayMode ideal;
+  ideal.measurement = Measurement::ideal;
+  const ReplayResult r = replay(s, std::nullopt, SeedPolicy::recorded, ideal);
+  REQUIRE(r.frames.size() == replay(s, std::nullopt).frames.size());
+  for (const auto& f : r.frames) CHECK(f.confidence == r.frames.front().confidence);
+  CHECK(r.view_error.count > 0);
+  ideal.ideal_sigma_m = 0.2;  // below 1/√(2π) m eq. 3.24 turns negative
+  CHECK_THROWS_WITH(replay(s, std::nullopt, SeedPolicy::recorded, ideal), Contains("sigma"));
+  ReplayMode none;
+  none.particles = 0;
+  CHECK_THROWS_WITH(replay(s, std::nullopt, SeedPolicy::recorded, none), Contains("particles"));
+}

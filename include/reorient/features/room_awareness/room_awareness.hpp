@@ -184,6 +184,22 @@ class RoomAwareness {
   }
 
   /// Hysteresis (§3.6.1): the behaviour calls this after acting on the confidences.
+  /// The view filter alone for one frame, measured by a given table of tile distances instead of the
+  /// perceived histograms — the artificial ideal measurement of thesis §4.2.5 (ideal_distances, eq.
+  /// 3.24) — or, with none, moved only (a frame without a view of the wall). The particles move, are
+  /// weighed and resampled as in update(), with the feature's own random stream; confidences, regions
+  /// and background are left alone. For evaluating the filter offline (reorient replay --measurement).
+  void update_view_only(const CameraMotion<Scalar>& camera, const std::vector<Scalar>* tile_distances) {
+    camera.validate();
+    const SymmetryGroup<Scalar>* twins = turns_about_twins_ ? &group_ : nullptr;
+    if (tile_distances) {
+      filter_.update(camera, *tile_distances, rng_, twins);
+    } else {
+      filter_.predict(camera, rng_, twins);
+      filter_.clear_measurement();
+    }
+  }
+
   void reset_confidences() {
     confidence_.reset();
     evidences_[0].confidence.assign(evidences_[0].confidence.size(), Scalar(0));

@@ -88,11 +88,28 @@ struct ReplayResult {
   double seconds{0};  ///< wall-clock time of the replay loop
 };
 
-/// Replays `stream` (see the file comment). InvalidArgument for an override that is invalid or whose
-/// cylinder differs from the recorded one; InputError naming the frame for a recorded input the feature
-/// rejects.
+/// What the view filter is measured by in a replay: the recorded images' histograms against the
+/// background model, or the artificial ideal measurement from the true camera (thesis eq. 3.24,
+/// eq. 4.5–4.7), which needs the ground truth the stream holds.
+enum class Measurement { recorded, ideal };
+
+/// How a replay departs from the recording, for the filter experiments of thesis §4.2.
+struct ReplayMode {
+  Measurement measurement{Measurement::recorded};
+  /// σ of the ideal measurement along the wall [m]; 0: one tile width (2πr / columns), as the thesis.
+  double ideal_sigma_m{0};
+  /// Every segment's view particles start on the true view point of its first frame (Fig. 4.7's setup).
+  bool init_true_view{false};
+  /// The number of view particles instead of the parameters' (>= 1).
+  std::optional<int> particles;
+};
+
+/// Replays `stream` (see the file comment) as `mode` says. With the ideal measurement only the view
+/// filter runs (RoomAwareness::update_view_only): the confidences stay at their reset values. InvalidArgument for an override that is invalid or whose
+/// cylinder differs from the recorded one, or a bad mode; InputError naming the frame for a recorded
+/// input the feature rejects.
 ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParams<double>>& override,
-                    SeedPolicy seeds = SeedPolicy::recorded);
+                    SeedPolicy seeds = SeedPolicy::recorded, const ReplayMode& mode = {});
 
 /// The room-awareness' parameters for segment `index` of a rerun.
 using SegmentParams = std::function<RoomAwarenessParams<double>(std::size_t index, const StreamSegment&)>;
@@ -106,8 +123,10 @@ using FrameRerun = std::function<void(std::size_t segment, const StreamFrame&, c
 /// comment — calling `on_frame` after each update. `on_segment` may be empty. What replay() and the
 /// confidence calibration both rerun. An InvalidArgument from the feature or a callback becomes an
 /// InputError "`who`: segment S, frame F: the recorded input is rejected: …".
+/// Instead of the feature's update: what one frame does to it (e.g. RoomAwareness::update_view_only).
+using FrameStep = std::function<void(const StreamFrame&, RoomAwarenessd&)>;
 void rerun_room_awareness(const Stream& stream, const std::string& who, const SegmentParams& params_of,
-                          const SegmentStart& on_segment, const FrameRerun& on_frame);
+                          const SegmentStart& on_segment, const FrameRerun& on_frame, const FrameStep& step = {});
 
 /// ErrorStats of `values` (all zero when empty).
 ErrorStats error_stats(std::vector<double> values);
