@@ -1,0 +1,81 @@
+// One step of the reference MCL on the SPL field with a field-line percept of 60 points (3 cm noise), at
+// 1000 and 5000 particles (BM_MclLineStep), against the step's likelihood evaluations alone
+// (BM_MclLineStepBaseline: N evaluations of the same percept): what prediction, weighting, resampling,
+// injection and the estimate add on top of the sensor model.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "reorient/belief/mcl/monte_carlo_localization.hpp"
+#include "reorient/belief/mcl/odometry_motion_model.hpp"
+#include "reorient/belief/mcl/spl_percepts.hpp"
+#include "reorient/belief/mcl/spl_sensor_model.hpp"
+#include "reorient/world/spl_field.hpp"
+
+namespace {
+
+using namespace reorient;
+using Mcl = MonteCarloLocalization<double, OdometryMotionModel<double>, SplSensorModel<double>>;
+
+const Pose2d kTruth(-1.5, -2.0, 1.5707963267948966);
+
+/// 60 points drawn along the field's straight lines within 4 m of the robot, in its frame, each moved by
+/// 3 cm of normal noise per axis.
+SplPercepts<double> line_percept(const SplFieldModel<double>& field) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> along(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, 0.03);
+  std::uniform_int_distribution<std::size_t> which(0, field.lines().size() - 1);
+  SplPercepts<double> z;
+  while (z.line_points.size() < 60) {
+    const auto& line = field.lines()[which(rng)];
+    const Eigen::Vector2d p = line.a + along(rng) * (line.b - line.a);
+    if ((p - kTruth.translation()).norm() > 4.0) continue;
+    LinePointPercept<double> lp;
+    lp.position = kTruth.inverse() * p + Eigen::Vector2d(noise(rng), noise(rng));
+    z.line_points.push_back(lp);
+  }
+  return z;
+}
+
+void BM_MclLineStep(benchmark::State& state) {
+  const SplFieldModel<double> field(SplFieldDimensions::spl_2012());
+  const SplPercepts<double> z = line_percept(field);
+  MclParams<double> params;
+  params.particle_count = static_cast<std::size_t>(state.range(0));
+  Mcl mcl(OdometryMotionModel<double>(), SplSensorModel<double>(field), field.symmetry_group(), params);
+  std::mt19937 rng(2);
+  mcl.initialize_around(kTruth, 0.3, 0.1, rng);
+  for (auto _ : state) {
+    mcl.step(Pose2d(0.01, 0.0, 0.0), z, rng);
+    benchmark::DoNotOptimize(mcl.estimate());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_MclLineStep)->Arg(1000)->Arg(5000)->Unit(benchmark::kMicrosecond);
+
+void BM_MclLineStepBaseline(benchmark::State& state) {
+  const SplFieldModel<double> field(SplFieldDimensions::spl_2012());
+  const SplPercepts<double> z = line_percept(field);
+  const SplSensorModel<double> sensor(field);
+  // The poses the step weighs: the filter's particles after a few steps from the same start.
+  MclParams<double> params;
+  params.particle_count = static_cast<std::size_t>(state.range(0));
+  Mcl mcl(OdometryMotionModel<double>(), SplSensorModel<double>(field), field.symmetry_group(), params);
+  std::mt19937 rng(2);
+  mcl.initialize_around(kTruth, 0.3, 0.1, rng);
+  for (int k = 0; k < 10; ++k) mcl.step(Pose2d(0.01, 0.0, 0.0), z, rng);
+  std::vector<Pose2d> poses;
+  for (const auto& p : mcl.particles()) poses.push_back(p.pose);
+  for (auto _ : state) {
+    double sum = 0;
+    for (const Pose2d& p : poses) sum += sensor.log_likelihood(p, z);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_MclLineStepBaseline)->Arg(1000)->Arg(5000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
