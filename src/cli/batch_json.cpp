@@ -247,15 +247,16 @@ trials::BatchStats merge_parts(const std::vector<nlohmann::json>& parts, const s
     header.wall_s += read.number(j, "wall_s", "the part");
     const nlohmann::json& list = read.at(j, "trial_results", "the part");
     if (!list.is_array()) read.fail("trial_results", "must be an array");
+    const trials::Shard part{index, count};
     int expected = 0;
-    for (int i = 0; i < header.batch_trials; ++i) expected += i % count == index;
+    for (int i = 0; i < header.batch_trials; ++i) expected += part.holds(i);
     if (static_cast<int>(list.size()) != expected)
       read.fail("trial_results", detail::concat(list.size(), " trials, but part ", index, "/", count, " of ",
                                                 header.batch_trials, " holds ", expected));
     for (std::size_t i = 0; i < list.size(); ++i) {
       trials::TrialResult r = read.trial(list[i], i);
-      const std::uint64_t offset = r.seed - header.seed;
-      if (r.seed < header.seed || offset % static_cast<std::uint64_t>(count) != static_cast<std::uint64_t>(index))
+      if (r.seed < header.seed || r.seed - header.seed >= static_cast<std::uint64_t>(header.batch_trials) ||
+          !part.holds(static_cast<int>(r.seed - header.seed)))
         read.fail(detail::concat("trial_results[", i, "]"), detail::concat("seed ", r.seed, " is not a trial of part ",
                                                                            index, "/", count));
       results.push_back(std::move(r));

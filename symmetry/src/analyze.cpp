@@ -305,8 +305,8 @@ MapSymmetry analyze(const Map& map, const AnalyzeParams& params) {
   // A hypothesis is only as good as the map's symmetry; coarse tests allow for its error and for the
   // histogram's angular quantisation before refinement tightens everything to ε.
   const double coarse = 3 * eps;
-  const std::vector<Eigen::Vector2d> centres = analysis::centre_candidates(geometry, 0.25 * eps);
   const std::vector<std::vector<Eigen::Vector2d>> features = analysis::rare_features(geometry);
+  const std::vector<Eigen::Vector2d> centres = analysis::centre_candidates(geometry, features, 0.25 * eps);
   // The map's extent about a hypothesis bounds how far a small turn of an axis moves it.
   const auto match_radius_about = [&](const Eigen::Vector2d& c) {
     return coarse + 2 * (radius + (c - c0).norm()) * kPi / kBins;

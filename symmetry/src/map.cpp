@@ -135,14 +135,22 @@ Map transformed(const Map& map, double angle, const Eigen::Vector2d& t) {
   return out;
 }
 
-std::optional<std::pair<int, int>> GridCells::cell_of(const Eigen::Vector2d& p) const {
+Eigen::Vector2d GridPlacement::to_grid(const Eigen::Vector2d& p) const {
   const double c = std::cos(yaw), s = std::sin(yaw);
   const Eigen::Vector2d d = p - origin;
-  const double gx = (c * d.x() + s * d.y()) / resolution, gy = (-s * d.x() + c * d.y()) / resolution;
-  if (!(gx >= 0 && gy >= 0 && gx < width && gy < height)) return std::nullopt;
-  const int column = static_cast<int>(gx);
-  const int row = height - 1 - static_cast<int>(gy);
-  return std::make_pair(column, row);
+  return Eigen::Vector2d(c * d.x() + s * d.y(), -s * d.x() + c * d.y()) / resolution;
+}
+
+Eigen::Vector2d GridPlacement::centre(int column, int row) const {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const double gx = (column + 0.5) * resolution, gy = (height - row - 0.5) * resolution;
+  return {origin.x() + c * gx - s * gy, origin.y() + s * gx + c * gy};
+}
+
+std::optional<std::pair<int, int>> GridPlacement::cell_of(const Eigen::Vector2d& p) const {
+  const Eigen::Vector2d g = to_grid(p);
+  if (!(g.x() >= 0 && g.y() >= 0 && g.x() < width && g.y() < height)) return std::nullopt;
+  return std::make_pair(static_cast<int>(g.x()), height - 1 - static_cast<int>(g.y()));
 }
 
 void GridReadParams::validate() const {

@@ -199,19 +199,22 @@ std::vector<Eigen::Vector2d> first_distinct(const std::vector<Eigen::Vector2d>& 
   return out;
 }
 
+GridPlacement placement_of(const GridMeta& meta, int cols, int rows) {
+  GridPlacement p;
+  p.origin = meta.origin.head<2>();
+  p.yaw = meta.origin.z();
+  p.resolution = meta.resolution;
+  p.width = cols;
+  p.height = rows;
+  return p;
+}
+
 class ContourTracer {
  public:
-  ContourTracer(const GridMeta& meta, int image_rows) : meta_(meta), rows_(image_rows) {}
+  explicit ContourTracer(const GridPlacement& placement) : placement_(placement) {}
 
-  // Pixel centre (c + ½, H − r − ½)·res in the grid frame, whose origin is the lower-left corner of the
-  // image, then the grid frame placed in the world by origin = (x, y, yaw).
-  Eigen::Vector2d world(const cv::Point& p) const {
-    const double gx = (p.x + 0.5) * meta_.resolution;
-    const double gy = (rows_ - p.y - 0.5) * meta_.resolution;
-    const double c = std::cos(meta_.origin.z());
-    const double s = std::sin(meta_.origin.z());
-    return {meta_.origin.x() + c * gx - s * gy, meta_.origin.y() + s * gx + c * gy};
-  }
+  // Pixel centres in the world (GridPlacement::centre).
+  Eigen::Vector2d world(const cv::Point& p) const { return placement_.centre(p.x, p.y); }
 
   // Simplified ring in world coordinates. Simplification never collapses a ring that had ≥ 3 distinct
   // vertices (approxPolyDP turns a 2×2 block into a diagonal); then the unsimplified contour is kept.
@@ -234,8 +237,7 @@ class ContourTracer {
     return out;
   }
 
-  const GridMeta& meta_;
-  int rows_;
+  const GridPlacement& placement_;
 };
 
 // A grid of more cells is refused before it is decoded: decoders allocate the whole image from the size in
@@ -361,11 +363,11 @@ std::string read_image_file(const std::string& yaml_path, const std::string& ima
 // Grid cells must have finite world coordinates that a double can tell apart: a huge origin or resolution
 // would otherwise give non-finite vertices, or collapse each wall into a point without a word.
 void check_placement(const GridMeta& meta, int cols, int rows, const std::string& source) {
-  const ContourTracer tracer(meta, rows);
+  const GridPlacement placement = placement_of(meta, cols, rows);
   double magnitude = std::max(std::abs(meta.origin.x()), std::abs(meta.origin.y()));
   for (const cv::Point corner :
        {cv::Point(0, 0), cv::Point(cols - 1, 0), cv::Point(0, rows - 1), cv::Point(cols - 1, rows - 1)}) {
-    const Eigen::Vector2d w = tracer.world(corner);
+    const Eigen::Vector2d w = placement.centre(corner.x, corner.y);
     if (!w.allFinite())
       throw InputError(detail::concat(source, ": keys 'origin' and 'resolution': the ", cols, " x ", rows,
                                       " cells of the image do not all have finite world coordinates"));
@@ -428,19 +430,13 @@ Map grid_map(const cv::Mat& image, const GridMeta& meta, const std::string& sour
   map.source = source;
   map.speckle_blobs = speckle_blobs;
   map.speckle_cells = speckle_cells;
+  const GridPlacement placement = placement_of(meta, image.cols, image.rows);
   const auto cells_of = [&](const cv::Mat& set) {
-    GridCells g;
-    g.origin = meta.origin.head<2>();
-    g.yaw = meta.origin.z();
-    g.resolution = meta.resolution;
-    g.width = set.cols;
-    g.height = set.rows;
-    g.cells.assign(set.datastart, set.dataend);
-    return g;
+    return GridCells{placement, std::vector<unsigned char>(set.datastart, set.dataend)};
   };
   if (cv::countNonZero(unknown) > 0) map.unknown = cells_of(unknown);
   map.occupied = cells_of(mask);
-  const ContourTracer tracer(meta, image.rows);
+  const ContourTracer tracer(placement);
   for (std::size_t k = 0; k < contours.size(); ++k) {
     if (hierarchy[k][3] != -1) continue;  // a hole; handled with its outer contour
     const std::string src = detail::concat(source, ": contour ", k);

@@ -113,7 +113,9 @@ std::vector<std::vector<Eigen::Vector2d>> rare_features(const LabelledGeometry& 
   return out;
 }
 
-std::vector<Eigen::Vector2d> centre_candidates(const LabelledGeometry& g, double merge_distance) {
+std::vector<Eigen::Vector2d> centre_candidates(const LabelledGeometry& g,
+                                               const std::vector<std::vector<Eigen::Vector2d>>& features,
+                                               double merge_distance) {
   std::vector<Eigen::Vector2d> ordered{g.centroid, enclosing_circle_centre(g)};
   if (g.area_centroid) ordered.push_back(*g.area_centroid);
 
@@ -126,7 +128,7 @@ std::vector<Eigen::Vector2d> centre_candidates(const LabelledGeometry& g, double
       if (m.weight() > 0) labelled.push_back(m.sum / m.weight());
     }
   }
-  for (const std::vector<Eigen::Vector2d>& kind : rare_features(g)) {
+  for (const std::vector<Eigen::Vector2d>& kind : features) {
     if (kind.size() < 2) continue;
     for (std::size_t i = 0; i < kind.size(); ++i)
       for (std::size_t j = i + 1; j < kind.size(); ++j)

@@ -18,7 +18,10 @@ namespace reorient::analysis {
 /// them (a goal, a door, a landmark), the open ends of a label's lines (door gaps), a label's corners
 /// of one angle when there are few: the midpoint of a pair for a half turn, the two apexes for a
 /// 1/3 … 1/8 turn. A candidate within `merge_distance` of an earlier one is dropped.
-std::vector<Eigen::Vector2d> centre_candidates(const LabelledGeometry& g, double merge_distance);
+/// `features` are the map's rare_features().
+std::vector<Eigen::Vector2d> centre_candidates(const LabelledGeometry& g,
+                                               const std::vector<std::vector<Eigen::Vector2d>>& features,
+                                               double merge_distance);
 
 /// The rare features of a map, kind by kind (a label's points, its line ends, its corners of one 15°
 /// bin of angle; kinds of at most six): every isometry of the map permutes each kind, so its members

@@ -72,13 +72,9 @@ void grid_samples(LabelledGeometry& out, const GridCells& occupied) {
             cv::BORDER_CONSTANT, cv::Scalar(0));
   std::vector<cv::Point> border;
   cv::findNonZero(set & ~inner, border);
-  const double c = std::cos(occupied.yaw), s = std::sin(occupied.yaw), res = occupied.resolution;
   out.samples.reserve(border.size());
-  for (const cv::Point& cell : border) {
-    const Eigen::Vector2d g((cell.x + 0.5) * res, (occupied.height - cell.y - 0.5) * res);
-    out.samples.push_back({occupied.origin + Eigen::Vector2d(c * g.x() - s * g.y(), s * g.x() + c * g.y()), 0});
-  }
-  out.sample_spacing = res;
+  for (const cv::Point& cell : border) out.samples.push_back({occupied.centre(cell.x, cell.y), 0});
+  out.sample_spacing = occupied.resolution;
 }
 
 /// Position along a Z-order curve over the samples' bounding box, 2¹⁶ cells a side.
@@ -217,27 +213,24 @@ LabelledGeometry make_labelled_geometry(const Map& map, double spacing, std::siz
     for (const Segment& s : g.segments)
       out.radius = std::max({out.radius, (s.a - out.centroid).norm(), (s.b - out.centroid).norm()});
     for (const Eigen::Vector2d& p : g.points) out.radius = std::max(out.radius, (p - out.centroid).norm());
-  }
-  for (int li = 0; li < static_cast<int>(out.labels.size()); ++li) {
-    const LabelGeometry& g = out.labels[static_cast<std::size_t>(li)];
     for (std::size_t i = 0; i < g.segments.size() + g.points.size(); ++i) out.primitives.push_back({li, static_cast<int>(i)});
   }
   std::mt19937 rng(12345);
-  if (grid && out.samples.size() > max_samples) {
+  const bool thinned = grid && out.samples.size() > max_samples;
+  if (thinned) {
     // A contour's spacing grew to fit the budget; a grid's cells are thinned to a shuffled subset, which
     // keeps them spread over the whole map.
     std::shuffle(out.samples.begin(), out.samples.end(), rng);
     out.sample_spacing *= std::sqrt(static_cast<double>(out.samples.size()) / static_cast<double>(max_samples));
     out.samples.resize(max_samples);
-    const SpatialKey key(out);
-    spatial_tail(out.samples, [&](const Sample& s) { return key(s.p); });
   } else {
     // Samples come along the drawing or in the grid's raster order, both spatial already: a random
     // prefix drawn to the front leaves the rest as it is.
     shuffled_prefix(out.samples, rng);
   }
-  std::shuffle(out.primitives.begin(), out.primitives.end(), rng);
   const SpatialKey key(out);
+  if (thinned) spatial_tail(out.samples, [&](const Sample& s) { return key(s.p); });
+  std::shuffle(out.primitives.begin(), out.primitives.end(), rng);
   spatial_tail(out.primitives, [&](const Primitive& p) {
     const LabelGeometry& g = out.labels[static_cast<std::size_t>(p.label)];
     const auto i = static_cast<std::size_t>(p.index);

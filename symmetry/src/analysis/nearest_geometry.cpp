@@ -14,6 +14,8 @@
 #include <CGAL/Simple_cartesian.h>
 #include <opencv2/imgproc.hpp>
 
+#include "reorient/error.hpp"
+
 namespace reorient::analysis {
 
 namespace {
@@ -43,28 +45,24 @@ struct NearestGeometry::Index {
 /// transform), read between centres by bilinear interpolation — off by a small fraction of a cell near
 /// the ridges between walls, exact at the centres.
 struct NearestGeometry::DistanceField {
-  Eigen::Vector2d origin;
-  double c{1}, s{0}, resolution{1};
-  int width{0}, height{0};
+  GridPlacement grid;
   cv::Mat metres;  // CV_32F, row 0 at the top as in the image
   cv::Mat nearest_label;  // CV_32S: per cell, the label of (about) the nearest occupied cell
   std::vector<cv::Point> occupied_cell;  // by label
 
-  explicit DistanceField(const GridCells& occupied)
-      : origin(occupied.origin), c(std::cos(occupied.yaw)), s(std::sin(occupied.yaw)),
-        resolution(occupied.resolution), width(occupied.width), height(occupied.height) {
-    const cv::Mat cells(height, width, CV_8UC1, const_cast<unsigned char*>(occupied.cells.data()));
+  explicit DistanceField(const GridCells& occupied) : grid(occupied) {
+    const cv::Mat cells(grid.height, grid.width, CV_8UC1, const_cast<unsigned char*>(occupied.cells.data()));
     const cv::Mat elsewhere = cells == 0;
     cv::distanceTransform(elsewhere, metres, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-    metres *= resolution;
+    metres *= grid.resolution;
     // Which occupied cell is nearest, for the refinement's correspondences (OpenCV labels them only on
     // its approximate 5 × 5 transform: a neighbour of the nearest at worst).
     cv::Mat approximate;
     cv::distanceTransform(elsewhere, approximate, nearest_label, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
-    for (int r = 0; r < height; ++r) {
+    for (int r = 0; r < grid.height; ++r) {
       const unsigned char* row = cells.ptr<unsigned char>(r);
       const int* label = nearest_label.ptr<int>(r);
-      for (int col = 0; col < width; ++col) {
+      for (int col = 0; col < grid.width; ++col) {
         if (!row[col]) continue;
         const auto l = static_cast<std::size_t>(label[col]);
         if (l >= occupied_cell.size()) occupied_cell.resize(l + 1);
@@ -75,26 +73,23 @@ struct NearestGeometry::DistanceField {
 
   /// The centre of (about) the nearest occupied cell to `p`.
   Eigen::Vector2d nearest_cell(const Eigen::Vector2d& p) const {
-    const Eigen::Vector2d d = p - origin;
-    const double gx = (c * d.x() + s * d.y()) / resolution, gy = (-s * d.x() + c * d.y()) / resolution;
-    const int col = std::clamp(static_cast<int>(std::floor(gx)), 0, width - 1);
-    const int row = height - 1 - std::clamp(static_cast<int>(std::floor(gy)), 0, height - 1);
+    const Eigen::Vector2d g = grid.to_grid(p);
+    const int col = std::clamp(static_cast<int>(std::floor(g.x())), 0, grid.width - 1);
+    const int row = grid.height - 1 - std::clamp(static_cast<int>(std::floor(g.y())), 0, grid.height - 1);
     const cv::Point cell = occupied_cell[static_cast<std::size_t>(nearest_label.at<int>(row, col))];
-    const Eigen::Vector2d g((cell.x + 0.5) * resolution, (height - cell.y - 0.5) * resolution);
-    return origin + Eigen::Vector2d(c * g.x() - s * g.y(), s * g.x() + c * g.y());
+    return grid.centre(cell.x, cell.y);
   }
 
   double at(const Eigen::Vector2d& p) const {
-    const Eigen::Vector2d d = p - origin;
-    // Cell-centre coordinates, y up: centre (i, j) sits at ((i + ½), (j + ½))·resolution.
-    const double gx = (c * d.x() + s * d.y()) / resolution - 0.5, gy = (-s * d.x() + c * d.y()) / resolution - 0.5;
-    const double cx = std::clamp(gx, 0.0, width - 1.0), cy = std::clamp(gy, 0.0, height - 1.0);
-    const double outside = std::hypot(gx - cx, gy - cy) * resolution;
-    const int x0 = std::min(static_cast<int>(cx), width - 1), y0 = std::min(static_cast<int>(cy), height - 1);
-    const int x1 = std::min(x0 + 1, width - 1), y1 = std::min(y0 + 1, height - 1);
+    // Cell-centre coordinates, y up: centre (i, j) at grid point (i + ½, j + ½).
+    const Eigen::Vector2d g = grid.to_grid(p) - Eigen::Vector2d::Constant(0.5);
+    const double cx = std::clamp(g.x(), 0.0, grid.width - 1.0), cy = std::clamp(g.y(), 0.0, grid.height - 1.0);
+    const double outside = std::hypot(g.x() - cx, g.y() - cy) * grid.resolution;
+    const int x0 = std::min(static_cast<int>(cx), grid.width - 1), y0 = std::min(static_cast<int>(cy), grid.height - 1);
+    const int x1 = std::min(x0 + 1, grid.width - 1), y1 = std::min(y0 + 1, grid.height - 1);
     const double fx = cx - x0, fy = cy - y0;
-    const float* lower = metres.ptr<float>(height - 1 - y0);
-    const float* upper = metres.ptr<float>(height - 1 - y1);
+    const float* lower = metres.ptr<float>(grid.height - 1 - y0);
+    const float* upper = metres.ptr<float>(grid.height - 1 - y1);
     return outside + (1 - fy) * ((1 - fx) * lower[x0] + fx * lower[x1]) + fy * ((1 - fx) * upper[x0] + fx * upper[x1]);
   }
 };
@@ -141,9 +136,9 @@ NearestGeometry::Nearest NearestGeometry::nearest(int label, const Eigen::Vector
   return {Eigen::Vector2d(c.x(), c.y()), id};
 }
 
-std::optional<NearestGeometry::Match> NearestGeometry::closest_cell_match(const Eigen::Vector2d& q) const {
-  if (!field_) return std::nullopt;
-  return Match{field_->nearest_cell(q), Eigen::Matrix2d::Identity()};
+NearestGeometry::Match NearestGeometry::closest_cell_match(const Eigen::Vector2d& q) const {
+  REORIENT_CHECK(field_, "NearestGeometry::closest_cell_match: the geometry is not measured by grid cells");
+  return {field_->nearest_cell(q), Eigen::Matrix2d::Identity()};
 }
 
 NearestGeometry::Match NearestGeometry::closest_match(int label, const Eigen::Vector2d& q) const {

@@ -49,8 +49,9 @@ class NearestGeometry {
   Match closest_match(int label, const Eigen::Vector2d& q) const;
   /// For a grid measured by its occupied cells: the centre of (about) the nearest occupied cell, matched
   /// point to point — the correspondences the grid's residuals agree with. Quantised to cells, they only
-  /// converge from within half a cell, so they finish what contour matches begin.
-  std::optional<Match> closest_cell_match(const Eigen::Vector2d& q) const;
+  /// converge from within half a cell, so they finish what contour matches begin. Only when
+  /// measures_cells() (InvalidArgument otherwise).
+  Match closest_cell_match(const Eigen::Vector2d& q) const;
   bool measures_cells() const { return field_ != nullptr; }
 
   /// How far `q` is from label `label`'s geometry: from the occupied cells for a grid, else from the

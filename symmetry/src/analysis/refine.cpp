@@ -130,7 +130,7 @@ SymmetryEstimate refine(const NearestGeometry& nearest, SymmetryEstimate estimat
     for (std::size_t k = 0; k < current.size(); ++k) {
       for (std::size_t i : matched_samples(nearest, current[k], stride, objective)) {
         const Eigen::Vector2d tp = current[k](samples[i].p);
-        const NearestGeometry::Match m = cells ? *nearest.closest_cell_match(tp) : nearest.closest_match(samples[i].label, tp);
+        const NearestGeometry::Match m = cells ? nearest.closest_cell_match(tp) : nearest.closest_match(samples[i].label, tp);
         if ((m.point - tp).norm() > match_radius) continue;
         if (static_cast<int>(k) < rotations) {
           const double alpha = 2 * pi_v<double> * static_cast<double>(k + 1) / estimate.order;

@@ -126,7 +126,7 @@ class RoomAwareness {
     }
     last_estimate_ = estimate;
 
-    const SymmetryGroup<Scalar>* twins = turns_about_twins_ ? &group_ : nullptr;
+    const SymmetryGroup<Scalar>* twins = twins_to_turn_about();
     const auto view = expected_view_point(cylinder_, camera.current);
     if (view) {
       const int center_tile = cylinder_.tile_at(view->theta, clamp_to_band(cylinder_, view->z));
@@ -191,7 +191,7 @@ class RoomAwareness {
   /// and background are left alone. For evaluating the filter offline (reorient replay --measurement).
   void update_view_only(const CameraMotion<Scalar>& camera, const std::vector<Scalar>* tile_distances) {
     camera.validate();
-    const SymmetryGroup<Scalar>* twins = turns_about_twins_ ? &group_ : nullptr;
+    const SymmetryGroup<Scalar>* twins = twins_to_turn_about();
     if (tile_distances) {
       filter_.update(camera, *tile_distances, rng_, twins);
     } else {
@@ -275,6 +275,8 @@ class RoomAwareness {
   PoseMetric<Scalar> metric_{};
   std::optional<Pose2<Scalar>> last_estimate_;
   RoomAwarenessComponentList<Scalar> components_;
+  /// The group F^R turns the twin cameras by, when a component asks for it.
+  const SymmetryGroup<Scalar>* twins_to_turn_about() const { return turns_about_twins_ ? &group_ : nullptr; }
   bool turns_about_twins_{false};  ///< some component asks for the twin-aware F^R (fixed at construction)
   /// evidences()[0] is the view confidences' evidence (last_evidence()); the rest the components'.
   std::vector<SymmetryEvidence<Scalar>> evidences_;

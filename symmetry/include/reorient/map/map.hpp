@@ -37,19 +37,29 @@ struct MapElement {
   std::string source;
 };
 
-/// A set of cells of an occupancy grid, placed in the map frame: the never-observed cells (which the
-/// analysis treats as "don't care") or the occupied ones (docs/map-analysis.md). Cell (c, r), row 0 at
-/// the top of the image, has its centre at (c + ½, H − r − ½)·resolution in the grid frame, placed in the
-/// map frame at `origin` turned by `yaw` (the ROS map_server convention, docs/map-formats.md).
-struct GridCells {
+/// Where an occupancy grid lies in the map frame (the ROS map_server convention, docs/map-formats.md):
+/// cell (c, r), row 0 at the top of the image, has its centre at (c + ½, H − r − ½)·resolution in the grid
+/// frame, whose origin is the image's lower-left corner, placed in the map frame at `origin` turned by
+/// `yaw`.
+struct GridPlacement {
   Eigen::Vector2d origin{Eigen::Vector2d::Zero()};
   double yaw{0};
   double resolution{0};
   int width{0}, height{0};
-  std::vector<unsigned char> cells;  ///< row-major, width × height, non-zero = in the set
 
+  /// Map-frame point `p` in the grid frame, in cells (x along the columns, y up the rows).
+  Eigen::Vector2d to_grid(const Eigen::Vector2d& p) const;
+  /// The map-frame centre of cell (column, row).
+  Eigen::Vector2d centre(int column, int row) const;
   /// The cell holding map-frame point `p`, or nullopt outside the grid: (column, row).
   std::optional<std::pair<int, int>> cell_of(const Eigen::Vector2d& p) const;
+};
+
+/// A set of cells of an occupancy grid: the never-observed cells (which the analysis treats as "don't
+/// care") or the occupied ones (docs/map-analysis.md).
+struct GridCells : GridPlacement {
+  std::vector<unsigned char> cells;  ///< row-major, width × height, non-zero = in the set
+
   /// Whether `p` lies in a cell of the set.
   bool contains(const Eigen::Vector2d& p) const {
     const auto c = cell_of(p);
