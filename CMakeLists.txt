@@ -12,6 +12,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(REORIENT_BUILD_TESTS "Build the test suite" ON)
 option(REORIENT_BUILD_BENCHMARKS "Build reorient_bench (Google Benchmark)" ON)
 option(REORIENT_BUILD_EXAMPLES "Build the examples and the map generator" ON)
+# The peer programs of examples/peers (MRPT's localization in the trials and the MCL benchmark): only where
+# libmrpt-dev is installed (scripts/peers), never in the default build or CI.
+option(REORIENT_PEERS "Build the peer programs (needs libmrpt-dev)" OFF)
 # The header-only core alone (target reorient::core): needs a C++17 compiler, CMake and Eigen, nothing else.
 # No wing, example, test or benchmark is configured, so none of their packages is looked for.
 option(REORIENT_CORE_ONLY "Configure, build and install only the header-only core (Eigen only)" OFF)

@@ -43,3 +43,8 @@ add_executable(reorient_cylinder_fit cylinder_fit/main.cpp)
 target_link_libraries(reorient_cylinder_fit PRIVATE reorient::calibration reorient::sim CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_compile_options(reorient_cylinder_fit PRIVATE ${REORIENT_WARNINGS})
+
+# Another library's localization in the trials and the step benchmark (docs/experiments.md).
+if(REORIENT_PEERS)
+  add_subdirectory(peers)
+endif()

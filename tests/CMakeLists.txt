@@ -85,8 +85,7 @@ reorient_test(trials_tests LIBS reorient::trials SOURCES trials/trials_test.cpp 
 reorient_test(data_tests LIBS reorient::data SOURCES data/data_path_test.cpp)
 
 # The command-line tool, end to end.
-reorient_test(cli_tests LIBS nlohmann_json::nlohmann_json reorient::trials SOURCES cli/cli_test.cpp cli/batch_json_test.cpp
-  ${PROJECT_SOURCE_DIR}/src/cli/batch_json.cpp)
+reorient_test(cli_tests LIBS reorient::cli_trials SOURCES cli/cli_test.cpp cli/batch_json_test.cpp)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(cli_tests PRIVATE REORIENT_CLI="$<TARGET_FILE:reorient>")
 add_dependencies(cli_tests reorient)

@@ -1,8 +1,10 @@
 #include "cli/batch_json.hpp"
 
 #include <algorithm>
+#include <fstream>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <utility>
 
 #include "reorient/enum_names.hpp"
@@ -23,6 +25,13 @@ nlohmann::json without_json(const std::vector<sim::ConditionPart>& parts) {
 
 /// With --calibrate: how many trials calibrated and the RMS of the calibrated minus the true offsets;
 /// null without it.
+nlohmann::json features_json(const trials::BatchStats& s) {
+  nlohmann::json j = nlohmann::json::array();
+  if (s.room_awareness) j.push_back("room");
+  if (s.team_ball) j.push_back("ball");
+  return j;
+}
+
 nlohmann::json calibration_json(const trials::BatchStats& s) {
   if (s.calibrated == 0 && s.calibration_failed == 0) return nullptr;
   nlohmann::json j{{"calibrated", s.calibrated}, {"refused", s.calibration_failed}};
@@ -179,13 +188,20 @@ nlohmann::json batch_json(const trials::BatchStats& s, bool as_part) {
                     {{"median", opt_json(s.time_to_command_s.median)},
                      {"p90", opt_json(s.time_to_command_s.p90)},
                      {"max", opt_json(s.time_to_command_s.max)}}},
+                   {"time_to_correct_command_s",
+                    {{"median", opt_json(s.time_to_correct_command_s.median)},
+                     {"p90", opt_json(s.time_to_correct_command_s.p90)},
+                     {"max", opt_json(s.time_to_correct_command_s.max)}}},
+                   {"flip_time_mean_s", opt_json(s.flip_time_mean_s)},
+                   {"purge_time_mean_s", opt_json(s.purge_time_mean_s)},
                    {"final_pose_error_m",
                     {{"median", opt_json(s.final_pose_error_m.median)}, {"p90", opt_json(s.final_pose_error_m.p90)}}},
                    {"rooms", s.per_room.size()},
                    {"conditions", to_string(s.conditions)},
                    {"conditions_without", without_json(s.conditions_without)},
                    {"head", to_string(s.head)},
-                   {"features", s.team_ball ? nlohmann::json::array({"room", "ball"}) : nlohmann::json::array({"room"})},
+                   {"features", features_json(s)},
+                   {"localization", s.localization},
                    {"calibration", calibration_json(s)},
                    {"cylinder_calibration", cylinder_fit_json(s)},
                    {"wall_s", s.wall_s}};
@@ -199,12 +215,24 @@ nlohmann::json batch_json(const trials::BatchStats& s, bool as_part) {
   return j;
 }
 
+nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path + ": not JSON: " + e.what());
+  }
+}
+
 trials::BatchStats merge_parts(const std::vector<nlohmann::json>& parts, const std::vector<std::string>& sources) {
   if (parts.empty()) throw InputError("merge: no part files given");
   // What makes two parts parts of one batch: the same scenario and settings, seed, size and N.
   const auto batch_of = [](const nlohmann::json& j) {
     nlohmann::json key;
-    for (const char* k : {"scenario", "conditions", "conditions_without", "head", "features"})
+    for (const char* k : {"scenario", "conditions", "conditions_without", "head", "features", "localization"})
       if (j.contains(k)) key[k] = j.at(k);
     if (j.contains("shard") && j.at("shard").is_object()) {
       key["count"] = j.at("shard").value("count", nlohmann::json());
@@ -240,7 +268,10 @@ trials::BatchStats merge_parts(const std::vector<nlohmann::json>& parts, const s
         header.conditions_without.push_back(*part);
       }
       const nlohmann::json& features = read.at(j, "features", "the part");
+      if (!features.is_array()) read.fail("features", "must be an array");
       header.team_ball = std::find(features.begin(), features.end(), "ball") != features.end();
+      header.room_awareness = std::find(features.begin(), features.end(), "room") != features.end();
+      if (j.contains("localization")) header.localization = read.text(j, "localization", "the part");
       header.seed = read.whole(shard, "seed", "shard");
       header.batch_trials = static_cast<int>(read.whole(shard, "batch_trials", "shard"));
     }

@@ -20,6 +20,9 @@ nlohmann::json batch_json(const trials::BatchStats& s, bool as_part = false);
 /// `sources[i]` in messages) merged into the statistics of the whole batch, wall time summed. Throws
 /// InputError naming the file and the problem when a part is malformed, belongs to another batch, or
 /// when the parts are not every K of 0 … N−1 exactly once.
+/// The JSON value in file `path`; InputError naming the file when it cannot be opened or is not JSON.
+nlohmann::json read_json_file(const std::string& path);
+
 trials::BatchStats merge_parts(const std::vector<nlohmann::json>& parts, const std::vector<std::string>& sources);
 
 }  // namespace reorient::cli

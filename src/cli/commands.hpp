@@ -3,9 +3,12 @@
 // exit code through `run` after parsing.
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "reorient/trials/peer_localization.hpp"
 
 
 namespace reorient::cli {
@@ -16,8 +19,15 @@ enum ExitCode : int { kOk = 0, kFailure = 1, kBadInput = 2 };
 /// Adds `reorient analyze` to `app`; the returned function runs it once the command line is parsed.
 std::function<int()> add_analyze_command(CLI::App& app);
 
-/// Adds `reorient trials` (batches of closed-loop reorientation trials) to `app`.
-std::function<int()> add_trials_command(CLI::App& app);
+/// Adds `reorient trials` (batches of closed-loop reorientation trials) to `app`. With `peer` (a peer
+/// program, examples/peers) every trial's localization is that peer, without features.
+std::function<int()> add_trials_command(CLI::App& app, const std::optional<trials::Peer>& peer = std::nullopt);
+
+/// Adds `reorient plot` (columns of CSV files as a PNG chart) to `app`.
+std::function<int()> add_plot_command(CLI::App& app);
+
+/// Adds `reorient table` (batch JSON files as the Markdown table of docs/experiments.md) to `app`.
+std::function<int()> add_table_command(CLI::App& app);
 
 /// Adds `reorient merge` (the parts of a sharded `reorient trials` batch combined) to `app`.
 std::function<int()> add_merge_command(CLI::App& app);

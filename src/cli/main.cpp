@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   const auto analyze = add_analyze_command(app);
   const auto trials = add_trials_command(app);
   const auto merge = add_merge_command(app);
+  const auto table = add_table_command(app);
+  const auto plot = add_plot_command(app);
   const auto simulate = add_simulate_command(app);
   const auto replay = add_replay_command(app);
   const auto calibrate = add_calibrate_command(app);
@@ -36,6 +38,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("analyze")) return analyze();
     if (app.got_subcommand("trials")) return trials();
     if (app.got_subcommand("merge")) return merge();
+    if (app.got_subcommand("table")) return table();
+    if (app.got_subcommand("plot")) return plot();
     if (app.got_subcommand("simulate")) return simulate();
     if (app.got_subcommand("replay")) return replay();
     if (app.got_subcommand("calibrate")) return calibrate();

@@ -1,9 +1,7 @@
 // `reorient merge PART.json...`: the parts of a sharded batch (`reorient trials --shard K/N --json`)
 // combined into the JSON one unsharded run prints (docs/trials.md).
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,17 +21,7 @@ std::function<int()> add_merge_command(CLI::App& app) {
   cmd->add_option("parts", *files, "The parts' JSON files")->required();
   return [files]() {
     std::vector<nlohmann::json> parts;
-    for (const std::string& f : *files) {
-      std::ifstream in(f);
-      if (!in) throw InputError(f + ": cannot open");
-      std::stringstream text;
-      text << in.rdbuf();
-      try {
-        parts.push_back(nlohmann::json::parse(text.str()));
-      } catch (const nlohmann::json::parse_error& e) {
-        throw InputError(f + ": not JSON: " + e.what());
-      }
-    }
+    for (const std::string& f : *files) parts.push_back(read_json_file(f));
     std::cout << batch_json(merge_parts(parts, *files)).dump() << "\n";
     return static_cast<int>(kOk);
   };

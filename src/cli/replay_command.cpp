@@ -1,5 +1,5 @@
-// `reorient replay STREAM [--config FILE] [--json] [--csv OUT.csv] [--measurement ideal] [--init true-view]
-// [--particles N]`: reruns the room-awareness offline on a stream
+// `reorient replay STREAM [--config FILE] [--set KEY=VALUE]... [--json] [--csv OUT.csv]
+// [--measurement recorded|ideal|none] [--init true-view] [--particles N]`: reruns the room-awareness offline on a stream
 // recorded by `reorient simulate` and reports whether the recorded confidences are reproduced bit for
 // bit and the view-direction errors e_mθ (thesis §4.2, eq. 4.1–4.4). See docs/trials.md.
 #include <cmath>
@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -30,14 +31,16 @@ struct ReplayOptions {
   std::string measurement{"recorded"};
   std::string init{"recorded"};
   int particles{0};
+  std::vector<std::string> set;
   bool json{false};
 };
 
 trials::ReplayMode mode_of(const ReplayOptions& o) {
   trials::ReplayMode m;
   if (o.measurement == "ideal") m.measurement = trials::Measurement::ideal;
+  else if (o.measurement == "none") m.measurement = trials::Measurement::none;
   else if (o.measurement != "recorded")
-    throw InvalidArgument("replay: --measurement must be recorded or ideal, got '" + o.measurement + "'");
+    throw InvalidArgument("replay: --measurement must be recorded, ideal or none, got '" + o.measurement + "'");
   if (o.init == "true-view") m.init_true_view = true;
   else if (o.init != "recorded") throw InvalidArgument("replay: --init must be recorded or true-view, got '" + o.init + "'");
   if (o.particles < 0) throw InvalidArgument("replay: --particles must be >= 1, got " + std::to_string(o.particles));
@@ -90,9 +93,23 @@ void write_csv(const std::string& path, const trials::ReplayResult& r) {
 }
 
 /// The room_awareness section of a robot configuration file, the parameters to replay with.
-std::optional<RoomAwarenessParams<double>> load_override(const std::string& path) {
-  if (path.empty()) return std::nullopt;
-  return load_robot_config(path).room_awareness;
+/// The parameters replayed: --config's room_awareness section (else none: each segment's recorded ones),
+/// then each --set applied on top — on the recorded parameters of the stream's first segment when there is
+/// no --config.
+std::optional<RoomAwarenessParams<double>> override_of(const ReplayOptions& o, const trials::Stream& stream) {
+  std::optional<RoomAwarenessParams<double>> out;
+  if (!o.config.empty()) out = load_robot_config(o.config).room_awareness;
+  if (o.set.empty()) return out;
+  if (!out) {
+    if (stream.segments.empty()) throw InputError("replay: " + o.stream + " has no segment to apply --set to");
+    out = stream.segments.front().params;
+  }
+  for (const std::string& kv : o.set)
+    if (kv.rfind("room_awareness.", 0) != 0)
+      throw InvalidArgument("replay: --set '" + kv + "': a replay changes the room_awareness section only");
+  RobotConfig config;
+  config.room_awareness = *out;
+  return with_settings(config, o.set, "--set").room_awareness;
 }
 
 }  // namespace
@@ -113,20 +130,25 @@ std::function<int()> add_replay_command(CLI::App& app) {
                   "Also write one line per frame to this CSV file: frame, time, phase, e_mθ (deg), e_m (m), "
                   "angular variance (deg²), evidence, the confidence per twin, the perceived tiles");
   cmd->add_option("--measurement", opt->measurement,
-                  "recorded (the images' histograms) or ideal: the view filter alone, measured by the artificial "
-                  "ideal measurement from the true camera (thesis eq. 3.24, 4.5-4.7)")
+                  "recorded (the images' histograms), ideal (the view filter alone, measured by the artificial "
+                  "ideal measurement from the true camera, thesis eq. 3.24, 4.5-4.7) or none (the view filter's "
+                  "motion alone, thesis Fig. 4.7)")
       ->capture_default_str();
   cmd->add_option("--init", opt->init,
                   "recorded (the parameters' initialisation) or true-view: every segment's view particles start on "
                   "the true view point of its first frame (thesis Fig. 4.7)")
       ->capture_default_str();
   cmd->add_option("--particles", opt->particles, "View particles instead of the parameters' count (>= 1)");
+  cmd->add_option("--set", opt->set,
+                  "KEY=VALUE: a key of the room_awareness section (dotted, docs/configuration.md; e.g. "
+                  "room_awareness.filter.motion.alpha=0.24) set on top of --config, or of the recorded parameters; "
+                  "repeatable");
   return [opt]() {
     const trials::ReplayMode mode = mode_of(*opt);
-    const std::optional<RoomAwarenessParams<double>> override = load_override(opt->config);
     std::ifstream in(opt->stream, std::ios::binary);
     if (!in) throw InputError("replay: cannot open '" + opt->stream + "'");
     const trials::Stream stream = trials::read_stream(in, opt->stream);
+    const std::optional<RoomAwarenessParams<double>> override = override_of(*opt, stream);
     const trials::ReplayResult r = trials::replay(stream, override, trials::SeedPolicy::recorded, mode);
     if (!opt->csv.empty()) write_csv(opt->csv, r);
     const double fps = r.seconds > 0 ? static_cast<double>(r.frames.size()) / r.seconds : 0.0;
@@ -145,6 +167,7 @@ std::function<int()> add_replay_command(CLI::App& app) {
                             {"wall_error_m", stats_json(s.wall_error, 1.0)}});
       const nlohmann::json j = {{"stream", opt->stream},
                                 {"config", opt->config.empty() ? nlohmann::json(nullptr) : nlohmann::json(opt->config)},
+                                {"set", opt->set},
                                 {"measurement", opt->measurement},
                                 {"init", opt->init},
                                 {"frames", r.frames.size()},

@@ -81,7 +81,7 @@ void print_human(const trials::BatchStats& s, std::ostream& out) {
 
 }  // namespace
 
-std::function<int()> add_trials_command(CLI::App& app) {
+std::function<int()> add_trials_command(CLI::App& app, const std::optional<trials::Peer>& peer) {
   auto opt = std::make_shared<TrialsOptions>();
   CLI::App* cmd = app.add_subcommand(
       "trials", "Run N closed-loop reorientation trials of a scenario and report how often and how fast the "
@@ -99,7 +99,7 @@ std::function<int()> add_trials_command(CLI::App& app) {
                   "Run only part K of N (K/N, 0 <= K < N): trial i belongs to part i mod N; the parts' --json "
                   "outputs combine with `reorient merge` into the whole batch's");
   cmd->add_flag("--json", opt->json, "Print one JSON object instead of the human-readable summary");
-  return [opt]() {
+  return [opt, peer]() {
     if (opt->list) {
       for (const auto& n : trials::list_scenarios()) std::cout << n << "\n";
       return static_cast<int>(kOk);
@@ -109,6 +109,12 @@ std::function<int()> add_trials_command(CLI::App& app) {
     if (opt->threads < 0) throw InvalidArgument("trials: --threads must be >= 0, got " + std::to_string(opt->threads));
     trials::Scenario scenario = trials::resolve_scenario(opt->scenario);
     opt->world.apply(scenario);
+    if (peer) {
+      if (!opt->world.features.empty()) throw InvalidArgument("trials: the peer localization '" + peer->name + "' has no features to choose");
+      scenario.peer = peer;
+      scenario.room_awareness = false;
+      scenario.team_ball.reset();
+    }
     const trials::Halls halls = trials::Halls::of(scenario, opt->world.room_seed);
     const auto progress = [](int done, int total) {
       constexpr int width = 30;

@@ -21,6 +21,10 @@ E enum_option(const char* option, const std::string& value) {
 void WorldOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--config", config,
                  "Robot configuration YAML (docs/configuration.md) replacing the scenario's robot parameters");
+  cmd.add_option("--set", set,
+                 "KEY=VALUE: one key of the robot configuration (dotted, docs/configuration.md; e.g. "
+                 "room_awareness.filter.motion.alpha=0.24) set on top of --config, or of the scenario's or the "
+                 "default configuration; repeatable");
   cmd.add_option("--room-seed", room_seed,
                  "Seed of the generated hall around the field, shared by every trial (default: each trial its own, "
                  "drawn from its seed); with --room-image the photographed halls' geometry");
@@ -48,14 +52,16 @@ void WorldOptions::add_to(CLI::App& cmd) {
                "The robot is given the world's true camera mount (the nominal one with the trial's offsets): the "
                "bound a calibration can reach (docs/calibration.md)");
   cmd.add_option("--features", features,
-                 "The symmetry-breaking features the robot fuses, comma-separated: room (the room-awareness, always "
-                 "on) and ball (the teammates' ball: a ball on the field that one teammate reports; the scenario's "
-                 "team_ball section, or its defaults); default: the scenario's")
+                 "The symmetry-breaking features the robot fuses, comma-separated: room (the room-awareness) and "
+                 "optionally ball (the teammates' ball: a ball on the field that one teammate reports; the scenario's "
+                 "team_ball section, or its defaults), or none (the reference MCL alone, which never commands); "
+                 "default: the scenario's")
       ->delimiter(',');
 }
 
 void WorldOptions::apply(trials::Scenario& scenario) const {
   if (!config.empty()) scenario.robot = load_robot_config(config);
+  if (!set.empty()) scenario.robot = with_settings(scenario.robot.value_or(RobotConfig{}), set, "--set");
   if (!room_image.empty()) scenario.room_image = room_image;
   if (!conditions.empty()) scenario.conditions = enum_option<sim::Conditions>("--conditions", conditions);
   if (!head.empty()) scenario.head = enum_option<trials::HeadMotion>("--head", head);
@@ -63,13 +69,16 @@ void WorldOptions::apply(trials::Scenario& scenario) const {
   if (calibrate_cylinder && !scenario.calibrate_cylinder) scenario.calibrate_cylinder = trials::Scenario::CylinderFit{};
   if (known_mount) scenario.known_mount = true;
   if (!features.empty()) {
-    bool room = false, ball = false;
+    bool room = false, ball = false, none = false;
     for (const std::string& f : features) {
       if (f == "room") room = true;
       else if (f == "ball") ball = true;
-      else throw InvalidArgument("--features must list room and optionally ball, got '" + f + "'");
+      else if (f == "none") none = true;
+      else throw InvalidArgument("--features must be none, or list room and optionally ball, got '" + f + "'");
     }
-    if (!room) throw InvalidArgument("--features must include room (the room-awareness cannot be turned off)");
+    if (none && features.size() > 1) throw InvalidArgument("--features none cannot be combined with other features");
+    if (!none && !room) throw InvalidArgument("--features must include room: the ball alone is not supported");
+    scenario.room_awareness = !none;
     if (!ball) scenario.team_ball.reset();
     else if (!scenario.team_ball) scenario.team_ball = sim::TeamBallWorldParams{};
   }

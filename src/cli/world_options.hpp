@@ -15,6 +15,7 @@ namespace reorient::cli {
 
 struct WorldOptions {
   std::string config;
+  std::vector<std::string> set;
   std::optional<std::uint32_t> room_seed;
   std::string room_image;
   std::string conditions;
@@ -25,7 +26,7 @@ struct WorldOptions {
   bool calibrate_cylinder{false};
   bool known_mount{false};
 
-  /// Registers --config, --room-seed, --room-image, --conditions, --without, --head, --features, --calibrate, --calibrate-cylinder and --known-mount on `cmd`.
+  /// Registers --config, --set, --room-seed, --room-image, --conditions, --without, --head, --features, --calibrate, --calibrate-cylinder and --known-mount on `cmd`.
   void add_to(CLI::App& cmd);
   /// The options given, applied to `scenario` (config, room image, conditions, head, features); the room seed is the
   /// caller's. InputError / InvalidArgument for a bad file or value.

@@ -1,5 +1,6 @@
 #include "reorient/config/robot_config.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -244,6 +245,37 @@ RobotConfig parse_robot_config(const std::string& yaml_text, const std::string& 
 
 RobotConfig load_robot_config(const std::string& path) {
   return parse_robot_config(read_text_file(path, "robot configuration"), path);
+}
+
+RobotConfig with_settings(RobotConfig config, const std::vector<std::string>& settings, const std::string& source) {
+  for (const std::string& kv : settings) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size())
+      throw InputError(source + ": expects KEY=VALUE (e.g. room_awareness.filter.motion.alpha=0.24), got '" + kv + "'");
+    std::vector<std::string> keys;
+    std::stringstream path(kv.substr(0, eq));
+    for (std::string k; std::getline(path, k, '.');) keys.push_back(k);
+    if (keys.empty() || kv[eq - 1] == '.' ||
+        std::any_of(keys.begin(), keys.end(), [](const std::string& k) { return k.empty(); }))
+      throw InputError(source + ": an empty part in the key of '" + kv + "'");
+    YAML::Node doc;
+    try {
+      doc = YAML::Load(kv.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      throw InputError(source + ": the value of '" + kv + "' is not YAML: " + e.what());
+    }
+    // The document {k1: {k2: … {kn: VALUE}}}, built from the inside out.
+    for (auto k = keys.rbegin(); k != keys.rend(); ++k) {
+      YAML::Node map(YAML::NodeType::Map);
+      map[*k] = doc;
+      doc = map;
+    }
+    YamlFields fields(doc, source + " '" + kv + "'");
+    read_robot_config(fields, config);
+    fields.finish();
+  }
+  validate_robot_config(config, source);
+  return config;
 }
 
 std::vector<std::string> parameter_keys() {

@@ -12,63 +12,21 @@
 #include "reorient/error.hpp"
 #include "reorient/geometry/angle.hpp"
 #include "reorient/vision/opencv_image.hpp"
+#include "drawing.hpp"
 
 namespace reorient::plots {
 
 namespace {
 
-const cv::Scalar kBlack{0, 0, 0}, kWhite{255, 255, 255}, kGrey{150, 150, 150}, kLightGrey{225, 225, 225};
+using namespace drawing;
+
 const cv::Scalar kTruth{200, 90, 0};     // blue: ground truth
 const cv::Scalar kEstimate{0, 0, 220};   // red: MCL estimate
 const cv::Scalar kFlip{180, 0, 180};     // magenta: flip commands
 const cv::Scalar kPurge{0, 140, 255};    // orange: purge commands
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
-
-/// Colours of c_0 … c_{n−1}: c_0 (the estimate) blue-green, c_1 (the first twin) red, then distinct hues.
-cv::Scalar series_colour(int m) {
-  static const cv::Scalar palette[] = {{160, 110, 0}, {30, 30, 220}, {40, 160, 40},
-                                       {0, 150, 230}, {160, 60, 160}, {90, 90, 90}};
-  return palette[m % 6];
-}
-
-std::string fmt(double v, int decimals) {
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(decimals) << v;
-  return o.str();
-}
-
-void text(cv::Mat& img, const std::string& s, cv::Point at, double scale, const cv::Scalar& colour, int thick = 1) {
-  cv::putText(img, s, at, kFont, scale, colour, thick, cv::LINE_AA);
-}
-
-/// Text centred on x.
-void text_centerd(cv::Mat& img, const std::string& s, cv::Point at, double scale, const cv::Scalar& colour) {
-  int base = 0;
-  const cv::Size sz = cv::getTextSize(s, kFont, scale, 1, &base);
-  text(img, s, {at.x - sz.width / 2, at.y}, scale, colour);
-}
-
-/// A "nice" tick step (1, 2 or 5 × 10^k) giving roughly `target` ticks over `span`.
-double nice_step(double span, int target) {
-  const double raw = span / std::max(1, target);
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double f : {1.0, 2.0, 5.0, 10.0})
-    if (f * p >= raw) return f * p;
-  return 10 * p;
-}
-
-void dashed_vline(cv::Mat& img, int x, int y0, int y1, const cv::Scalar& c, int thick) {
-  for (int y = y0; y < y1; y += 10) cv::line(img, {x, y}, {x, std::min(y + 6, y1)}, c, thick, cv::LINE_AA);
-}
 
 std::string caption(const Frame& r) {
   return "t = " + fmt(r.time, 1) + " s (" + to_string(r.phase) + " phase, frame " + std::to_string(r.frame) + ")";
-}
-
-void legend_entry(cv::Mat& img, cv::Point at, const cv::Scalar& c, const std::string& label, bool dot = false) {
-  if (dot) cv::circle(img, {at.x + 12, at.y - 5}, 4, c, cv::FILLED, cv::LINE_AA);
-  else cv::line(img, {at.x, at.y - 5}, {at.x + 24, at.y - 5}, c, 3, cv::LINE_AA);
-  text(img, label, {at.x + 32, at.y}, 0.5, kBlack);
 }
 
 }  // namespace
@@ -79,39 +37,14 @@ cv::Mat plot_confidence_history(const std::vector<Frame>& records, const std::st
   const int pw = W - left - right, ph = H - top - bottom;
   cv::Mat img(H, W, CV_8UC3, kWhite);
   const double t0 = records.front().time, t1 = std::max(records.back().time, t0 + 1e-6);
-  const auto X = [&](double t) { return left + static_cast<int>(std::lround((t - t0) / (t1 - t0) * pw)); };
-  const auto Y = [&](double c) { return top + static_cast<int>(std::lround((1.0 - c) * ph)); };
+  const Chart chart{cv::Rect(left, top, pw, ph), t0, t1, 0.0, 1.0};
+  const auto X = [&](double t) { return chart.x(t); };
+  const auto Y = [&](double c) { return chart.y(c); };
 
   // Training phase shaded: there the pose is trusted and the controller does not run (§4.3).
   const double tb = std::min(std::max(0.0, t0), t1);
   cv::rectangle(img, {X(t0), top}, {X(tb), top + ph}, cv::Scalar(245, 238, 230), cv::FILLED);
-  // Grid and ticks.
-  for (int i = 0; i <= 5; ++i) {
-    const double c = i * 0.2;
-    cv::line(img, {left, Y(c)}, {left + pw, Y(c)}, kLightGrey, 1);
-    cv::line(img, {left - 5, Y(c)}, {left, Y(c)}, kBlack, 1);
-    text(img, fmt(c, 1), {left - 40, Y(c) + 5}, 0.45, kBlack);
-  }
-  const double step = nice_step(t1 - t0, 10);
-  for (double t = std::ceil(t0 / step) * step; t <= t1 + 1e-9; t += step) {
-    cv::line(img, {X(t), top + ph}, {X(t), top + ph + 5}, kBlack, 1);
-    cv::line(img, {X(t), top}, {X(t), top + ph}, kLightGrey, 1);
-    text_centerd(img, fmt(t, step < 1 ? 1 : 0), {X(t), top + ph + 22}, 0.45, kBlack);
-  }
-  cv::rectangle(img, {left, top}, {left + pw, top + ph}, kBlack, 1);
-  text_centerd(img, "time from the start of the trial phase [s]", {left + pw / 2, H - 18}, 0.55, kBlack);
-  // Vertical y label: draw horizontally into a buffer and rotate it.
-  {
-    const std::string ylab = "fused confidence c_m";
-    int base = 0;
-    const cv::Size sz = cv::getTextSize(ylab, kFont, 0.55, 1, &base);
-    cv::Mat lab(sz.height + base + 4, sz.width + 4, CV_8UC3, kWhite);
-    text(lab, ylab, {2, sz.height + 2}, 0.55, kBlack);
-    cv::rotate(lab, lab, cv::ROTATE_90_COUNTERCLOCKWISE);
-    const int y = top + (ph - lab.rows) / 2;
-    lab.copyTo(img(cv::Rect(8, std::max(0, y), lab.cols, lab.rows)));
-  }
-  text(img, title, {left, 30}, 0.65, kBlack, 2);
+  draw_frame(img, chart, "time from the start of the trial phase [s]", "fused confidence c_m", title);
 
   // The curves: only where the feature reported evidence (the controller ignores the rest).
   std::size_t n = 0;
@@ -184,7 +117,7 @@ void draw_ticks(cv::Mat& img, const TopView& P) {
   for (int x = static_cast<int>(std::ceil(P.lo.x())); x <= static_cast<int>(std::floor(P.hi.x())); ++x) {
     const cv::Point p = P({double(x), P.lo.y()});
     cv::line(img, p, {p.x, p.y + 6}, kBlack, 1);
-    text_centerd(img, std::to_string(x), {p.x, p.y + 20}, 0.45, kBlack);
+    text_centered(img, std::to_string(x), {p.x, p.y + 20}, 0.45, kBlack);
   }
   for (int y = static_cast<int>(std::ceil(P.lo.y())); y <= static_cast<int>(std::floor(P.hi.y())); ++y) {
     const cv::Point p = P({P.lo.x(), double(y)});
@@ -327,13 +260,13 @@ cv::Mat plot_cylinder(const Cylinder<double>& cyl, const Frame& r) {
   cv::rectangle(img, {left, top}, {left + pw, top + ph}, kBlack, 1);
   // Column numbers above the grid, angle ticks below.
   for (int c = 0; c < cyl.columns(); ++c)
-    text_centerd(img, std::to_string(c), {X(cyl.column_angle(c)), top - 6}, 0.38, kGrey);
+    text_centered(img, std::to_string(c), {X(cyl.column_angle(c)), top - 6}, 0.38, kGrey);
   for (int deg = -180; deg <= 180; deg += 45) {
     const int x = left + static_cast<int>(std::lround((deg + 180) / 360.0 * pw));
     cv::line(img, {x, top + ph}, {x, top + ph + 6}, kBlack, 1);
-    text_centerd(img, std::to_string(deg), {x, top + ph + 22}, 0.45, kBlack);
+    text_centered(img, std::to_string(deg), {x, top + ph + 22}, 0.45, kBlack);
   }
-  text_centerd(img, "polar angle about the field centre [deg]  (column numbers on top)", {left + pw / 2, top + ph + 44},
+  text_centered(img, "polar angle about the field centre [deg]  (column numbers on top)", {left + pw / 2, top + ph + 44},
                0.5, kBlack);
   for (double z = zmin; z <= zmax + 1e-9; z += cyl.row_height()) {
     cv::line(img, {left - 5, Y(z)}, {left, Y(z)}, kBlack, 1);

@@ -2,32 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <opencv2/imgproc.hpp>
 
 #include "reorient/error.hpp"
+#include "drawing.hpp"
 
 namespace reorient::plots {
 
 namespace {
 
-const cv::Scalar kBlack{0, 0, 0}, kWhite{255, 255, 255}, kGrey{150, 150, 150}, kLightGrey{225, 225, 225};
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+using namespace drawing;
 
 cv::Scalar curve_colour(std::size_t i) {
   static const cv::Scalar palette[] = {{30, 30, 220}, {160, 110, 0}, {40, 160, 40}, {180, 0, 180}, {0, 140, 255}};
   return palette[i % (sizeof(palette) / sizeof(palette[0]))];
-}
-
-void text(cv::Mat& img, const std::string& s, cv::Point at, double scale, const cv::Scalar& colour, int thick = 1) {
-  cv::putText(img, s, at, kFont, scale, colour, thick, cv::LINE_AA);
-}
-
-std::string fixed(double v, int digits) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
 }
 
 }  // namespace
@@ -52,8 +41,8 @@ cv::Mat plot_reliability(const std::vector<ReliabilityCurve>& curves, int bins, 
     cv::line(img, {X(v), top}, {X(v), top + side}, kLightGrey, 1);
     cv::line(img, {left, Y(v)}, {left + side, Y(v)}, kLightGrey, 1);
     if (i % 2 == 0) {
-      text(img, fixed(v, 1), {X(v) - 12, top + side + 20}, 0.45, kBlack);
-      text(img, fixed(v, 1), {left - 38, Y(v) + 5}, 0.45, kBlack);
+      text(img, fmt(v, 1), {X(v) - 12, top + side + 20}, 0.45, kBlack);
+      text(img, fmt(v, 1), {left - 38, Y(v) + 5}, 0.45, kBlack);
     }
   }
   cv::rectangle(img, {left, top}, {left + side, top + side}, kBlack, 1);

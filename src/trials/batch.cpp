@@ -32,6 +32,8 @@ bool BatchStats::same_outcome(const BatchStats& o) const {
          calibration_failed == o.calibration_failed && cylinders_fitted == o.cylinders_fitted &&
          cylinder_fit_failed == o.cylinder_fit_failed && fitted_radius_m == o.fitted_radius_m &&
          time_to_command_s == o.time_to_command_s && final_pose_error_m == o.final_pose_error_m &&
+         time_to_correct_command_s == o.time_to_correct_command_s && flip_time_mean_s == o.flip_time_mean_s &&
+         purge_time_mean_s == o.purge_time_mean_s &&
          per_room == o.per_room;
 }
 
@@ -74,6 +76,8 @@ BatchStats run_trials(const Scenario& scenario, int trials, std::uint64_t seed, 
   out.conditions_without = scenario.conditions_without;
   out.head = scenario.head;
   out.team_ball = scenario.team_ball.has_value();
+  out.room_awareness = scenario.room_awareness;
+  if (scenario.peer) out.localization = scenario.peer->name;
   out.seed = seed;
   out.batch_trials = trials;
   out.shard = shard;
@@ -122,6 +126,8 @@ BatchStats tally(BatchStats header, std::vector<TrialResult> results) {
   out.conditions_without = std::move(header.conditions_without);
   out.head = header.head;
   out.team_ball = header.team_ball;
+  out.room_awareness = header.room_awareness;
+  out.localization = std::move(header.localization);
   out.seed = header.seed;
   out.batch_trials = header.batch_trials;
   out.shard = header.shard;
@@ -129,7 +135,8 @@ BatchStats tally(BatchStats header, std::vector<TrialResult> results) {
   out.trials = static_cast<int>(results.size());
   out.results = std::move(results);
 
-  std::vector<double> times, errors, radii;
+  std::vector<double> times, errors, radii, right_times;
+  double flip_sum = 0, purge_sum = 0;
   double before = 0, after = 0;
   calibration::MountOffsets rms;  // sums of squares first
   for (const TrialResult& r : out.results) {
@@ -156,7 +163,11 @@ BatchStats tally(BatchStats header, std::vector<TrialResult> results) {
       before += r.cylinder_fit->spread_before;
       after += r.cylinder_fit->spread_after;
     }
-    if (r.time_to_command_s) times.push_back(*r.time_to_command_s);
+    if (r.time_to_command_s) {
+      times.push_back(*r.time_to_command_s);
+      if (!r.wrong_command) right_times.push_back(*r.time_to_command_s);
+      (r.first_command == ReorientationCommand::flip ? flip_sum : purge_sum) += *r.time_to_command_s;
+    }
     errors.push_back(r.final_pose_error_m);
     auto room = std::find_if(out.per_room.begin(), out.per_room.end(),
                              [&](const BatchStats::Room& k) { return k.room == r.room; });
@@ -178,6 +189,9 @@ BatchStats tally(BatchStats header, std::vector<TrialResult> results) {
   }
   out.fitted_radius_m = Summary::of(radii);
   out.time_to_command_s = Summary::of(times);
+  out.time_to_correct_command_s = Summary::of(right_times);
+  if (out.flip > 0) out.flip_time_mean_s = flip_sum / out.flip;
+  if (out.purge > 0) out.purge_time_mean_s = purge_sum / out.purge;
   out.final_pose_error_m = Summary::of(errors);
   return out;
 }

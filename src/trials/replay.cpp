@@ -126,6 +126,7 @@ ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParam
     if (truth) ideal_distances(cylinder, *truth, sigma, table);
     feature.update_view_only(f.motion, truth ? &table : nullptr);
   };
+  const auto motion_step = [](const StreamFrame& f, RoomAwarenessd& feature) { feature.update_view_only(f.motion, nullptr); };
   const auto on_segment = [&](std::size_t si, const RoomAwarenessd& feature) {
     const StreamSegment& seg = stream.segments[si];
     ReplaySegment rs;
@@ -168,8 +169,10 @@ ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParam
     }
     out.frames.push_back(std::move(rf));
   };
-  rerun_room_awareness(stream, "replay", params_of, on_segment, on_frame,
-                       mode.measurement == Measurement::ideal ? FrameStep(ideal_step) : FrameStep());
+  const FrameStep step = mode.measurement == Measurement::ideal  ? FrameStep(ideal_step)
+                         : mode.measurement == Measurement::none ? FrameStep(motion_step)
+                                                                 : FrameStep();
+  rerun_room_awareness(stream, "replay", params_of, on_segment, on_frame, step);
 
   for (std::size_t si = 0; si < out.segments.size(); ++si) {
     ReplaySegment& rs = out.segments[si];

@@ -95,6 +95,19 @@ void Scenario::validate() const {
       throw InvalidArgument("Scenario '" + name + "': calibrate_cylinder: " + e.what());
     }
   }
+  if (peer) {
+    REORIENT_CHECK(!room_awareness, "Scenario '", name, "': the peer localization '", peer->name,
+                   "' has no features (room_awareness must be false)");
+    REORIENT_CHECK(world == "spl_2012", "Scenario '", name, "': the peer localization '", peer->name,
+                   "' runs on the SPL field only, not on '", world, "'");
+    REORIENT_CHECK(static_cast<bool>(peer->make), "Scenario '", name, "': the peer '", peer->name, "' cannot be made");
+  }
+  if (!room_awareness) {
+    REORIENT_CHECK(!team_ball, "Scenario '", name, "': team_ball needs the room-awareness (room_awareness: false has no features)");
+    REORIENT_CHECK(!calibrate_cylinder, "Scenario '", name, "': calibrate_cylinder needs the room-awareness, which is off");
+    REORIENT_CHECK(head != HeadMotion::active, "Scenario '", name,
+                   "': head: active follows the room-awareness' suggestion, which is off");
+  }
   if (team_ball) {
     try {
       team_ball->validate();

@@ -107,6 +107,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
         .get("fit_offset", v.params.fit_offset);
     s.calibrate_cylinder = v;
   }
+  f.get("room_awareness", s.room_awareness);
   if (f.has("team_ball")) {
     YamlFields ball = f.sub("team_ball");
     sim::TeamBallWorldParams b;

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -56,6 +58,12 @@ class Run {
         reading_rng_(stream_seed(seed, 8)),
         line_rng_(stream_seed(seed, 14)) {
     if (levels_.camera) response_.emplace(*levels_.camera, stream_seed(seed, 9));
+    if (s.peer) {
+      if constexpr (std::is_same_v<typename Site::Percepts, SplPercepts<double>>)
+        peer_ = s.peer->make(world.world.field, stream_seed(seed, 15));
+      REORIENT_CHECK(peer_, "Scenario '", s.name, "': the peer localization '", s.peer->name,
+                     "' runs on the SPL field only");
+    }
     std::mt19937 phases(stream_seed(seed, 10));
     light_phase_ = 2 * pi_v<double> * unit(phases);
     gradient_phase_ = 2 * pi_v<double> * unit(phases);
@@ -151,7 +159,7 @@ class Run {
   /// The training phase (§4.3): the localization starts at the truth and the background is trained
   /// with the pose trusted; the controller is not consulted (nothing is wrong yet).
   void train() {
-    robot_.localization().initialize_around(body_.truth(), 0.05, 0.03, mcl_rng_);
+    initialize_around({body_.truth()}, 0.05, 0.03);
     for (long k = 0; k < training_frames_; ++k) frame(std::nullopt);
   }
 
@@ -161,7 +169,7 @@ class Run {
     if (s_.calibrate_cylinder) fit_cylinder();
     const SymmetryGroupd& g = world_.group;
     // After a training walk the robot is put at the start, its localization told (a kick-off placement).
-    if (body_.end_training()) robot_.localization().initialize_around(body_.truth(), 0.05, 0.03, mcl_rng_);
+    if (body_.end_training()) initialize_around({body_.truth()}, 0.05, 0.03);
     switch (s_.event) {
       case TrialEvent::none:
       case TrialEvent::twin_belief: {
@@ -171,16 +179,21 @@ class Run {
         feature_fresh_ = true;
         if (s_.event == TrialEvent::twin_belief) {
           start_twin_ = body_.draw_twin(g.order());
-          auto twin = robot_.localization().particles();
-          for (auto& p : twin) p.pose = g.apply(start_twin_, p.pose);
-          robot_.localization().set_particles(std::move(twin));
+          if (peer_) {
+            peer_->map_particles([&](const Pose2d& p) { return g.apply(start_twin_, p); });
+          } else {
+            auto twin = robot_.localization().particles();
+            for (auto& p : twin) p.pose = g.apply(start_twin_, p.pose);
+            robot_.localization().set_particles(std::move(twin));
+          }
         }
         break;
       }
       case TrialEvent::kidnap_twin: body_.kidnap(g); break;
       case TrialEvent::fall:
         body_.fall();
-        robot_.reset_orientation(mcl_rng_);
+        if (peer_) peer_->reset_orientation();
+        else robot_.reset_orientation(mcl_rng_);
         break;
       case TrialEvent::penalty: body_.penalise(); break;
     }
@@ -211,8 +224,10 @@ class Run {
     const bool penalised = away && s_.event == TrialEvent::penalty;
     // The end of a fall (standing again where it fell) or a penalty (the referee's re-entry, with the
     // localization restarted on both sideline poses).
-    if (body_.comes_back(trial_time) && s_.event == TrialEvent::penalty)
-      robot_.reinitialize(body_.reenter(site_.sideline_y(), world_.group), 0.1, 0.05, mcl_rng_);
+    if (body_.comes_back(trial_time) && s_.event == TrialEvent::penalty) {
+      if (peer_) peer_->initialize_around(body_.reenter(site_.sideline_y(), world_.group), 0.1, 0.05);
+      else robot_.reinitialize(body_.reenter(site_.sideline_y(), world_.group), 0.1, 0.05, mcl_rng_);
+    }
 
     LocalizationFrame<double> in;
     in.odometry = away ? Pose2d() : body_.step(dt);
@@ -260,7 +275,7 @@ class Run {
     out.estimate_right_after =
         c.decision.command == ReorientationCommand::none
             ? out.estimate_right
-            : world_.group.closest_element(truth, robot_.localization().estimate().pose) == 0;
+            : world_.group.closest_element(truth, estimate()) == 0;
     if (observer_) {
       FrameRecord r;
       if (lines_seen && records_lines()) r.lines = line_frames_.back();
@@ -368,6 +383,7 @@ class Run {
   /// (none while it is away) and the teammate's latest report.
   const LocalizationCycle<double>& see_ball(const Pose2d& truth, double true_yaw, double t, bool away,
                                             const LocalizationFrame<double>& in) {
+    if (!s_.room_awareness) return localize_only(in);
     if (!ball_world_) return robot_.cycle(in, percepts_, mcl_rng_);
     const std::optional<Eigen::Vector2d> own =
         away ? std::nullopt : ball_world_->seen_by(truth, true_yaw, std::atan(camera_.ox() / camera_.fx()));
@@ -378,9 +394,31 @@ class Run {
     });
   }
 
+  /// The reference MCL alone, without a symmetry-breaking feature: the belief the localization would hold
+  /// without this library (the `--features none` rows). It never commands.
+  const LocalizationCycle<double>& localize_only(const LocalizationFrame<double>& in) {
+    bare_ = LocalizationCycle<double>{};
+    if (peer_) {
+      if constexpr (std::is_same_v<typename Site::Percepts, SplPercepts<double>>) peer_->step(in.odometry, percepts_);
+      bare_.estimate.pose = peer_->estimate();
+      bare_.estimate.weight = 1;
+      return bare_;
+    }
+    robot_.localization().step(in.odometry, percepts_, mcl_rng_);
+    bare_.estimate = robot_.localization().estimate();
+    return bare_;
+  }
+
+  /// The localization's belief about `poses` (the reference MCL's, or the peer's).
+  void initialize_around(const std::vector<Pose2d>& poses, double sigma_xy, double sigma_theta) {
+    if (peer_) peer_->initialize_around(poses, sigma_xy, sigma_theta);
+    else robot_.localization().initialize_around(poses, sigma_xy, sigma_theta, mcl_rng_);
+  }
+
   /// The ideal world's frame: percepts from the truth, the image from the configured mount.
   cv::Mat see_ideal(const Pose2d& truth, double yaw, double pitch) {
     site_.simulate(truth, yaw, percept_rng_, percepts_);
+    if (!s_.room_awareness) return {};  // nobody looks at the image (it has a random stream of its own)
     sim::RenderParams rp;
     rp.gain = 1.0 + 0.04 * std::sin(0.7 * static_cast<double>(frame_));  // slow exposure drift
     return sim::render(world_.world, truth, yaw, pitch, camera_, robot_.params().mount, rp,
@@ -399,6 +437,7 @@ class Run {
     const TorsoSway residual = vision_residual(levels_, walking(), reading_rng_);
     reproject(percepts_, true_extrinsics(mount, CameraOffsets{}, residual, in.head_yaw, in.head_pitch),
               head_extrinsics(mount, in.head_yaw, in.head_pitch));
+    if (!s_.room_awareness) return {};  // nobody looks at the image (it has a random stream of its own)
     sim::RenderParams rp;
     rp.noise_sigma = 0;  // the camera response adds the sensor's noise
     if (levels_.light_gradient > 0) {
@@ -444,7 +483,7 @@ class Run {
     return l;
   }
 
-  Pose2d estimate() const { return robot_.localization().estimate().pose; }
+  Pose2d estimate() const { return peer_ ? peer_->estimate() : robot_.localization().estimate().pose; }
   const Pose2d& truth() const { return body_.truth(); }
   int start_twin() const { return start_twin_; }
   const std::optional<calibration::MountOffsets>& calibration_error() const { return calibration_error_; }
@@ -492,6 +531,8 @@ class Run {
   std::optional<sim::TeamBallWorld> ball_world_;  ///< absent without the teammates' ball
   std::optional<TeamBalld> ball_;                 ///< the robot's feature for it
   SymmetryEvidence<double> ball_evidence_;
+  LocalizationCycle<double> bare_;  ///< the cycle of a robot without features (localize_only)
+  std::unique_ptr<PeerLocalization> peer_;  ///< the scenario's peer localization, if any
   /// The hall with its own robots and the field robots where they are now; present with field_robots_.
   std::optional<sim::World> scene_;
 };

@@ -8,13 +8,17 @@
 #include <string>
 #include <vector>
 
+#include "baselines.hpp"
+
 namespace {
 
-/// "BM_Orbit/12" → "BM_OrbitBaseline/12": every benchmark X has its floor in XBaseline with the same args.
+/// "BM_Orbit/12" → "BM_OrbitBaseline/12": every benchmark X has its floor in XBaseline with the same args,
+/// unless it names another (baselines.hpp).
 std::string baseline_of(const std::string& name) {
   const auto slash = name.find('/');
   const std::string head = name.substr(0, slash), tail = slash == std::string::npos ? "" : name.substr(slash);
-  return head + "Baseline" + tail;
+  const auto named = reorient::bench::named_baselines().find(head);
+  return (named != reorient::bench::named_baselines().end() ? named->second : head + "Baseline") + tail;
 }
 
 class RatioReporter : public benchmark::ConsoleReporter {

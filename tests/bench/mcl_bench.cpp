@@ -4,7 +4,6 @@
 // injection and the estimate add on top of the sensor model.
 #include <benchmark/benchmark.h>
 
-#include <cmath>
 #include <random>
 #include <vector>
 
@@ -13,32 +12,14 @@
 #include "reorient/belief/mcl/spl_percepts.hpp"
 #include "reorient/belief/mcl/spl_sensor_model.hpp"
 #include "reorient/world/spl_field.hpp"
+#include "line_percept.hpp"
 
 namespace {
 
 using namespace reorient;
+using reorient::bench::kTruth;
+using reorient::bench::line_percept;
 using Mcl = MonteCarloLocalization<double, OdometryMotionModel<double>, SplSensorModel<double>>;
-
-const Pose2d kTruth(-1.5, -2.0, 1.5707963267948966);
-
-/// 60 points drawn along the field's straight lines within 4 m of the robot, in its frame, each moved by
-/// 3 cm of normal noise per axis.
-SplPercepts<double> line_percept(const SplFieldModel<double>& field) {
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> along(0.0, 1.0);
-  std::normal_distribution<double> noise(0.0, 0.03);
-  std::uniform_int_distribution<std::size_t> which(0, field.lines().size() - 1);
-  SplPercepts<double> z;
-  while (z.line_points.size() < 60) {
-    const auto& line = field.lines()[which(rng)];
-    const Eigen::Vector2d p = line.a + along(rng) * (line.b - line.a);
-    if ((p - kTruth.translation()).norm() > 4.0) continue;
-    LinePointPercept<double> lp;
-    lp.position = kTruth.inverse() * p + Eigen::Vector2d(noise(rng), noise(rng));
-    z.line_points.push_back(lp);
-  }
-  return z;
-}
 
 void BM_MclLineStep(benchmark::State& state) {
   const SplFieldModel<double> field(SplFieldDimensions::spl_2012());

@@ -79,6 +79,12 @@ void read_robot_config(YamlFields& fields, RobotConfig& config);
 /// InputError "source: section: message".
 void validate_robot_config(const RobotConfig& config, const std::string& source);
 
+/// `config` with each setting "KEY=VALUE" applied in order: KEY a dotted key of the file layout
+/// (e.g. "room_awareness.filter.motion.alpha"; a component's key switches the component on), VALUE a YAML
+/// value ("0.24", "static_noise", "{}"). The command line's `--set`. InputError naming the setting (as
+/// `source`) for a malformed setting, an unknown key, a bad value or a configuration validate() rejects.
+RobotConfig with_settings(RobotConfig config, const std::vector<std::string>& settings, const std::string& source);
+
 /// The dotted key of every parameter in schema order, the keys inside optional components included
 /// (e.g. "room_awareness.training_guard.max_distance"); docs/configuration.md documents each.
 std::vector<std::string> parameter_keys();

@@ -43,6 +43,8 @@ struct BatchStats {
   std::vector<sim::ConditionPart> conditions_without;  ///< the scenario's
   HeadMotion head{HeadMotion::sweep};                  ///< the scenario's
   bool team_ball{false};                               ///< the scenario fuses the teammates' ball
+  bool room_awareness{true};                           ///< … and the room-awareness (false: no feature)
+  std::string localization{"reference"};               ///< "reference" (the MCL), or the peer's name
   int trials{0};
   int correct{0};
   int flip{0};   ///< trials whose first command was a flip
@@ -62,6 +64,10 @@ struct BatchStats {
   Summary fitted_radius_m;
   std::optional<double> spread_before, spread_after;
   Summary time_to_command_s;   ///< over the trials with a command
+  /// Over the trials whose first command was right: the time to it (the time that counts for a team).
+  Summary time_to_correct_command_s;
+  /// Mean time to a first flip, to a first purge (Table 4.1 reports these); absent without one.
+  std::optional<double> flip_time_mean_s, purge_time_mean_s;
   Summary final_pose_error_m;  ///< over all trials (max unused in the JSON)
   /// The outcome counts of the trials in one hall.
   struct Room {

@@ -90,8 +90,9 @@ struct ReplayResult {
 
 /// What the view filter is measured by in a replay: the recorded images' histograms against the
 /// background model, or the artificial ideal measurement from the true camera (thesis eq. 3.24,
-/// eq. 4.5–4.7), which needs the ground truth the stream holds.
-enum class Measurement { recorded, ideal };
+/// eq. 4.5–4.7), which needs the ground truth the stream holds — or nothing: the particles only move
+/// (the motion models compared on their own, Fig. 4.7).
+enum class Measurement { recorded, ideal, none };
 
 /// How a replay departs from the recording, for the filter experiments of thesis §4.2.
 struct ReplayMode {
@@ -104,8 +105,8 @@ struct ReplayMode {
   std::optional<int> particles;
 };
 
-/// Replays `stream` (see the file comment) as `mode` says. With the ideal measurement only the view
-/// filter runs (RoomAwareness::update_view_only): the confidences stay at their reset values. InvalidArgument for an override that is invalid or whose
+/// Replays `stream` (see the file comment) as `mode` says. With the ideal measurement or none only the
+/// view filter runs (RoomAwareness::update_view_only): the confidences stay at their reset values. InvalidArgument for an override that is invalid or whose
 /// cylinder differs from the recorded one, or a bad mode; InputError naming the frame for a recorded
 /// input the feature rejects.
 ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParams<double>>& override,

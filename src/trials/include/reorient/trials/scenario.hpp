@@ -20,6 +20,7 @@
 #include "reorient/sim/conditions.hpp"
 #include "reorient/sim/line_pixels.hpp"
 #include "reorient/sim/team_ball_world.hpp"
+#include "reorient/trials/peer_localization.hpp"
 
 namespace reorient::trials {
 
@@ -172,6 +173,12 @@ struct Scenario {
   /// reports, fused into the robot's evidence by a TeamBall feature with the robot's `team_ball`
   /// parameters. Absent: no ball, the room-awareness alone.
   std::optional<sim::TeamBallWorldParams> team_ball;
+  /// The robot fuses the room-awareness. false: no symmetry-breaking feature at all (team_ball must then
+  /// be absent) — the reference MCL alone, which never commands: what a team gets without this library.
+  bool room_awareness{true};
+  /// The robot's localization is this peer instead of the reference MCL (peer_localization.hpp; SPL field,
+  /// no features: room_awareness must be false). Absent: the reference MCL.
+  std::optional<Peer> peer;
   /// The robot calibrates its camera at the end of training (calibration::calibrate_camera, docs/
   /// calibration.md) from the line pixels its vision reports during training (these levels) at the poses
   /// its localization then holds, and uses the result in the trial. Absent: the nominal mount.

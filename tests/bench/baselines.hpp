@@ -1,0 +1,21 @@
+#pragma once
+// Baselines named explicitly, for benchmarks whose floor is not their own XBaseline (bench_main.cpp): a
+// peer's step measured against the reference MCL's in the same run.
+
+#include <map>
+#include <string>
+
+namespace reorient::bench {
+
+/// Benchmark name (without its arguments) → the name of its baseline.
+inline std::map<std::string, std::string>& named_baselines() {
+  static std::map<std::string, std::string> m;
+  return m;
+}
+
+/// Registers `baseline` as the baseline of `benchmark` (a namespace-scope constant in the benchmark's file).
+struct NamedBaseline {
+  NamedBaseline(const std::string& benchmark, const std::string& baseline) { named_baselines()[benchmark] = baseline; }
+};
+
+}  // namespace reorient::bench
