@@ -71,7 +71,7 @@ reorient_test(behaviour_tests LIBS reorient::core SOURCES
   behaviour/reorientable_localization_test.cpp)
 
 # The plotting wing's plain-data pictures.
-reorient_test(plots_tests LIBS reorient::plots ${OpenCV_LIBS} SOURCES plots/map_symmetry_plot_test.cpp)
+reorient_test(plots_tests LIBS reorient::plots ${OpenCV_LIBS} SOURCES plots/map_symmetry_plot_test.cpp plots/series_test.cpp)
 
 # The simulator wing: room generation and the ray-casting renderer, with the room-awareness integration.
 reorient_test(sim_tests LIBS reorient::sim ${OpenCV_LIBS} SOURCES sim/renderer_test.cpp)
@@ -79,6 +79,7 @@ target_sources(sim_tests PRIVATE sim/camera_response_test.cpp)
 
 # The trials wing: closed-loop reorientation trials and their batches.
 reorient_test(trials_tests LIBS reorient::trials SOURCES trials/trials_test.cpp trials/stream_tests.cpp trials/scenario_tests.cpp
+  trials/peer_localization_test.cpp trials/batch_test.cpp
   trials/halls_test.cpp trials/conditions_test.cpp trials/team_ball_trial_test.cpp trials/calibrate_trial_test.cpp)
 
 # Finding the bundled data (source tree, installed share directory, REORIENT_DATA_DIR).
@@ -88,6 +89,7 @@ reorient_test(data_tests LIBS reorient::data SOURCES data/data_path_test.cpp)
 reorient_test(cli_tests LIBS reorient::cli_trials SOURCES cli/cli_test.cpp cli/batch_json_test.cpp)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(cli_tests PRIVATE REORIENT_CLI="$<TARGET_FILE:reorient>")
+target_link_libraries(cli_tests PRIVATE ${OpenCV_LIBS})
 add_dependencies(cli_tests reorient)
 
 if(REORIENT_BUILD_BENCHMARKS)

@@ -28,7 +28,8 @@ struct PlotOptions {
   std::string phase;
 };
 
-std::vector<std::string> split(const std::string& line) {
+std::vector<std::string> split(std::string line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();  // a file with CRLF line ends
   std::vector<std::string> out;
   std::string cell;
   std::istringstream in(line);
@@ -70,14 +71,16 @@ plots::Series read_series(const std::string& file, const PlotOptions& o, const s
   int n = 1;
   while (std::getline(in, line)) {
     ++n;
-    if (line.empty()) continue;
+    if (line.empty() || line == "\r") continue;
     const std::vector<std::string> cells = split(line);
     if (cells.size() != header.size())
       throw InputError(file + ":" + std::to_string(n) + ": " + std::to_string(cells.size()) + " cells, the header has " +
                        std::to_string(header.size()));
     if (!o.phase.empty() && cells[pi] != o.phase) continue;
     const double x = cell_value(cells[xi], file, n, o.x);
-    if (!std::isfinite(x)) throw InputError(file + ":" + std::to_string(n) + ": column '" + o.x + "' is empty");
+    if (!std::isfinite(x))
+      throw InputError(file + ":" + std::to_string(n) + ": column '" + o.x + "' is " +
+                       (std::isnan(x) ? "empty" : "not finite"));
     s.x.push_back(x);
     s.y.push_back(cell_value(cells[yi], file, n, o.y));
   }

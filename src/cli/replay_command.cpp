@@ -93,23 +93,26 @@ void write_csv(const std::string& path, const trials::ReplayResult& r) {
 }
 
 /// The room_awareness section of a robot configuration file, the parameters to replay with.
-/// The parameters replayed: --config's room_awareness section (else none: each segment's recorded ones),
-/// then each --set applied on top — on the recorded parameters of the stream's first segment when there is
-/// no --config.
-std::optional<RoomAwarenessParams<double>> override_of(const ReplayOptions& o, const trials::Stream& stream) {
-  std::optional<RoomAwarenessParams<double>> out;
-  if (!o.config.empty()) out = load_robot_config(o.config).room_awareness;
-  if (o.set.empty()) return out;
-  if (!out) {
-    if (stream.segments.empty()) throw InputError("replay: " + o.stream + " has no segment to apply --set to");
-    out = stream.segments.front().params;
-  }
+/// --config's room_awareness section (else none: each segment's recorded parameters).
+std::optional<RoomAwarenessParams<double>> override_of(const ReplayOptions& o) {
+  if (o.config.empty()) return std::nullopt;
+  return load_robot_config(o.config).room_awareness;
+}
+
+/// Each --set applied to a segment's parameters (docs/configuration.md keys of the room_awareness section).
+std::function<RoomAwarenessParams<double>(const RoomAwarenessParams<double>&)> settings_of(const ReplayOptions& o) {
+  if (o.set.empty()) return {};
   for (const std::string& kv : o.set)
     if (kv.rfind("room_awareness.", 0) != 0)
       throw InvalidArgument("replay: --set '" + kv + "': a replay changes the room_awareness section only");
-  RobotConfig config;
-  config.room_awareness = *out;
-  return with_settings(config, o.set, "--set").room_awareness;
+  const std::vector<std::string> set = o.set;
+  RobotConfig probe;
+  with_settings(probe, set, "--set");  // a bad setting is refused before the stream is read
+  return [set](const RoomAwarenessParams<double>& p) {
+    RobotConfig config;
+    config.room_awareness = p;
+    return with_settings(config, set, "--set").room_awareness;
+  };
 }
 
 }  // namespace
@@ -141,14 +144,15 @@ std::function<int()> add_replay_command(CLI::App& app) {
   cmd->add_option("--particles", opt->particles, "View particles instead of the parameters' count (>= 1)");
   cmd->add_option("--set", opt->set,
                   "KEY=VALUE: a key of the room_awareness section (dotted, docs/configuration.md; e.g. "
-                  "room_awareness.filter.motion.alpha=0.24) set on top of --config, or of the recorded parameters; "
-                  "repeatable");
+                  "room_awareness.filter.motion.alpha=0.24) set on each segment's parameters (--config's, or the "
+                  "recorded ones); the cylinder stays the recorded one; repeatable");
   return [opt]() {
-    const trials::ReplayMode mode = mode_of(*opt);
+    trials::ReplayMode mode = mode_of(*opt);
+    mode.adjust = settings_of(*opt);
+    const std::optional<RoomAwarenessParams<double>> override = override_of(*opt);
     std::ifstream in(opt->stream, std::ios::binary);
     if (!in) throw InputError("replay: cannot open '" + opt->stream + "'");
     const trials::Stream stream = trials::read_stream(in, opt->stream);
-    const std::optional<RoomAwarenessParams<double>> override = override_of(*opt, stream);
     const trials::ReplayResult r = trials::replay(stream, override, trials::SeedPolicy::recorded, mode);
     if (!opt->csv.empty()) write_csv(opt->csv, r);
     const double fps = r.seconds > 0 ? static_cast<double>(r.frames.size()) / r.seconds : 0.0;
@@ -164,7 +168,8 @@ std::function<int()> add_replay_command(CLI::App& app) {
                             {"particles", s.params.filter.particles},
                             {"differing_frames", s.differing_frames},
                             {"view_error_deg", stats_json(s.view_error, kDeg)},
-                            {"wall_error_m", stats_json(s.wall_error, 1.0)}});
+                            {"wall_error_m", stats_json(s.wall_error, 1.0)},
+                            {"converged_s", s.converged_s ? nlohmann::json(*s.converged_s) : nlohmann::json(nullptr)}});
       const nlohmann::json j = {{"stream", opt->stream},
                                 {"config", opt->config.empty() ? nlohmann::json(nullptr) : nlohmann::json(opt->config)},
                                 {"set", opt->set},
@@ -179,6 +184,7 @@ std::function<int()> add_replay_command(CLI::App& app) {
                                 {"view_error_deg", stats_json(r.view_error, kDeg)},
                                 {"trial_view_error_deg", stats_json(r.trial_view_error, kDeg)},
                                 {"wall_error_m", stats_json(r.wall_error, 1.0)},
+                                {"angular_variance_deg2", stats_json(r.angular_variance, kDeg * kDeg)},
                                 {"notes", r.notes},
                                 {"seconds", r.seconds},
                                 {"frames_per_second", fps}};

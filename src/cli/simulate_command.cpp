@@ -78,6 +78,9 @@ std::function<int()> add_simulate_command(CLI::App& app) {
     options.seed = opt->seed;
     options.room_seed = opt->world.room_seed;
     opt->world.apply(options.scenario);
+    if (!options.scenario.room_awareness)
+      throw InvalidArgument("simulate: --features none: a run without the room-awareness has nothing to record or "
+                            "draw (use `reorient trials --features none`)");
     trials::write_summary(std::cout, trials::simulate(options, &std::cerr));
     return static_cast<int>(kOk);
   };

@@ -1,5 +1,5 @@
 // `reorient table DIR|FILE...`: batch JSON files (`reorient trials --json`, `reorient merge`) as one Markdown
-// table, the closed-loop table of docs/experiments.md. A directory stands for one system: its *.json
+// table, the closed-loop table of docs/experiments.md; or replays (`reorient replay --json`), its filter table. A directory stands for one system: its *.json
 // files are its rows and its name is the system's; a file's system is its directory's name.
 #include <algorithm>
 #include <filesystem>
@@ -67,7 +67,80 @@ std::string share(const Row& r, const std::string& key, const std::string& time_
   return s + ")";
 }
 
-void print_table(std::vector<Row> rows, std::ostream& out) {
+bool is_replay(const Row& r) { return r.batch.contains("measurement") && r.batch.contains("view_error_deg"); }
+
+/// Each segment's time to convergence, "a / b s" ("-" for a segment that never converged).
+std::string converged(const Row& r) {
+  if (!r.batch.contains("segments") || !r.batch.at("segments").is_array())
+    throw InputError(r.file + ": no array \"segments\"");
+  std::string s;
+  for (const nlohmann::json& seg : r.batch.at("segments")) {
+    if (!s.empty()) s += " / ";
+    s += seg.is_object() && seg.contains("converged_s") && seg.at("converged_s").is_number()
+             ? fixed(seg.at("converged_s").get<double>(), 1)
+             : "-";
+  }
+  return s + " s";
+}
+
+/// Replays (`reorient replay --json`): the view-direction error e_mθ and the angular variance per file.
+void print_replays(const std::vector<Row>& rows, std::ostream& out) {
+  out << "| world | replay | e_mθ median | e_mθ p90 | e_mθ mean | e_mθ median, trial phase | angular variance, mean | "
+         "converged after (training / trial) | frames with e_mθ |\n";
+  out << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const Row& r : rows) {
+    if (!is_replay(r)) throw InputError(r.file + ": not a `reorient replay --json` result, unlike the files before it");
+    const nlohmann::json& all = object(r, "view_error_deg");
+    const nlohmann::json& trial = object(r, "trial_view_error_deg");
+    const nlohmann::json& variance = object(r, "angular_variance_deg2");
+    out << "| " << r.system << " | " << fs::path(r.file).stem().string() << " | " << number(r, all, "median", 1)
+        << "° | " << number(r, all, "p90", 1) << "° | " << number(r, all, "mean", 1) << "° | "
+        << number(r, trial, "median", 1) << "° | " << number(r, variance, "mean", 0) << " deg² | "
+        << converged(r) << " | " << all.value("count", 0) << " |\n";
+  }
+}
+
+/// Replays pivoted: one row per replay name (file stem), one column per world (directory), each cell
+/// e_mθ median / p90 over all frames; the last column the median of the row's medians.
+void print_replay_pivot(const std::vector<Row>& rows, std::ostream& out) {
+  std::vector<std::string> worlds, names;
+  std::map<std::pair<std::string, std::string>, const Row*> cell;
+  for (const Row& r : rows) {
+    if (!is_replay(r)) throw InputError(r.file + ": not a `reorient replay --json` result (--pivot takes replays)");
+    const std::string name = fs::path(r.file).stem().string();
+    if (std::find(worlds.begin(), worlds.end(), r.system) == worlds.end()) worlds.push_back(r.system);
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    cell[{name, r.system}] = &r;
+  }
+  out << "| replay |";
+  for (const std::string& w : worlds) out << " " << w << " |";
+  out << " median of the medians |\n|---|";
+  for (std::size_t i = 0; i <= worlds.size(); ++i) out << "---|";
+  out << "\n";
+  for (const std::string& name : names) {
+    out << "| " << name << " |";
+    std::vector<double> medians;
+    for (const std::string& w : worlds) {
+      const auto it = cell.find({name, w});
+      if (it == cell.end()) {
+        out << " - |";
+        continue;
+      }
+      const Row& r = *it->second;
+      const nlohmann::json& e = object(r, "view_error_deg");
+      out << " " << number(r, e, "median", 1) << "° / " << number(r, e, "p90", 1) << "° |";
+      if (e.contains("median") && e.at("median").is_number()) medians.push_back(e.at("median").get<double>());
+    }
+    std::sort(medians.begin(), medians.end());
+    const std::size_t n = medians.size();
+    if (n == 0) out << " - |\n";
+    else out << " " << fixed(n % 2 ? medians[n / 2] : (medians[n / 2 - 1] + medians[n / 2]) / 2, 1) << "° |\n";
+  }
+}
+
+void print_table(std::vector<Row> rows, bool pivot, std::ostream& out) {
+  if (pivot) return print_replay_pivot(rows, out);
+  if (!rows.empty() && is_replay(rows.front())) return print_replays(rows, out);
   // Rows in the order of the built-in scenarios (other scenarios after them, by name), systems as given.
   const std::vector<std::string> builtin = trials::list_scenarios();
   const auto rank = [&](const Row& r) {
@@ -80,6 +153,7 @@ void print_table(std::vector<Row> rows, std::ostream& out) {
          "false flips | later wrong | time to a right command, median / p90 | final error, median / p90 |\n";
   out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : rows) {
+    if (is_replay(r)) throw InputError(r.file + ": a replay among trial batches");
     const nlohmann::json& right = object(r, "time_to_correct_command_s");
     const nlohmann::json& error = object(r, "final_pose_error_m");
     out << "| `" << r.batch.value("scenario", std::string("?")) << "` | " << r.system << " | " << count(r, "trials")
@@ -96,11 +170,15 @@ void print_table(std::vector<Row> rows, std::ostream& out) {
 
 std::function<int()> add_table_command(CLI::App& app) {
   auto paths = std::make_shared<std::vector<std::string>>();
+  auto pivot = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand(
-      "table", "Print batch JSON files (`reorient trials --json`, `reorient merge`) as one Markdown table: a "
-               "directory is a system whose *.json files are its rows (docs/experiments.md)");
+      "table", "Print batch JSON files (`reorient trials --json`, `reorient merge`) or replays (`reorient replay "
+               "--json`) as one Markdown table: a directory is a system (or world) whose *.json files are its rows "
+               "(docs/experiments.md)");
   cmd->add_option("paths", *paths, "Directories (one per system, named after it) or batch JSON files")->required();
-  return [paths]() {
+  cmd->add_flag("--pivot", *pivot,
+                "Replays only: one row per replay name, one column per directory (e_mθ median / p90)");
+  return [paths, pivot]() {
     std::vector<Row> rows;
     for (const std::string& p : *paths) {
       std::vector<fs::path> files;
@@ -120,7 +198,9 @@ std::function<int()> add_table_command(CLI::App& app) {
         if (!rows.back().batch.is_object()) throw InputError(f.string() + ": not a JSON object");
       }
     }
-    print_table(std::move(rows), std::cout);
+    std::ostringstream table;  // printed whole, or not at all when a file is bad
+    print_table(std::move(rows), *pivot, table);
+    std::cout << table.str();
     return static_cast<int>(kOk);
   };
 }

@@ -22,6 +22,7 @@ cv::Scalar series_colour(int i) {
 }
 
 std::string fmt(double v, int decimals) {
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0;  // no "-0"
   std::ostringstream o;
   o << std::fixed << std::setprecision(decimals) << v;
   return o.str();

@@ -88,7 +88,7 @@ ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParam
                  "replay: ideal_sigma_m must be >= 0 (0: one tile width), got ", mode.ideal_sigma_m);
   ReplayResult out;
   out.frames.reserve(stream.frames());
-  std::vector<double> all_view, trial_view, all_wall;
+  std::vector<double> all_view, trial_view, all_wall, all_variance;
   std::vector<std::vector<double>> seg_view(stream.segments.size()), seg_wall(stream.segments.size());
   const auto start = std::chrono::steady_clock::now();
 
@@ -103,6 +103,12 @@ ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParam
                                            " of the override does not apply, the recorded background model has "
                                            "window ",
                                            seg.model.window()));
+    }
+    if (mode.adjust) {
+      const std::uint32_t seed = params.seed;
+      params = mode.adjust(params);
+      check_same_cylinder(seg.params.cylinder, params.cylinder, si);
+      params.seed = seed;
     }
     if (mode.particles) params.filter.particles = *mode.particles;
     if (mode.init_true_view && !seg.frames.empty()) {
@@ -162,10 +168,13 @@ ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParam
     if (!rf.identical) ++out.segments[si].differing_frames;
     if (rf.view_error) {
       seg_view[si].push_back(*rf.view_error);
+      if (!out.segments[si].converged_s && *rf.view_error <= kConvergedViewError)
+        out.segments[si].converged_s = f.time - seg.frames.front().time;
       all_view.push_back(*rf.view_error);
       if (f.phase == TrialPhase::trial) trial_view.push_back(*rf.view_error);
       seg_wall[si].push_back(*rf.wall_error);
       all_wall.push_back(*rf.wall_error);
+      all_variance.push_back(rf.angular_variance);
     }
     out.frames.push_back(std::move(rf));
   };
@@ -185,6 +194,7 @@ ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParam
   out.view_error = error_stats(std::move(all_view));
   out.trial_view_error = error_stats(std::move(trial_view));
   out.wall_error = error_stats(std::move(all_wall));
+  out.angular_variance = error_stats(std::move(all_variance));
   return out;
 }
 

@@ -1,5 +1,6 @@
 // The parts of a sharded batch merged back: for any batch and any number of parts, `reorient merge` of
-// the parts' JSON (printed and read back as text) gives exactly the JSON of the whole batch.
+// the parts' JSON (printed and read back as text) gives exactly the JSON of the whole batch; what a
+// batch's JSON says about the robot's features and localization.
 #include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
 
@@ -45,24 +46,47 @@ TrialResult random_trial(std::uint64_t seed) {
   return r;
 }
 
-BatchStats header(int trials, std::uint64_t seed, Shard shard) {
+/// What the robot fused and which localization it ran, as a batch's header holds them.
+struct Robot {
+  bool room_awareness{true};
+  bool team_ball{false};
+  std::string localization{"reference"};
+};
+
+/// One of the robots `reorient trials` runs: the room-awareness with or without the ball, the reference
+/// MCL alone, or a peer (without features).
+Robot random_robot() {
+  switch (*rc::gen::inRange(0, 4)) {
+    case 0: return Robot{true, false, "reference"};
+    case 1: return Robot{true, true, "reference"};
+    case 2: return Robot{false, false, "reference"};
+    default: return Robot{false, false, "mrpt"};
+  }
+}
+
+BatchStats header(int trials, std::uint64_t seed, Shard shard, const Robot& robot = {}) {
   BatchStats h;
   h.scenario = "wrong-side-walk";
   h.seed = seed;
   h.batch_trials = trials;
   h.shard = shard;
+  h.room_awareness = robot.room_awareness;
+  h.team_ball = robot.team_ball;
+  h.localization = robot.localization;
   return h;
 }
 
 /// The parts' JSON as `reorient trials --shard K/N --json` would print them.
-std::vector<nlohmann::json> parts_of(const std::vector<TrialResult>& all, std::uint64_t seed, int n) {
+std::vector<nlohmann::json> parts_of(const std::vector<TrialResult>& all, std::uint64_t seed, int n,
+                                     const Robot& robot = {}) {
   std::vector<nlohmann::json> parts;
   for (int k = 0; k < n; ++k) {
     std::vector<TrialResult> mine;
     for (const TrialResult& r : all)
       if (Shard{k, n}.holds(static_cast<int>(r.seed - seed))) mine.push_back(r);
     if (mine.empty()) continue;
-    const BatchStats part = reorient::trials::tally(header(static_cast<int>(all.size()), seed, Shard{k, n}), mine);
+    const BatchStats part =
+        reorient::trials::tally(header(static_cast<int>(all.size()), seed, Shard{k, n}, robot), mine);
     parts.push_back(nlohmann::json::parse(reorient::cli::batch_json(part, true).dump()));
   }
   return parts;
@@ -77,15 +101,22 @@ TEST_CASE("merging the parts of any sharding gives the whole batch's JSON exactl
     std::vector<TrialResult> all;
     for (int i = 0; i < trials; ++i) all.push_back(random_trial(seed + static_cast<std::uint64_t>(i)));
     const int n = *rc::gen::inRange(1, trials + 1);
-    std::vector<nlohmann::json> parts = parts_of(all, seed, n);
+    const Robot robot = random_robot();
+    std::vector<nlohmann::json> parts = parts_of(all, seed, n, robot);
     RC_ASSERT(static_cast<int>(parts.size()) == n);
     // In any order of the files.
     std::reverse(parts.begin(), parts.end());
     const std::vector<std::string> names(parts.size(), "part.json");
     const nlohmann::json merged = reorient::cli::batch_json(reorient::cli::merge_parts(parts, names));
-    const nlohmann::json whole = reorient::cli::batch_json(reorient::trials::tally(header(trials, seed, Shard{}), all));
+    const nlohmann::json whole =
+        reorient::cli::batch_json(reorient::trials::tally(header(trials, seed, Shard{}, robot), all));
     RC_ASSERT(merged == whole);
     RC_ASSERT(!merged.contains("shard"));
+    // The comparison covers the statistics of the commands' times and what the robot ran.
+    for (const char* key : {"time_to_correct_command_s", "flip_time_mean_s", "purge_time_mean_s", "features",
+                            "localization"})
+      RC_ASSERT(merged.contains(key));
+    RC_ASSERT(merged.at("localization") == robot.localization);
   });
 }
 
@@ -117,4 +148,57 @@ TEST_CASE("merge refuses parts that do not make up one batch", "[cli][merge]") {
   short_part["trial_results"].erase(0);
   CHECK_THROWS_WITH(merge({short_part, parts[1], parts[2]}), Catch::Contains("1 trials, but part 0/3 of 6 holds 2"));
   CHECK_THROWS_AS(merge({}), reorient::InputError);
+}
+
+TEST_CASE("A batch's JSON lists the features fused and names the localization", "[cli][batch_json]") {
+  TrialResult flip, purge, none;
+  flip.seed = 0;
+  flip.first_command = reorient::ReorientationCommand::flip;
+  flip.time_to_command_s = 2.0;
+  purge.seed = 1;
+  purge.first_command = reorient::ReorientationCommand::purge;
+  purge.time_to_command_s = 5.0;
+  purge.wrong_command = true;
+  none.seed = 2;
+  const auto json_of = [&](const Robot& robot, const std::vector<TrialResult>& results) {
+    return reorient::cli::batch_json(reorient::trials::tally(header(3, 0, Shard{}, robot), results));
+  };
+  const nlohmann::json room = json_of(Robot{true, false, "reference"}, {flip, purge, none});
+  CHECK(room.at("features") == nlohmann::json::array({"room"}));
+  CHECK(room.at("localization") == "reference");
+  CHECK(room.at("flip_time_mean_s") == 2.0);
+  CHECK(room.at("purge_time_mean_s") == 5.0);
+  // Only the flip was right.
+  CHECK(room.at("time_to_correct_command_s").at("median") == 2.0);
+  CHECK(room.at("time_to_correct_command_s").at("max") == 2.0);
+  CHECK(room.at("time_to_command_s").at("max") == 5.0);
+  CHECK(json_of(Robot{true, true, "reference"}, {none}).at("features") == nlohmann::json::array({"room", "ball"}));
+  const nlohmann::json bare = json_of(Robot{false, false, "reference"}, {none});
+  CHECK(bare.at("features") == nlohmann::json::array());
+  CHECK(bare.at("flip_time_mean_s").is_null());
+  CHECK(bare.at("purge_time_mean_s").is_null());
+  CHECK(bare.at("time_to_correct_command_s").at("median").is_null());
+  CHECK(json_of(Robot{false, false, "mrpt"}, {none}).at("localization") == "mrpt");
+}
+
+TEST_CASE("merge refuses parts of batches run by different robots", "[cli][merge]") {
+  std::vector<TrialResult> all(4);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    all[i].seed = 10 + i;
+    all[i].room = "generated 1";
+  }
+  const std::vector<nlohmann::json> peer = parts_of(all, 10, 2, Robot{false, false, "mrpt"});
+  const std::vector<nlohmann::json> bare = parts_of(all, 10, 2, Robot{false, false, "reference"});
+  const std::vector<nlohmann::json> room = parts_of(all, 10, 2);
+  const std::vector<std::string> names{"part0.json", "part1.json"};
+  CHECK(reorient::cli::merge_parts({peer[0], peer[1]}, names).localization == "mrpt");
+  CHECK_FALSE(reorient::cli::merge_parts({bare[0], bare[1]}, names).room_awareness);
+  CHECK_THROWS_WITH(reorient::cli::merge_parts({peer[0], bare[1]}, names),
+                    Catch::Contains("part1.json") && Catch::Contains("another batch"));
+  CHECK_THROWS_WITH(reorient::cli::merge_parts({room[0], bare[1]}, names), Catch::Contains("another batch"));
+  std::vector<nlohmann::json> broken = bare;
+  for (nlohmann::json& part : broken) part["features"] = "room";
+  CHECK_THROWS_WITH(reorient::cli::merge_parts(broken, names),
+                    Catch::Contains("part0.json") && Catch::Contains("features") &&
+                        Catch::Contains("must be an array"));
 }

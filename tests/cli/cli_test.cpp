@@ -7,12 +7,16 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 namespace {
 
@@ -34,8 +38,7 @@ Run run(const std::string& args, bool merge_stderr = true) {
   return r;
 }
 
-/// Width and height from a PNG file's IHDR chunk (0, 0 when it is not a PNG): this test does not link
-/// OpenCV, so it checks the header that cv::imread relies on (the trials tests read plots back with it).
+/// Width and height from a PNG file's IHDR chunk (0, 0 when it is not a PNG), without decoding it.
 std::pair<std::uint32_t, std::uint32_t> png_size(const std::filesystem::path& path) {
   std::ifstream f(path, std::ios::binary);
   std::vector<unsigned char> b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
@@ -565,5 +568,333 @@ TEST_CASE("calibrate cylinder and calibrate confidences read the streams simulat
   const Run no_test = run("calibrate confidences --train '" + walk_stream + "' --test '" + (dir / "nope.bin").string() + "'");
   CHECK(no_test.status == 2);
   CHECK_THAT(no_test.out, Catch::Contains("nope.bin"));
+  fs::remove_all(dir);
+}
+
+namespace {
+
+/// A wrong-side head-only scenario short enough for a CLI test: 10 s of training, 3 s of trial, in the
+/// ideal world; written into `dir`, its path returned.
+std::string short_scenario(const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "short.yaml";
+  std::ofstream(path) << "base: wrong-side-head\nconditions: ideal\ntraining_s: 10\ntimeout_s: 3\n"
+                         "observe_after_command_s: 1\n";
+  return path.string();
+}
+
+/// The cells of a Markdown table row, trimmed ("| a | b |" gives {"a", "b"}).
+std::vector<std::string> cells(const std::string& row) {
+  std::vector<std::string> out;
+  std::stringstream in(row);
+  std::string cell;
+  std::getline(in, cell, '|');  // before the first bar
+  while (std::getline(in, cell, '|')) {
+    const auto b = cell.find_first_not_of(' '), e = cell.find_last_not_of(' ');
+    out.push_back(b == std::string::npos ? std::string() : cell.substr(b, e - b + 1));
+  }
+  return out;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+std::string one_decimal(double v) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(1) << v;
+  return o.str();
+}
+
+}  // namespace
+
+TEST_CASE("trials --features none runs the reference MCL alone: no feature, no command", "[cli][features]") {
+  const auto dir = std::filesystem::temp_directory_path() / "reorient_cli_features_none";
+  std::filesystem::remove_all(dir);
+  const std::string batch =
+      "trials --scenario '" + short_scenario(dir) + "' --trials 2 --seed 3 --features none --json";
+  const Run r = run(batch, false);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j.at("features") == nlohmann::json::array());
+  CHECK(j.at("localization") == "reference");
+  CHECK(j.at("trials") == 2);
+  CHECK(j.at("none") == 2);
+  CHECK(j.at("flip") == 0);
+  CHECK(j.at("purge") == 0);
+  CHECK(j.at("flip_time_mean_s").is_null());
+  CHECK(j.at("purge_time_mean_s").is_null());
+  for (const char* k : {"median", "p90", "max"}) CHECK(j.at("time_to_correct_command_s").at(k).is_null());
+  // With the room-awareness the same batch names its feature and the same localization.
+  const Run room = run("trials --scenario '" + (dir / "short.yaml").string() + "' --trials 2 --seed 3 --json", false);
+  REQUIRE(room.status == 0);
+  const auto k = nlohmann::json::parse(room.out);
+  CHECK(k.at("features") == nlohmann::json::array({"room"}));
+  CHECK(k.at("localization") == "reference");
+  // The parts of a batch without features merge into it.
+  std::string parts;
+  for (int part : {0, 1}) {
+    const Run p = run(batch + " --shard " + std::to_string(part) + "/2", false);
+    REQUIRE(p.status == 0);
+    const auto file = dir / ("part" + std::to_string(part) + ".json");
+    std::ofstream(file) << p.out;
+    parts += " '" + file.string() + "'";
+  }
+  const Run merged = run("merge" + parts, false);
+  REQUIRE(merged.status == 0);
+  nlohmann::json whole = j, back = nlohmann::json::parse(merged.out);
+  whole.erase("wall_s");
+  back.erase("wall_s");
+  CHECK(back == whole);
+  const Run both = run("trials --scenario wrong-side-head --trials 1 --features none,room");
+  CHECK(both.status == 2);
+  CHECK_THAT(both.out, Catch::Contains("--features none cannot be combined"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("trials --set changes one key of the robot configuration and refuses a bad setting", "[cli][settings]") {
+  const auto dir = std::filesystem::temp_directory_path() / "reorient_cli_trials_set";
+  std::filesystem::remove_all(dir);
+  const std::string batch = "trials --scenario '" + short_scenario(dir) + "' --trials 1 --json";
+  CHECK(run(batch + " --set room_awareness.filter.motion.alpha=0.24", false).status == 0);
+  CHECK(run(batch + " --config examples/spl_nao/config/ours.yaml --set controller.margin=0.2", false).status == 0);
+  const Run empty = run(batch + " --set a..b=1");
+  CHECK(empty.status == 2);
+  CHECK_THAT(empty.out, Catch::Contains("--set") && Catch::Contains("an empty part in the key of 'a..b=1'"));
+  const Run unknown = run(batch + " --set room_awareness.filter.particels=3");
+  CHECK(unknown.status == 2);
+  CHECK_THAT(unknown.out, Catch::Contains("room_awareness.filter.particels: unknown key"));
+  const Run invalid = run(batch + " --set room_awareness.filter.motion.alpha=-1");
+  CHECK(invalid.status == 2);
+  CHECK_THAT(invalid.out, Catch::Contains("alpha must be finite and >= 0"));
+  const Run no_value = run(batch + " --set controller.margin");
+  CHECK(no_value.status == 2);
+  CHECK_THAT(no_value.out, Catch::Contains("expects KEY=VALUE"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("table prints batch files as one Markdown row each, under the name of their directory", "[cli][table]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "reorient_cli_table";
+  fs::remove_all(dir);
+  const std::string batch = "trials --scenario '" + short_scenario(dir) + "' --trials 2 --seed 11 --json";
+  const std::vector<std::pair<std::string, std::string>> systems{
+      {"ours", ""}, {"thesis", " --config examples/spl_nao/config/thesis.yaml"}, {"reference", " --features none"}};
+  std::vector<nlohmann::json> batches;
+  for (const auto& [name, options] : systems) {
+    fs::create_directories(dir / name);
+    const Run r = run(batch + options, false);
+    REQUIRE(r.status == 0);
+    std::ofstream(dir / name / "short.json") << r.out;
+    batches.push_back(nlohmann::json::parse(r.out));
+  }
+  const Run t = run("table '" + (dir / "ours").string() + "' '" + (dir / "thesis").string() + "' '" +
+                        (dir / "reference" / "short.json").string() + "'",
+                    false);
+  REQUIRE(t.status == 0);
+  const std::vector<std::string> lines = lines_of(t.out);
+  REQUIRE(lines.size() == 2 + systems.size());
+  const std::vector<std::string> header = cells(lines[0]);
+  REQUIRE(header.size() == 13);
+  CHECK(header[0] == "scenario");
+  CHECK(header[1] == "system");
+  CHECK(header[2] == "trials");
+  CHECK(lines[1].rfind("|---|", 0) == 0);
+  CHECK(cells(lines[1]).size() == 13);
+  for (std::size_t i = 0; i < systems.size(); ++i) {
+    const nlohmann::json& b = batches[i];
+    const std::vector<std::string> row = cells(lines[2 + i]);
+    INFO(lines[2 + i]);
+    REQUIRE(row.size() == 13);
+    CHECK(row[0] == "`" + b.at("scenario").get<std::string>() + "`");
+    CHECK(row[1] == systems[i].first);  // the systems in the order given
+    CHECK(row[2] == std::to_string(b.at("trials").get<int>()));
+    CHECK(row[3] == std::to_string(b.at("rooms").get<int>()));
+    const auto share = [&](const char* key) {
+      const int k = b.at(key).get<int>();
+      return std::to_string(k) + " (" + one_decimal(100.0 * k / b.at("trials").get<int>()) + " %";
+    };
+    CHECK(row[4].rfind(share("correct"), 0) == 0);
+    CHECK(row[5].rfind(share("flip"), 0) == 0);
+    if (b.at("flip").get<int>() > 0)
+      CHECK_THAT(row[5], Catch::Contains(one_decimal(b.at("flip_time_mean_s").get<double>()) + " s)"));
+    CHECK(row[6].rfind(share("purge"), 0) == 0);
+    CHECK(row[7].rfind(share("failed"), 0) == 0);
+    CHECK(row[8] == std::to_string(b.at("wrong_command").get<int>()));
+    CHECK(row[9] == std::to_string(b.at("false_flip").get<int>()));
+    CHECK(row[10] == std::to_string(b.at("later_wrong_command").get<int>()));
+    const nlohmann::json& right = b.at("time_to_correct_command_s");
+    CHECK(row[11] == (right.at("median").is_null()
+                          ? std::string("- / - s")
+                          : one_decimal(right.at("median").get<double>()) + " / " +
+                                one_decimal(right.at("p90").get<double>()) + " s"));
+  }
+  // The reference MCL never commands: no flip, no purge, and no time to a right command.
+  const std::vector<std::string> reference = cells(lines[4]);
+  CHECK(reference[5] == "0 (0.0 %)");
+  CHECK(reference[6] == "0 (0.0 %)");
+  CHECK(reference[11] == "- / - s");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("table refuses files that are not batches, naming the file and the key", "[cli][table]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "reorient_cli_table_bad";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "empty");
+  const fs::path partial = dir / "partial.json", words = dir / "words.json", list = dir / "list.json",
+                 text = dir / "text.json";
+  std::ofstream(partial) << R"({"scenario": "wrong-side-head", "trials": 2, "rooms": 1})";
+  std::ofstream(words) << R"({"scenario": "wrong-side-head", "trials": "two", "time_to_correct_command_s": {},)"
+                           R"( "final_pose_error_m": {}})";
+  std::ofstream(list) << "[1, 2]";
+  std::ofstream(text) << "not json";
+  const Run missing_key = run("table '" + partial.string() + "'");
+  CHECK(missing_key.status == 2);
+  CHECK_THAT(missing_key.out, Catch::Contains("partial.json") && Catch::Contains("\"time_to_correct_command_s\""));
+  const Run not_whole = run("table '" + words.string() + "'");
+  CHECK(not_whole.status == 2);
+  CHECK_THAT(not_whole.out, Catch::Contains("words.json") && Catch::Contains("\"trials\""));
+  const Run array = run("table '" + list.string() + "'");
+  CHECK(array.status == 2);
+  CHECK_THAT(array.out, Catch::Contains("list.json: not a JSON object"));
+  const Run not_json = run("table '" + text.string() + "'");
+  CHECK(not_json.status == 2);
+  CHECK_THAT(not_json.out, Catch::Contains("text.json: not JSON"));
+  const Run no_files = run("table '" + (dir / "empty").string() + "'");
+  CHECK(no_files.status == 2);
+  CHECK_THAT(no_files.out, Catch::Contains("empty: no .json files"));
+  const Run nothing = run("table '" + (dir / "nope").string() + "'");
+  CHECK(nothing.status == 2);
+  CHECK_THAT(nothing.out, Catch::Contains("nope: no such file or directory"));
+  CHECK(run("table").status == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("plot draws a column of CSV files as a 1200 x 560 PNG and refuses bad columns, cells and labels",
+          "[cli][plot]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "reorient_cli_plot";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path a = dir / "a.csv", b = dir / "b.csv", bad = dir / "bad.csv", ragged = dir / "ragged.csv";
+  // An empty cell is a gap in the line.
+  std::ofstream(a) << "frame,time_s,phase,view_error_deg\n0,-1.0,training,3.5\n1,-0.5,training,\n"
+                      "2,0.0,trial,2.0\n3,0.5,trial,1.0\n";
+  std::ofstream(b) << "frame,time_s,phase,view_error_deg\n0,-1.0,training,1.5\n1,0.5,trial,4.0\n";
+  std::ofstream(bad) << "frame,time_s,phase,view_error_deg\n0,-1.0,training,2.5\n1,0.5,trial,x\n";
+  std::ofstream(ragged) << "frame,time_s,phase,view_error_deg\n0,-1.0,training\n";
+  const std::string files = "'" + a.string() + "' '" + b.string() + "'";
+  const fs::path png = dir / "e.png";
+  const Run ok = run("plot " + files + " --y view_error_deg --out '" + png.string() + "' --label ours --label thesis");
+  REQUIRE(ok.status == 0);
+  const cv::Mat img = cv::imread(png.string());
+  CHECK(img.cols == 1200);
+  CHECK(img.rows == 560);
+  const fs::path trial = dir / "trial.png";
+  REQUIRE(run("plot '" + a.string() + "' --y view_error_deg --phase trial --y-min 0 --y-max 5 --out '" +
+              trial.string() + "'")
+              .status == 0);
+  CHECK(cv::imread(trial.string()).size() == cv::Size(1200, 560));
+
+  const fs::path never = dir / "never.png";
+  const std::string out = " --out '" + never.string() + "'";
+  const Run column = run("plot " + files + " --y wall_error_m" + out);
+  CHECK(column.status == 2);
+  CHECK_THAT(column.out, Catch::Contains("a.csv: no column 'wall_error_m'") &&
+                             Catch::Contains("(columns: frame, time_s, phase, view_error_deg)"));
+  const Run x_column = run("plot " + files + " --y view_error_deg --x seconds" + out);
+  CHECK(x_column.status == 2);
+  CHECK_THAT(x_column.out, Catch::Contains("no column 'seconds'"));
+  const Run number = run("plot '" + a.string() + "' '" + bad.string() + "' --y view_error_deg" + out);
+  CHECK(number.status == 2);
+  CHECK_THAT(number.out, Catch::Contains("bad.csv:3: column 'view_error_deg' holds 'x', not a number"));
+  const Run cut = run("plot '" + ragged.string() + "' --y view_error_deg" + out);
+  CHECK(cut.status == 2);
+  CHECK_THAT(cut.out, Catch::Contains("ragged.csv:2: 3 cells, the header has 4"));
+  const Run labels = run("plot " + files + " --y view_error_deg --label ours" + out);
+  CHECK(labels.status == 2);
+  CHECK_THAT(labels.out, Catch::Contains("1 --label for 2 files"));
+  const Run phase = run("plot " + files + " --y view_error_deg --phase warmup" + out);
+  CHECK(phase.status == 2);
+  CHECK_THAT(phase.out, Catch::Contains("--phase") && Catch::Contains("warmup"));
+  const Run range = run("plot " + files + " --y view_error_deg --y-min 3 --y-max 3" + out);
+  CHECK(range.status == 2);
+  CHECK_THAT(range.out, Catch::Contains("y range"));
+  const Run absent = run("plot '" + (dir / "nope.csv").string() + "' --y view_error_deg" + out);
+  CHECK(absent.status == 2);
+  CHECK_THAT(absent.out, Catch::Contains("nope.csv: cannot open"));
+  CHECK(run("plot " + files + out).status == 2);  // --y is required
+  CHECK_FALSE(fs::exists(never));                  // nothing is drawn from bad input
+  fs::remove_all(dir);
+}
+
+TEST_CASE("replay --set changes the recorded room-awareness parameters, --measurement none runs the motion alone",
+          "[cli][replay][settings]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "reorient_cli_replay_set";
+  fs::remove_all(dir);
+  const std::string scenario = short_scenario(dir);
+  REQUIRE(run("simulate --scenario '" + scenario + "' --out '" + (dir / "sim").string() + "' --frames-at 0", false)
+              .status == 0);
+  const std::string stream = "replay '" + (dir / "sim" / "stream.bin").string() + "'";
+  const auto replayed = [&](const std::string& options) {
+    const Run r = run(stream + options + " --json", false);
+    REQUIRE(r.status == 0);
+    return nlohmann::json::parse(r.out);
+  };
+  const nlohmann::json plain = replayed("");
+  CHECK(plain.at("bit_identical") == true);
+  CHECK(plain.at("set") == nlohmann::json::array());
+  const nlohmann::json other = replayed(" --set room_awareness.filter.motion.alpha=0.24");
+  CHECK(other.at("bit_identical") == false);
+  CHECK(other.at("differing_frames").get<int>() > 0);
+  CHECK(other.at("set") == nlohmann::json::array({"room_awareness.filter.motion.alpha=0.24"}));
+  // The recorded value set again: the recorded parameters, the recorded confidences.
+  CHECK(replayed(" --set room_awareness.filter.motion.alpha=0.02").at("bit_identical") == true);
+  const Run outside = run(stream + " --set filter.motion.alpha=0.1");
+  CHECK(outside.status == 2);
+  CHECK_THAT(outside.out, Catch::Contains("'filter.motion.alpha=0.1'") &&
+                              Catch::Contains("a replay changes the room_awareness section only"));
+  const Run invalid = run(stream + " --set room_awareness.filter.motion.alpha=-1");
+  CHECK(invalid.status == 2);
+  CHECK_THAT(invalid.out, Catch::Contains("alpha must be finite and >= 0"));
+  const Run measurement = run(stream + " --measurement nothing");
+  CHECK(measurement.status == 2);
+  CHECK_THAT(measurement.out, Catch::Contains("recorded, ideal or none"));
+
+  // One particle on the true view point that neither moves nor is measured: the CSV shows no spread, and
+  // no error on the first frame of either phase (the start of each segment).
+  const fs::path csv = dir / "still.csv";
+  const nlohmann::json still =
+      replayed(" --measurement none --init true-view --particles 1"
+               " --set room_awareness.filter.motion.model=static_noise --set room_awareness.filter.motion.alpha=0"
+               " --set room_awareness.filter.motion.alpha_per_radian=0"
+               " --set room_awareness.filter.motion.alpha_per_metre=0 --csv '" + csv.string() + "'");
+  CHECK(still.at("measurement") == "none");
+  CHECK(still.at("view_error_deg").at("count").get<int>() > 0);
+  CHECK(still.at("view_error_deg").at("max").get<double>() > 10);  // the head sweeps away from the particle
+  std::ifstream in(csv);
+  std::string line;
+  REQUIRE(std::getline(in, line));
+  std::string last_phase;
+  int starts = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) f.push_back(cell);
+    REQUIRE(f.size() >= 6);
+    CHECK(std::stod(f[5]) == 0.0);  // angular_variance_deg2
+    if (f[2] != last_phase) {
+      ++starts;
+      REQUIRE_FALSE(f[3].empty());
+      CHECK(std::abs(std::stod(f[3])) < 1e-6);
+    }
+    last_phase = f[2];
+  }
+  CHECK(starts == 2);
   fs::remove_all(dir);
 }

@@ -1,11 +1,14 @@
-// RobotConfig files: round trips through to_yaml, the thesis configuration, and every kind of bad input.
+// RobotConfig files: round trips through to_yaml, the thesis configuration, every kind of bad input, and
+// KEY=VALUE settings on top of a configuration (the command line's --set).
 #include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
 
 #include <cmath>
 #include <cstdint>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -389,4 +392,103 @@ TEST_CASE("A missing file is named in the error", "[config][robot_config][errors
   } catch (const InputError& e) {
     CHECK_THAT(std::string(e.what()), Contains(path + ": cannot open robot configuration"));
   }
+}
+
+namespace {
+
+/// The InputError message of with_settings(RobotConfig{}, settings) ("no error" when it applies).
+std::string settings_error(const std::vector<std::string>& settings) {
+  try {
+    reorient::with_settings(RobotConfig{}, settings, "--set");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_CASE("Settings apply in order, a later one winning, and leave the rest of the configuration",
+          "[config][robot_config][settings]") {
+  const RobotConfig c = reorient::with_settings(
+      RobotConfig{},
+      {"room_awareness.filter.motion.alpha=0.24", "controller.margin=0.3", "room_awareness.filter.motion.alpha=0.1",
+       "room_awareness.filter.motion.model=static_noise", "mcl.particle_count=123"},
+      "--set");
+  RobotConfig expected;
+  expected.room_awareness.filter.motion.alpha = 0.1;
+  expected.room_awareness.filter.motion.model = reorient::ViewMotionModel::static_noise;
+  expected.controller.margin = 0.3;
+  expected.mcl.particle_count = 123;
+  CHECK(c == expected);
+  // No settings: the configuration as given, validated.
+  CHECK(reorient::with_settings(expected, {}, "--set") == expected);
+}
+
+TEST_CASE("A component's key as a setting switches the component on and keeps it as it was when on",
+          "[config][robot_config][settings]") {
+  const RobotConfig on = reorient::with_settings(RobotConfig{}, {"room_awareness.twin_contrast={}"}, "--set");
+  const auto* contrast = on.room_awareness.components.get<TwinContrastParams<double>>();
+  REQUIRE(contrast);
+  CHECK(contrast->min_tiles == TwinContrastParams<double>{}.min_tiles);
+  CHECK_FALSE(contrast->gate);
+  // A key inside an absent component switches it on with its defaults around that key.
+  const RobotConfig gated =
+      reorient::with_settings(RobotConfig{}, {"room_awareness.twin_contrast.gate.open_at=0.3"}, "--set");
+  const auto* with_gate = gated.room_awareness.components.get<TwinContrastParams<double>>();
+  REQUIRE(with_gate);
+  REQUIRE(with_gate->gate);
+  CHECK(with_gate->gate->open_at == 0.3);
+  CHECK(with_gate->floor == TwinContrastParams<double>{}.floor);
+  // `{}` on a component that is on already changes nothing of it.
+  CHECK(reorient::with_settings(gated, {"room_awareness.twin_contrast={}"}, "--set") == gated);
+  const RobotConfig paused = reorient::with_settings(RobotConfig{}, {"controller.ambiguity_pause={}"}, "--set");
+  CHECK(paused.controller.ambiguity_pause);
+  CHECK_FALSE(RobotConfig{}.controller.ambiguity_pause);
+}
+
+TEST_CASE("A malformed setting, an unknown key or a bad value is an InputError naming the setting",
+          "[config][robot_config][settings][errors]") {
+  for (const std::string bad : {"noequals", "=1", "room_awareness.filter.motion.alpha="}) {
+    INFO(bad);
+    CHECK_THAT(settings_error({bad}), Contains("--set: expects KEY=VALUE") && Contains("'" + bad + "'"));
+  }
+  for (const std::string bad : {"a..b=1", ".mcl.particle_count=1", "mcl.=1"}) {
+    INFO(bad);
+    CHECK_THAT(settings_error({bad}), Contains("an empty part in the key of '" + bad + "'"));
+  }
+  CHECK_THAT(settings_error({"room_awareness.filter.particels=3"}),
+             Contains("room_awareness.filter.particels: unknown key") && Contains("'particles'"));
+  CHECK_THAT(settings_error({"localisation=1"}), Contains("localisation: unknown key"));
+  CHECK_THAT(settings_error({"room_awareness.filter.motion.alpha=large"}),
+             Contains("'room_awareness.filter.motion.alpha=large'") && Contains("got 'large'"));
+  CHECK_THAT(settings_error({"room_awareness.filter.particles=many"}),
+             Contains("room_awareness.filter.particles") && Contains("got 'many'"));
+  CHECK_THAT(settings_error({"room_awareness.filter.motion.model=F_R"}), Contains("(allowed: about_camera"));
+  CHECK_THAT(settings_error({"room_awareness.filter.motion.alpha=[1"}), Contains("is not YAML"));
+  CHECK_THAT(settings_error({"room_awareness=5"}), Contains("room_awareness: expected a mapping"));
+  // Read, but outside the domain validate() allows.
+  CHECK_THAT(settings_error({"room_awareness.filter.motion.alpha=-1"}),
+             Contains("--set: room_awareness: ViewMotionParams: alpha must be finite and >= 0 rad, got -1"));
+  CHECK_THAT(settings_error({"controller.margin=1"}), Contains("controller: ReorientationControllerParams: margin"));
+  // A bad setting after good ones fails the whole call.
+  CHECK_THAT(settings_error({"controller.margin=0.3", "mcl.particle_count=-5"}), Contains("mcl.particle_count"));
+  CHECK_THROWS_AS(reorient::with_settings(RobotConfig{}, {"x"}, "--set"), InputError);
+}
+
+TEST_CASE("Setting one parameter changes exactly that parameter", "[config][robot_config][settings][property]") {
+  rc::prop("with_settings(c, {alpha=v}) is c with alpha = v", [] {
+    const RobotConfig c = random_valid_config();
+    const double alpha = in(0.0, 3.0);
+    std::ostringstream setting;
+    setting << "room_awareness.filter.motion.alpha=" << std::setprecision(17) << alpha;
+    const RobotConfig set = reorient::with_settings(c, {setting.str()}, "--set");
+    RC_ASSERT(set.room_awareness.filter.motion.alpha == alpha);
+    RobotConfig expected = c;
+    expected.room_awareness.filter.motion.alpha = alpha;
+    RC_ASSERT(set == expected);
+    RobotConfig set_reset = set;
+    set_reset.room_awareness.filter.motion.alpha = c.room_awareness.filter.motion.alpha;
+    RC_ASSERT(reorient::to_yaml(set_reset) == reorient::to_yaml(c));
+  });
 }

@@ -678,3 +678,64 @@ TEST_CASE("Replay modes for the filter experiments: particle count, a start on t
   none.particles = 0;
   CHECK_THROWS_WITH(replay(s, std::nullopt, SeedPolicy::recorded, none), Contains("particles"));
 }
+
+TEST_CASE("Without a measurement or motion noise the static model leaves the view particles where they start",
+          "[trials][stream][replay]") {
+  const Stream s = read(recording().bytes);
+  RoomAwarenessParams<double> still = s.segments[0].params;
+  still.filter.motion.model = ViewMotionModel::static_noise;
+  still.filter.motion.alpha = 0;
+  still.filter.motion.alpha_per_radian = 0;
+  still.filter.motion.alpha_per_metre = 0;
+  ReplayMode none;
+  none.measurement = Measurement::none;
+  none.init_true_view = true;
+  none.particles = 1;
+  const ReplayResult r = replay(s, still, SeedPolicy::recorded, none);
+  REQUIRE(r.frames.size() == s.frames());
+  // The particle stays on the true view point of its segment's first frame: each frame's e_mθ is how far
+  // the true view point has moved from there since.
+  std::size_t i = 0, defined = 0;
+  for (const StreamSegment& seg : s.segments) {
+    const Cylinder<double> cylinder(seg.params.cylinder);
+    const auto start = expected_view_point(cylinder, seg.frames.front().true_camera);
+    REQUIRE(start);
+    for (const StreamFrame& f : seg.frames) {
+      const ReplayFrame& rf = r.frames[i++];
+      INFO("frame " << rf.frame);
+      CHECK(rf.angular_variance == 0);
+      const auto truth = expected_view_point(cylinder, f.true_camera);
+      REQUIRE(rf.view_error.has_value() == truth.has_value());
+      if (!truth) continue;
+      ++defined;
+      CHECK(*rf.view_error == Approx(view_angle_error(truth->theta, start->theta)).margin(1e-12));
+    }
+  }
+  CHECK(defined > s.frames() / 2);
+  CHECK(r.view_error.max > 0.5);  // the head sweeps ±π/2 away from the particle
+  for (const ReplayFrame& f : r.frames) CHECK(f.confidence == r.frames.front().confidence);
+
+  // Particles spread evenly round the wall cancel out (no mean view point) and, not moving, keep doing
+  // so on every frame; with noise they stop cancelling.
+  RoomAwarenessParams<double> spread = still;
+  spread.filter.initialization = ViewInitialization::uniform;
+  ReplayMode many;
+  many.measurement = Measurement::none;
+  many.particles = 50;
+  const ReplayResult even = replay(s, spread, SeedPolicy::recorded, many);
+  CHECK(even.view_error.count == 0);
+  spread.filter.motion.alpha = 0.05;
+  CHECK(replay(s, spread, SeedPolicy::recorded, many).view_error.count > s.frames() / 2);
+
+  // With noise the particle moves off that point.
+  RoomAwarenessParams<double> noisy = still;
+  noisy.filter.motion.alpha = 0.05;
+  const ReplayResult n = replay(s, noisy, SeedPolicy::recorded, none);
+  REQUIRE(n.frames.size() == r.frames.size());
+  std::size_t moved = 0;
+  for (std::size_t k = 0; k < n.frames.size(); ++k)
+    if (n.frames[k].view_error && r.frames[k].view_error &&
+        std::abs(*n.frames[k].view_error - *r.frames[k].view_error) > 1e-6)
+      ++moved;
+  CHECK(moved > n.frames.size() / 2);
+}

@@ -1,5 +1,5 @@
-// The trials wing: one closed-loop trial per scenario kind, batches independent of the thread count, and
-// scenario lookup errors (docs/trials.md).
+// The trials wing: one closed-loop trial per scenario kind, batches independent of the thread count,
+// trials without features, and scenario lookup errors (docs/trials.md).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -16,6 +16,7 @@
 #include "reorient/trials/batch.hpp"
 #include "reorient/trials/plots.hpp"
 #include "reorient/trials/scenario.hpp"
+#include "reorient/trials/scenario_file.hpp"
 #include "reorient/trials/trial.hpp"
 #include "support/trial_fixtures.hpp"
 
@@ -209,4 +210,69 @@ TEST_CASE("The plots of a recorded trial are readable PNG files", "[trials][plot
   CHECK(std::count(text.begin(), text.end(), '\n') == static_cast<long>(records.size()) + 1);
   CHECK(text.rfind("frame,time_s,phase,true_x,true_y,true_theta,est_x,est_y,est_theta,c_0,c_1,", 0) == 0);
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("Without features the reference MCL never commands and stays on the twin it was put on",
+          "[trials][no_features]") {
+  Scenario s = testing::shortened_scenario("wrong-side-head", 6.0, 1.0);
+  s.training_s = 2.0;
+  s.room_awareness = false;
+  const BatchStats b = run_trials(s, 3, 40, 3, 2);
+  CHECK_FALSE(b.room_awareness);
+  CHECK(b.localization == "reference");
+  CHECK(b.trials == 3);
+  CHECK(b.flip == 0);
+  CHECK(b.purge == 0);
+  CHECK(b.none == 3);
+  CHECK(b.wrong_command == 0);
+  CHECK(b.false_flip == 0);
+  CHECK_FALSE(b.time_to_command_s.median);
+  CHECK_FALSE(b.time_to_correct_command_s.median);
+  CHECK_FALSE(b.flip_time_mean_s);
+  CHECK_FALSE(b.purge_time_mean_s);
+  for (const TrialResult& r : b.results) {
+    INFO("seed " << r.seed);
+    CHECK(r.first_command == ReorientationCommand::none);
+    CHECK(r.frames == std::lround(s.timeout_s * s.frame_rate));  // nothing ends a trial early
+    // The field is symmetric: nothing moves the belief off the twin, so the trial fails.
+    CHECK_FALSE(r.final_on_true_twin);
+    CHECK(r.failed);
+    CHECK_FALSE(r.correct);
+    CHECK(r.final_pose_error_m > 4.0);
+  }
+  CHECK(b.failed == 3);
+  // Every frame, training included, without a decision.
+  const auto observed = testing::observe_trial(s, make_world(s, 3), 40, testing::RecordDetail::light);
+  check_same(observed.result, b.results[0]);
+  const long training = std::lround(s.training_s * s.frame_rate);
+  REQUIRE(static_cast<long>(observed.frames.size()) == training + observed.result.frames);
+  for (const FrameRecord& f : observed.frames) CHECK(f.decision.command == ReorientationCommand::none);
+}
+
+TEST_CASE("A trial without features refuses what needs the room-awareness", "[trials][no_features][scenario]") {
+  Scenario s = quick("wrong-side-head");
+  s.room_awareness = false;
+  CHECK_NOTHROW(s.validate());
+  Scenario ball = s;
+  ball.team_ball = sim::TeamBallWorldParams{};
+  CHECK_THROWS_AS(ball.validate(), InvalidArgument);
+  CHECK_THROWS_WITH(ball.validate(), Contains("team_ball needs the room-awareness"));
+  Scenario cylinder = quick("wrong-side-walk");
+  cylinder.room_awareness = false;
+  cylinder.calibrate_cylinder = Scenario::CylinderFit{};
+  CHECK_THROWS_WITH(cylinder.validate(), Contains("calibrate_cylinder needs the room-awareness"));
+  cylinder.room_awareness = true;
+  CHECK_NOTHROW(cylinder.validate());
+  Scenario active = s;
+  active.head = HeadMotion::active;
+  CHECK_THROWS_WITH(active.validate(), Contains("head: active"));
+  CHECK_THROWS_AS(run_trial(active, 1, 1), InvalidArgument);
+  // A scenario file says the same with `room_awareness: false`.
+  const Scenario file = parse_scenario("base: wrong-side-head\nroom_awareness: false\n", "none.yaml");
+  CHECK_FALSE(file.room_awareness);
+  CHECK(parse_scenario("base: wrong-side-head\n", "room.yaml").room_awareness);
+  CHECK_THROWS_AS(parse_scenario("room_awareness: false\nteam_ball: {}\n", "ball.yaml"), InputError);
+  CHECK_THROWS_WITH(parse_scenario("room_awareness: false\nteam_ball: {}\n", "ball.yaml"),
+                    Contains("ball.yaml") && Contains("team_ball"));
+  CHECK_THROWS_WITH(parse_scenario("room_awareness: no_thanks\n", "bad.yaml"), Contains("room_awareness"));
 }

@@ -72,7 +72,13 @@ struct ReplaySegment {
   std::size_t differing_frames{0};
   ErrorStats view_error;  ///< e_mθ [rad]
   ErrorStats wall_error;  ///< e_m [m]
+  /// Seconds from the segment's first frame to its first frame with e_mθ within kConvergedViewError
+  /// (how fast the view filter finds the view, Fig. 4.15); absent when none is.
+  std::optional<double> converged_s;
 };
+
+/// The e_mθ at which a segment counts as converged: a third of the SPL cylinder's 13.8° tile columns.
+inline constexpr double kConvergedViewError = 0.08;  // rad, 4.6°
 
 struct ReplayResult {
   std::vector<ReplayFrame> frames;
@@ -83,6 +89,7 @@ struct ReplayResult {
   ErrorStats view_error;        ///< e_mθ over all frames [rad]
   ErrorStats trial_view_error;  ///< e_mθ over the trial phase's frames [rad]
   ErrorStats wall_error;        ///< e_m over all frames [m]
+  ErrorStats angular_variance;  ///< eq. 4.4 over the frames with a defined e_mθ [rad²]
   /// Override fields that could not apply (see the file comment).
   std::vector<std::string> notes;
   double seconds{0};  ///< wall-clock time of the replay loop
@@ -103,6 +110,9 @@ struct ReplayMode {
   bool init_true_view{false};
   /// The number of view particles instead of the parameters' (>= 1).
   std::optional<int> particles;
+  /// Applied to each segment's parameters (the override's, or the recorded ones) before they are used,
+  /// e.g. settings of one key (`reorient replay --set`); the cylinder must stay the recorded one.
+  std::function<RoomAwarenessParams<double>(const RoomAwarenessParams<double>&)> adjust;
 };
 
 /// Replays `stream` (see the file comment) as `mode` says. With the ideal measurement or none only the
