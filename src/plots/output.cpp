@@ -16,7 +16,7 @@ namespace reorient::plots {
 void write_png(const std::string& path, const cv::Mat& image) {
   bool ok = false;
   try {
-    ok = cv::imwrite(path, image);
+    ok = cv::imwrite(path, image, {cv::IMWRITE_PNG_COMPRESSION, 9});
   } catch (const cv::Exception&) {
     ok = false;
   }

@@ -57,7 +57,7 @@ cv::Mat plot_series(const std::vector<Series>& series, const SeriesChart& chart)
       if (!std::isfinite(s.y[i - 1]) || !std::isfinite(s.y[i])) continue;
       const cv::Point a{c.x(s.x[i - 1]), c.y(std::clamp(s.y[i - 1], y0, y1))};
       const cv::Point b{c.x(s.x[i]), c.y(std::clamp(s.y[i], y0, y1))};
-      cv::line(img, a, b, colour, 2, cv::LINE_AA);
+      cv::line(img, a, b, colour, 2, cv::LINE_8);  // thousands of segments: no antialiasing keeps the PNG small
     }
     legend_entry(img, {left + c.area.width + 15, top + 20 + 24 * static_cast<int>(k)}, colour, s.label);
   }

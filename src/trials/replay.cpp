@@ -90,6 +90,8 @@ ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParam
   out.frames.reserve(stream.frames());
   std::vector<double> all_view, trial_view, all_wall, all_variance;
   std::vector<std::vector<double>> seg_view(stream.segments.size()), seg_wall(stream.segments.size());
+  // Per segment: the start time and length of the current run of converged frames.
+  std::vector<std::optional<std::pair<double, int>>> run_start(stream.segments.size());
   const auto start = std::chrono::steady_clock::now();
 
   const auto params_of = [&](std::size_t si, const StreamSegment& seg) {
@@ -168,8 +170,13 @@ ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParam
     if (!rf.identical) ++out.segments[si].differing_frames;
     if (rf.view_error) {
       seg_view[si].push_back(*rf.view_error);
-      if (!out.segments[si].converged_s && *rf.view_error <= kConvergedViewError)
-        out.segments[si].converged_s = f.time - seg.frames.front().time;
+      if (*rf.view_error > kConvergedViewError) {
+        run_start[si].reset();
+      } else {
+        if (!run_start[si]) run_start[si] = std::make_pair(f.time - seg.frames.front().time, 0);
+        if (++run_start[si]->second == kConvergedFrames && !out.segments[si].converged_s)
+          out.segments[si].converged_s = run_start[si]->first;
+      }
       all_view.push_back(*rf.view_error);
       if (f.phase == TrialPhase::trial) trial_view.push_back(*rf.view_error);
       seg_wall[si].push_back(*rf.wall_error);

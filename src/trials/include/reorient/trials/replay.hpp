@@ -72,13 +72,16 @@ struct ReplaySegment {
   std::size_t differing_frames{0};
   ErrorStats view_error;  ///< e_mθ [rad]
   ErrorStats wall_error;  ///< e_m [m]
-  /// Seconds from the segment's first frame to its first frame with e_mθ within kConvergedViewError
-  /// (how fast the view filter finds the view, Fig. 4.15); absent when none is.
+  /// Seconds from the segment's first frame to the first of kConvergedFrames frames in a row with e_mθ
+  /// within kConvergedViewError (how fast the view filter finds the view, Fig. 4.15); absent when it
+  /// never does. Frames in a row, because the circular mean of a spread cloud may pass the view by chance.
   std::optional<double> converged_s;
 };
 
-/// The e_mθ at which a segment counts as converged: a third of the SPL cylinder's 13.8° tile columns.
+/// A segment has converged when e_mθ stays within a third of the SPL cylinder's 13.8° tile columns for
+/// a second at 10 Hz.
 inline constexpr double kConvergedViewError = 0.08;  // rad, 4.6°
+inline constexpr int kConvergedFrames = 10;
 
 struct ReplayResult {
   std::vector<ReplayFrame> frames;
