@@ -71,7 +71,7 @@ reorient_test(behaviour_tests LIBS reorient::core SOURCES
   behaviour/reorientable_localization_test.cpp)
 
 # The plotting wing's plain-data pictures.
-reorient_test(plots_tests LIBS reorient::plots ${OpenCV_LIBS} SOURCES plots/map_symmetry_plot_test.cpp plots/series_test.cpp)
+reorient_test(plots_tests LIBS reorient::plots ${OpenCV_LIBS} SOURCES plots/map_symmetry_plot_test.cpp plots/series_test.cpp plots/bars_test.cpp)
 
 # The simulator wing: room generation and the ray-casting renderer, with the room-awareness integration.
 reorient_test(sim_tests LIBS reorient::sim ${OpenCV_LIBS} SOURCES sim/renderer_test.cpp)

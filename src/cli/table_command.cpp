@@ -2,6 +2,7 @@
 // table, the closed-loop table of docs/experiments.md; or replays (`reorient replay --json`), its filter table. A directory stands for one system: its *.json
 // files are its rows and its name is the system's; a file's system is its directory's name.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -16,6 +17,8 @@
 #include "cli/batch_json.hpp"
 #include "cli/commands.hpp"
 #include "reorient/error.hpp"
+#include "reorient/plots/bars.hpp"
+#include "reorient/plots/output.hpp"
 #include "reorient/trials/scenario.hpp"
 
 namespace reorient::cli {
@@ -138,7 +141,29 @@ void print_replay_pivot(const std::vector<Row>& rows, std::ostream& out) {
   }
 }
 
-void print_table(std::vector<Row> rows, bool pivot, std::ostream& out) {
+/// The batches' share of correct trials, one group of bars per scenario, one bar per system.
+void plot_correct(const std::vector<Row>& rows, const std::string& path) {
+  plots::BarChart chart;
+  chart.title = "Correct trials per scenario and system";
+  chart.y_label = "correct [% of trials]";
+  for (const Row& r : rows) {
+    const std::string scenario = r.batch.value("scenario", std::string("?"));
+    if (std::find(chart.groups.begin(), chart.groups.end(), scenario) == chart.groups.end())
+      chart.groups.push_back(scenario);
+    if (std::find(chart.series.begin(), chart.series.end(), r.system) == chart.series.end())
+      chart.series.push_back(r.system);
+  }
+  chart.values.assign(chart.groups.size(), std::vector<double>(chart.series.size(), std::nan("")));
+  for (const Row& r : rows) {
+    const auto g = std::find(chart.groups.begin(), chart.groups.end(), r.batch.value("scenario", std::string("?")));
+    const auto s = std::find(chart.series.begin(), chart.series.end(), r.system);
+    chart.values[static_cast<std::size_t>(g - chart.groups.begin())][static_cast<std::size_t>(s - chart.series.begin())] =
+        100.0 * count(r, "correct") / count(r, "trials");
+  }
+  plots::write_png(path, plots::plot_bars(chart));
+}
+
+void print_table(std::vector<Row> rows, bool pivot, std::ostream& out, const std::string& plot = {}) {
   if (pivot) return print_replay_pivot(rows, out);
   if (!rows.empty() && is_replay(rows.front())) return print_replays(rows, out);
   // Rows in the order of the built-in scenarios (other scenarios after them, by name), systems as given.
@@ -149,6 +174,7 @@ void print_table(std::vector<Row> rows, bool pivot, std::ostream& out) {
     return std::make_pair(static_cast<std::size_t>(it - builtin.begin()), name);
   };
   std::stable_sort(rows.begin(), rows.end(), [&](const Row& a, const Row& b) { return rank(a) < rank(b); });
+  if (!plot.empty()) plot_correct(rows, plot);
   out << "| scenario | system | trials | halls | correct | flip (mean time) | purge (mean time) | failed | wrong | "
          "false flips | later wrong | time to a right command, median / p90 | final error, median / p90 |\n";
   out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -171,6 +197,7 @@ void print_table(std::vector<Row> rows, bool pivot, std::ostream& out) {
 std::function<int()> add_table_command(CLI::App& app) {
   auto paths = std::make_shared<std::vector<std::string>>();
   auto pivot = std::make_shared<bool>(false);
+  auto plot = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand(
       "table", "Print batch JSON files (`reorient trials --json`, `reorient merge`) or replays (`reorient replay "
                "--json`) as one Markdown table: a directory is a system (or world) whose *.json files are its rows "
@@ -178,7 +205,10 @@ std::function<int()> add_table_command(CLI::App& app) {
   cmd->add_option("paths", *paths, "Directories (one per system, named after it) or batch JSON files")->required();
   cmd->add_flag("--pivot", *pivot,
                 "Replays only: one row per replay name, one column per directory (e_mθ median / p90)");
-  return [paths, pivot]() {
+  cmd->add_option("--plot", *plot,
+                  "Trial batches only: also draw each batch's share of correct trials as grouped bars (a PNG)");
+  return [paths, pivot, plot]() {
+    if (!plot->empty() && *pivot) throw InvalidArgument("table: --plot draws trial batches, not --pivot replays");
     std::vector<Row> rows;
     for (const std::string& p : *paths) {
       std::vector<fs::path> files;
@@ -199,7 +229,7 @@ std::function<int()> add_table_command(CLI::App& app) {
       }
     }
     std::ostringstream table;  // printed whole, or not at all when a file is bad
-    print_table(std::move(rows), *pivot, table);
+    print_table(std::move(rows), *pivot, table, *plot);
     std::cout << table.str();
     return static_cast<int>(kOk);
   };

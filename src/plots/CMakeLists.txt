@@ -4,7 +4,7 @@
 # as CSV, drawn with OpenCV only. It knows no trial: the SPL/NAO demo and the trials wing both draw with it.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
-add_library(reorient_plots STATIC drawing.cpp frame.cpp plots.cpp output.cpp reliability.cpp map_symmetry.cpp series.cpp)
+add_library(reorient_plots STATIC drawing.cpp frame.cpp plots.cpp output.cpp reliability.cpp map_symmetry.cpp series.cpp bars.cpp)
 add_library(reorient::plots ALIAS reorient_plots)
 target_include_directories(reorient_plots PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -85,8 +85,8 @@ void draw_frame(cv::Mat& img, const Chart& c, const std::string& x_label, const 
     cv::line(img, {left - 5, c.y(v)}, {left, c.y(v)}, kBlack, 1);
     text(img, fmt(v, ys < 1 ? (ys < 0.1 ? 2 : 1) : 0), {left - 48, c.y(v) + 5}, 0.45, kBlack);
   }
-  const double xs = nice_step(c.x1 - c.x0, x_ticks);
-  for (double v = std::ceil(c.x0 / xs - 1e-9) * xs; v <= c.x1 + 1e-9 * xs; v += xs) {
+  const double xs = nice_step(c.x1 - c.x0, std::max(1, x_ticks));
+  for (double v = std::ceil(c.x0 / xs - 1e-9) * xs; x_ticks > 0 && v <= c.x1 + 1e-9 * xs; v += xs) {
     cv::line(img, {c.x(v), top}, {c.x(v), bottom}, kLightGrey, 1);
     cv::line(img, {c.x(v), bottom}, {c.x(v), bottom + 5}, kBlack, 1);
     text_centered(img, fmt(v, xs < 1 ? 1 : 0), {c.x(v), bottom + 22}, 0.45, kBlack);

@@ -39,8 +39,8 @@ struct Chart {
   int y(double v) const;
 };
 
-/// Grid lines and ticks every nice step (about `x_ticks`, `y_ticks` of them), the frame, the axis labels
-/// and the title above.
+/// Grid lines and ticks every nice step (about `x_ticks`, `y_ticks` of them; x_ticks 0: none along x),
+/// the frame, the axis labels and the title above.
 void draw_frame(cv::Mat& img, const Chart& c, const std::string& x_label, const std::string& y_label,
                 const std::string& title, int x_ticks = 10, int y_ticks = 5);
 

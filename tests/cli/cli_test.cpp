@@ -737,6 +737,16 @@ TEST_CASE("table prints batch files as one Markdown row each, under the name of 
   CHECK(reference[5] == "0 (0.0 %)");
   CHECK(reference[6] == "0 (0.0 %)");
   CHECK(reference[11] == "- / - s");
+  // --plot: the same table, and the share of correct trials as bars.
+  const fs::path png = dir / "correct.png";
+  const Run p = run("table '" + (dir / "ours").string() + "' '" + (dir / "thesis").string() + "' --plot '" +
+                        png.string() + "'",
+                    false);
+  REQUIRE(p.status == 0);
+  CHECK(lines_of(p.out).size() == 4);
+  CHECK(cv::imread(png.string()).size() == cv::Size(1200, 600));
+  const Run pivot = run("table '" + (dir / "ours").string() + "' --pivot --plot '" + png.string() + "'", false);
+  CHECK(pivot.status == 2);
   fs::remove_all(dir);
 }
 
