@@ -4,7 +4,8 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # `reorient trials` and what it shares with `merge`, `table`, `simulate` and the peer programs
 # (examples/peers): the world options and the batch JSON.
-add_library(reorient_cli_trials STATIC cli/trials_command.cpp cli/world_options.cpp cli/batch_json.cpp)
+add_library(reorient_cli_trials STATIC cli/trials_command.cpp cli/world_options.cpp cli/batch_json.cpp
+  cli/exit_code.cpp)
 add_library(reorient::cli_trials ALIAS reorient_cli_trials)
 target_include_directories(reorient_cli_trials PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reorient_cli_trials PUBLIC reorient::trials CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -16,6 +16,10 @@ namespace reorient::cli {
 /// Exit codes shared by every subcommand.
 enum ExitCode : int { kOk = 0, kFailure = 1, kBadInput = 2 };
 
+/// Runs a parsed command and turns what it throws into the exit code, the message on stderr after
+/// `program`: bad input (InputError, InvalidArgument) 2, anything else 1 as an internal error.
+int exit_code_of(const std::string& program, const std::function<int()>& run);
+
 /// Adds `reorient analyze` to `app`; the returned function runs it once the command line is parsed.
 std::function<int()> add_analyze_command(CLI::App& app);
 

@@ -1,11 +1,9 @@
 // reorient: the library's command-line front end (docs/map-analysis.md, docs/trials.md, docs/calibration.md).
-#include <iostream>
 
 #include <CLI/CLI.hpp>
 #include <glog/logging.h>
 
 #include "cli/commands.hpp"
-#include "reorient/error.hpp"
 
 int main(int argc, char** argv) {
   using namespace reorient::cli;
@@ -34,7 +32,7 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kBadInput;
   }
-  try {
+  return exit_code_of("reorient", [&]() -> int {
     if (app.got_subcommand("analyze")) return analyze();
     if (app.got_subcommand("trials")) return trials();
     if (app.got_subcommand("merge")) return merge();
@@ -43,15 +41,6 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("simulate")) return simulate();
     if (app.got_subcommand("replay")) return replay();
     if (app.got_subcommand("calibrate")) return calibrate();
-  } catch (const reorient::InputError& e) {
-    std::cerr << "reorient: " << e.what() << "\n";
-    return kBadInput;
-  } catch (const reorient::InvalidArgument& e) {
-    std::cerr << "reorient: " << e.what() << "\n";
-    return kBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "reorient: internal error: " << e.what() << "\n";
     return kFailure;
-  }
-  return kFailure;
+  });
 }

@@ -10,6 +10,7 @@
 namespace reorient::plots::drawing {
 
 const cv::Scalar kBlack{0, 0, 0}, kWhite{255, 255, 255}, kGrey{150, 150, 150}, kLightGrey{225, 225, 225};
+const cv::Scalar kTrainingShade{245, 238, 230};
 
 namespace {
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
@@ -66,6 +67,12 @@ void legend_entry(cv::Mat& img, cv::Point at, const cv::Scalar& c, const std::st
   if (dot) cv::circle(img, {at.x + 12, at.y - 5}, 4, c, cv::FILLED, cv::LINE_AA);
   else cv::line(img, {at.x, at.y - 5}, {at.x + 24, at.y - 5}, c, 3, cv::LINE_AA);
   text(img, label, {at.x + 32, at.y}, 0.5, kBlack);
+}
+
+void legend_training(cv::Mat& img, cv::Point at) {
+  cv::rectangle(img, {at.x, at.y - 12}, {at.x + 24, at.y}, kTrainingShade, cv::FILLED);
+  cv::rectangle(img, {at.x, at.y - 12}, {at.x + 24, at.y}, kGrey, 1);
+  text(img, "training phase", {at.x + 32, at.y}, 0.5, kBlack);
 }
 
 int Chart::x(double v) const {

@@ -28,6 +28,12 @@ double nice_step(double span, int target);
 
 void dashed_vline(cv::Mat& img, int x, int y0, int y1, const cv::Scalar& c, int thick);
 
+/// The shade of a chart's training phase (the pose trusted, §4.3).
+extern const cv::Scalar kTrainingShade;
+
+/// The legend entry of that shade: a framed swatch and "training phase".
+void legend_training(cv::Mat& img, cv::Point at);
+
 /// A legend line (or dot) in colour c and its label to the right.
 void legend_entry(cv::Mat& img, cv::Point at, const cv::Scalar& c, const std::string& label, bool dot = false);
 

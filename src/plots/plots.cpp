@@ -43,7 +43,7 @@ cv::Mat plot_confidence_history(const std::vector<Frame>& records, const std::st
 
   // Training phase shaded: there the pose is trusted and the controller does not run (§4.3).
   const double tb = std::min(std::max(0.0, t0), t1);
-  cv::rectangle(img, {X(t0), top}, {X(tb), top + ph}, cv::Scalar(245, 238, 230), cv::FILLED);
+  cv::rectangle(img, {X(t0), top}, {X(tb), top + ph}, kTrainingShade, cv::FILLED);
   draw_frame(img, chart, "time from the start of the trial phase [s]", "fused confidence c_m", title);
 
   // The curves: only where the feature reported evidence (the controller ignores the rest).
@@ -89,9 +89,7 @@ cv::Mat plot_confidence_history(const std::vector<Frame>& records, const std::st
   ly += 24;
   legend_entry(img, {lx, ly}, kPurge, "purge command");
   ly += 24;
-  cv::rectangle(img, {lx, ly - 12}, {lx + 24, ly}, cv::Scalar(245, 238, 230), cv::FILLED);
-  cv::rectangle(img, {lx, ly - 12}, {lx + 24, ly}, kGrey, 1);
-  text(img, "training phase", {lx + 32, ly}, 0.5, kBlack);
+  legend_training(img, {lx, ly});
   ly += 24;
   text(img, "gaps: no evidence", {lx, ly}, 0.5, kGrey);
   return img;

@@ -44,8 +44,7 @@ cv::Mat plot_series(const std::vector<Series>& series, const SeriesChart& chart)
   cv::Mat img(H, W, CV_8UC3, kWhite);
   const Chart c{cv::Rect(left, top, W - left - right, H - top - bottom), x0, x1, y0, y1};
   if (chart.shade_negative_x && x0 < 0)
-    cv::rectangle(img, {c.x(x0), top}, {c.x(std::min(0.0, x1)), top + c.area.height}, cv::Scalar(245, 238, 230),
-                  cv::FILLED);
+    cv::rectangle(img, {c.x(x0), top}, {c.x(std::min(0.0, x1)), top + c.area.height}, kTrainingShade, cv::FILLED);
   draw_frame(img, c, chart.x_label, chart.y_label, chart.title);
   if (chart.shade_negative_x && x0 < 0 && x1 > 0) dashed_vline(img, c.x(0), top, top + c.area.height, kBlack, 2);
 
@@ -61,13 +60,8 @@ cv::Mat plot_series(const std::vector<Series>& series, const SeriesChart& chart)
     }
     legend_entry(img, {left + c.area.width + 15, top + 20 + 24 * static_cast<int>(k)}, colour, s.label);
   }
-  if (chart.shade_negative_x && x0 < 0) {
-    const int ly = top + 20 + 24 * static_cast<int>(series.size());
-    const int lx = left + c.area.width + 15;
-    cv::rectangle(img, {lx, ly - 12}, {lx + 24, ly}, cv::Scalar(245, 238, 230), cv::FILLED);
-    cv::rectangle(img, {lx, ly - 12}, {lx + 24, ly}, kGrey, 1);
-    text(img, "training phase", {lx + 32, ly}, 0.5, kBlack);
-  }
+  if (chart.shade_negative_x && x0 < 0)
+    legend_training(img, {left + c.area.width + 15, top + 20 + 24 * static_cast<int>(series.size())});
   return img;
 }
 

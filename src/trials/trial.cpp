@@ -397,9 +397,10 @@ class Run {
   /// The reference MCL alone, without a symmetry-breaking feature: the belief the localization would hold
   /// without this library (the `--features none` rows). It never commands.
   const LocalizationCycle<double>& localize_only(const LocalizationFrame<double>& in) {
-    bare_ = LocalizationCycle<double>{};
+    // Only the estimate changes: the decision and the evidence stay the empty ones bare_ was made with.
     if (peer_) {
       if constexpr (std::is_same_v<typename Site::Percepts, SplPercepts<double>>) peer_->step(in.odometry, percepts_);
+      bare_.estimate = {};
       bare_.estimate.pose = peer_->estimate();
       bare_.estimate.weight = 1;
       return bare_;

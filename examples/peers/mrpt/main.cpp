@@ -1,13 +1,10 @@
 // reorient_peer_mrpt: `reorient trials` with MRPT's localization in place of the reference MCL and no
 // symmetry-breaking feature (docs/experiments.md, "Beside MRPT"). Same options, scenarios, seeds and JSON
 // as `reorient trials`, whose batches it sits beside; "localization": "mrpt" in the JSON.
-#include <iostream>
-
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.hpp"
 #include "mrpt_localization.hpp"
-#include "reorient/error.hpp"
 
 int main(int argc, char** argv) {
   using namespace reorient::cli;
@@ -20,16 +17,5 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : kBadInput;
   }
-  try {
-    return trials();
-  } catch (const reorient::InputError& e) {
-    std::cerr << "reorient_peer_mrpt: " << e.what() << "\n";
-    return kBadInput;
-  } catch (const reorient::InvalidArgument& e) {
-    std::cerr << "reorient_peer_mrpt: " << e.what() << "\n";
-    return kBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "reorient_peer_mrpt: internal error: " << e.what() << "\n";
-    return kFailure;
-  }
+  return exit_code_of("reorient_peer_mrpt", trials);
 }
