@@ -33,7 +33,8 @@ reorient_test(belief_tests LIBS reorient::core reorient::sim_percepts SOURCES
   belief/mcl_models_test.cpp
   belief/mcl_test.cpp
   belief/mcl_tracking_test.cpp
-  belief/outlier_mixture_test.cpp)
+  belief/outlier_mixture_test.cpp
+  belief/distance_grid_test.cpp)
 
 reorient_test(symmetry_tests LIBS reorient::symmetry ${OpenCV_LIBS} SOURCES
   symmetry/map_model_test.cpp

@@ -42,9 +42,13 @@ struct Reader {
     fn(nested);
   }
   // Present (a mapping, possibly empty `{}`) = on: the component starts from its defaults unless it was
-  // on already; absent = left as it is.
+  // on already; `false` = off (what `--set` needs to take one out of a file); absent = left as it is.
   template <class F, class O>
   void component(const char* key, F&& fn, O&& value) {
+    if (fields.is_false(key)) {
+      value.reset();
+      return;
+    }
     if (!fields.has(key)) return;
     if (!value) value.emplace();
     Reader nested{fields.sub(key)};
@@ -270,7 +274,7 @@ RobotConfig with_settings(RobotConfig config, const std::vector<std::string>& se
       map[*k] = doc;
       doc = map;
     }
-    YamlFields fields(doc, source + " '" + kv + "'");
+    YamlFields fields(doc, source + " '" + kv + "'", "", false);
     read_robot_config(fields, config);
     fields.finish();
   }

@@ -20,6 +20,7 @@ struct YamlFields::State {
     bool known{false};
   };
   std::string source;
+  bool positions{true};  // false: the text was not written by a person (a --set value), no line:column
   std::string path;
   YAML::Mark mark;  // of the mapping itself, for errors about it as a whole
   std::vector<Entry> entries;
@@ -29,9 +30,9 @@ struct YamlFields::State {
 
 namespace {
 
-std::string position(const std::string& source, const YAML::Mark& mark) {
-  if (mark.is_null()) return source;
-  return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+std::string position(const YamlFields::State& state, const YAML::Mark& mark) {
+  if (!state.positions || mark.is_null()) return state.source;
+  return state.source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
 }
 
 const char* type_name(const YAML::Node& node) {
@@ -56,28 +57,29 @@ bool plain_scalar(const YAML::Node& node) { return node.IsScalar() && node.Tag()
 
 }  // namespace
 
-YamlFields::YamlFields(const YAML::Node& map, std::string source, std::string path)
+YamlFields::YamlFields(const YAML::Node& map, std::string source, std::string path, bool positions)
     : state_(std::make_shared<State>()) {
   state_->source = std::move(source);
+  state_->positions = positions;
   state_->path = std::move(path);
   state_->mark = map.IsDefined() ? map.Mark() : YAML::Mark::null_mark();
   if (!map.IsDefined() || map.IsNull()) return;
   if (!map.IsMap()) {
-    throw InputError(position(state_->source, map.Mark()) + ": " +
+    throw InputError(position(*state_, map.Mark()) + ": " +
                      (state_->path.empty() ? std::string("document") : state_->path) + ": expected a mapping, got " +
                      type_name(map) + (map.IsScalar() ? " '" + map.Scalar() + "'" : std::string()));
   }
   for (auto it = map.begin(); it != map.end(); ++it) {
     const YAML::Node key = it->first;
     if (!key.IsScalar()) {
-      throw InputError(position(state_->source, key.Mark()) + ": " +
+      throw InputError(position(*state_, key.Mark()) + ": " +
                        (state_->path.empty() ? std::string("document") : state_->path) +
                        ": keys must be plain names, got " + type_name(key));
     }
     for (const State::Entry& e : state_->entries) {
       if (e.key == key.Scalar()) {
-        throw InputError(position(state_->source, key.Mark()) + ": " + key_path(e.key.c_str()) +
-                         ": duplicate key (first at " + position(state_->source, e.key_node.Mark()) + ")");
+        throw InputError(position(*state_, key.Mark()) + ": " + key_path(e.key.c_str()) +
+                         ": duplicate key (first at " + position(*state_, e.key_node.Mark()) + ")");
       }
     }
     state_->entries.push_back(State::Entry{key.Scalar(), key, it->second, false});
@@ -104,6 +106,11 @@ const YAML::Node* YamlFields::find(const char* key) {
 
 bool YamlFields::has(const char* key) { return find(key) != nullptr; }
 
+bool YamlFields::is_false(const char* key) {
+  const YAML::Node* node = find(key);
+  return node && plain_scalar(*node) && node->Scalar() == "false";
+}
+
 void YamlFields::fail(const YAML::Node& node, const std::string& path, const std::string& what,
                       const std::string& text) const {
   // An empty value (`key:`) has no mark of its own in some yaml-cpp versions; report the key instead.
@@ -112,7 +119,7 @@ void YamlFields::fail(const YAML::Node& node, const std::string& path, const std
     for (const State::Entry& e : state_->entries)
       if (path == key_path(e.key.c_str())) mark = e.key_node.Mark();
   }
-  std::string message = position(state_->source, mark) + ": " + path + ": " + what;
+  std::string message = position(*state_, mark) + ": " + path + ": " + what;
   if (node.IsScalar()) {
     message += ", got '" + text + "'";
   } else if (text.empty()) {
@@ -130,8 +137,8 @@ YamlFields& YamlFields::get_allow_infinite(const char* key, double& value) {
 
 YamlFields YamlFields::sub(const char* key) {
   const YAML::Node* node = find(key);
-  YamlFields child = node ? YamlFields(*node, state_->source, key_path(key))
-                          : YamlFields(YAML::Node(), state_->source, key_path(key));
+  YamlFields child = node ? YamlFields(*node, state_->source, key_path(key), state_->positions)
+                          : YamlFields(YAML::Node(), state_->source, key_path(key), state_->positions);
   state_->children.push_back(child.state_);
   return child;
 }
@@ -144,7 +151,7 @@ void YamlFields::finish() const {
       if (known.find("'" + k + "'") != std::string::npos) continue;
       known += (known.empty() ? "'" : ", '") + k + "'";
     }
-    throw InputError(position(state_->source, e.key_node.Mark()) + ": " + key_path(e.key.c_str()) +
+    throw InputError(position(*state_, e.key_node.Mark()) + ": " + key_path(e.key.c_str()) +
                      ": unknown key" + (known.empty() ? std::string(" (no keys are read here)")
                                                       : " (known here: " + known + ")"));
   }

@@ -24,7 +24,10 @@ cv::Mat plot_bars(const BarChart& c) {
       REORIENT_CHECK(std::isnan(v) || (v >= 0 && v <= c.y_max), "plot_bars: group '", c.groups[g], "': value ", v,
                      " outside [0, ", c.y_max, "]");
   }
-  const int W = 1200, H = 600, left = 80, right = 170, top = 60, bottom = 110;
+  // The legend sits right of the chart: as wide as its longest entry.
+  int legend_w = 0;
+  for (const std::string& s : c.series) legend_w = std::max(legend_w, legend_entry_width(s));
+  const int W = 1200, H = 600, left = 80, right = std::max(170, legend_w + 30), top = 60, bottom = 110;
   cv::Mat img(H, W, CV_8UC3, kWhite);
   const Chart chart{cv::Rect(left, top, W - left - right, H - top - bottom), 0.0, static_cast<double>(c.groups.size()),
                     0.0, c.y_max};

@@ -63,6 +63,11 @@ void dashed_vline(cv::Mat& img, int x, int y0, int y1, const cv::Scalar& c, int 
   for (int y = y0; y < y1; y += 10) cv::line(img, {x, y}, {x, std::min(y + 6, y1)}, c, thick, cv::LINE_AA);
 }
 
+int legend_entry_width(const std::string& label) {
+  int base = 0;
+  return 32 + cv::getTextSize(label, kFont, 0.5, 1, &base).width;
+}
+
 void legend_entry(cv::Mat& img, cv::Point at, const cv::Scalar& c, const std::string& label, bool dot) {
   if (dot) cv::circle(img, {at.x + 12, at.y - 5}, 4, c, cv::FILLED, cv::LINE_AA);
   else cv::line(img, {at.x, at.y - 5}, {at.x + 24, at.y - 5}, c, 3, cv::LINE_AA);

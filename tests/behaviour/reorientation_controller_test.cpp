@@ -492,6 +492,32 @@ TEMPLATE_TEST_CASE("The evidence injection gate maps to the winning twin and vet
   }
 }
 
+TEST_CASE("The estimate injection gate puts every hypothesis on its twin nearest the estimate",
+          "[behaviour][injection]") {
+  rc::prop("g_m·H is at least as near the estimate as every other twin of H, and nothing is vetoed", [] {
+    const int n = *rc::gen::inRange(1, 9);
+    const SymmetryGroupd group(n, Eigen::Vector2d(*rc::gen::inRange(-20, 21) / 10.0, *rc::gen::inRange(-20, 21) / 10.0));
+    const auto pose = [] {
+      return Pose2d(*rc::gen::inRange(-500, 501) / 100.0, *rc::gen::inRange(-400, 401) / 100.0,
+                    *rc::gen::inRange(-314, 315) / 100.0);
+    };
+    const Pose2d estimate = pose(), hypothesis = pose();
+    const PoseMetric<double> metric;
+    const EstimateInjectionGate<double> gate(group, estimate);
+    const std::optional<int> m = gate(hypothesis);
+    RC_ASSERT(m.has_value());
+    RC_ASSERT(*m >= 0 && *m < n);
+    const double chosen = metric(group.apply(*m, hypothesis), estimate);
+    for (int k = 0; k < n; ++k) RC_ASSERT(chosen <= metric(group.apply(k, hypothesis), estimate) + 1e-12);
+  });
+  // The SPL field: a hypothesis near the estimate's twin is moved next to the estimate.
+  const SymmetryGroupd field(2, Eigen::Vector2d::Zero());
+  const Pose2d estimate(2, 0.5, 3), near_estimate(2.2, 0.4, 2.9);
+  const EstimateInjectionGate<double> gate(field, estimate);
+  CHECK(gate(near_estimate) == std::optional<int>(0));
+  CHECK(gate(field.apply(1, near_estimate)) == std::optional<int>(1));
+}
+
 TEMPLATE_TEST_CASE("The goal-region injection gate follows twin_by_regions", "[behaviour][injection]", float,
                    double) {
   using S = TestType;

@@ -370,6 +370,38 @@ TEST_CASE("reorienting localization - relearn_background refuses a bad view or c
   require_same_model(rig.loc.feature().model(), k.trained);
 }
 
+TEST_CASE("reorienting localization - without the goal's identity, estimate_twin_injection keeps the twin",
+          "[behaviour][reorienting]") {
+  // The belief starts on the twin and the robot sees the goal ahead: ungated sensor resetting injects
+  // the goal sighting's hypotheses on both twins, so weight reaches the true side without any evidence;
+  // with the component every injected hypothesis lands on the estimate's twin.
+  const auto twin_weight_after = [](bool component) {
+    ReorientingLocalizationParams<double> p;
+    if (component) p.controller.estimate_twin_injection.emplace();
+    p.controller.flip_threshold = 1.0;  // no commands: what is measured is the injection alone
+    p.controller.purge_threshold = 1.0;
+    Rig rig(p);
+    rig.truth = Pose2d(1.5, 0.0, 0.0);  // facing the +x goal from the middle of the half
+    rig.loc.localization().initialize_around(rig.group().apply(1, rig.truth), 0.05, 0.03, rig.mcl_rng);
+    double most = 0;
+    for (int i = 0; i < 40; ++i) {
+      rig.step(false);
+      const Pose2d est = rig.loc.localization().estimate().pose;
+      double off = 0;
+      for (const auto& q : rig.loc.localization().particles())
+        if (rig.group().closest_element(q.pose, est) != 0) off += q.weight;
+      most = std::max(most, off);
+    }
+    return std::pair<double, bool>(most, rig.estimate_on_true_side());
+  };
+  const auto [ungated, ungated_right] = twin_weight_after(false);
+  const auto [kept, kept_right] = twin_weight_after(true);
+  CHECK(ungated > 0.01);
+  CHECK(kept == 0.0);
+  CHECK_FALSE(kept_right);  // only a command may change the twin
+  (void)ungated_right;
+}
+
 TEST_CASE("reorienting localization - the goal-confidence gate needs goal regions and reports their confidences",
           "[behaviour][reorienting]") {
   ReorientingLocalizationParams<double> p;

@@ -7,15 +7,17 @@
 
 namespace reorient::bench {
 
-/// Benchmark name (without its arguments) → the name of its baseline.
-inline std::map<std::string, std::string>& named_baselines() {
-  static std::map<std::string, std::string> m;
+/// Benchmark name (without its arguments) → the names of its baselines (one ratio printed per baseline).
+inline std::multimap<std::string, std::string>& named_baselines() {
+  static std::multimap<std::string, std::string> m;
   return m;
 }
 
-/// Registers `baseline` as the baseline of `benchmark` (a namespace-scope constant in the benchmark's file).
+/// Registers `baseline` as a baseline of `benchmark` (a namespace-scope constant in the benchmark's file).
 struct NamedBaseline {
-  NamedBaseline(const std::string& benchmark, const std::string& baseline) { named_baselines()[benchmark] = baseline; }
+  NamedBaseline(const std::string& benchmark, const std::string& baseline) {
+    named_baselines().emplace(benchmark, baseline);
+  }
 };
 
 }  // namespace reorient::bench

@@ -12,13 +12,16 @@
 
 namespace {
 
-/// "BM_Orbit/12" → "BM_OrbitBaseline/12": every benchmark X has its floor in XBaseline with the same args,
-/// unless it names another (baselines.hpp).
-std::string baseline_of(const std::string& name) {
+/// "BM_Orbit/12" → {"BM_OrbitBaseline/12"}: every benchmark X has its floor in XBaseline with the same
+/// args, unless it names others (baselines.hpp).
+std::vector<std::string> baselines_of(const std::string& name) {
   const auto slash = name.find('/');
   const std::string head = name.substr(0, slash), tail = slash == std::string::npos ? "" : name.substr(slash);
-  const auto named = reorient::bench::named_baselines().find(head);
-  return (named != reorient::bench::named_baselines().end() ? named->second : head + "Baseline") + tail;
+  const auto [first, last] = reorient::bench::named_baselines().equal_range(head);
+  if (first == last) return {head + "Baseline" + tail};
+  std::vector<std::string> out;
+  for (auto it = first; it != last; ++it) out.push_back(it->second + tail);
+  return out;
 }
 
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -33,9 +36,11 @@ class RatioReporter : public benchmark::ConsoleReporter {
     std::printf("\nratios to the baseline measured in this run (CPU time):\n");
     for (const auto& [name, t] : times_) {
       if (name.find("Baseline") != std::string::npos) continue;
-      const auto base = times_.find(baseline_of(name));
-      if (base == times_.end() || base->second <= 0) continue;
-      std::printf("  %-40s %8.2f x %s\n", name.c_str(), t / base->second, base->first.c_str());
+      for (const std::string& baseline : baselines_of(name)) {
+        const auto base = times_.find(baseline);
+        if (base == times_.end() || base->second <= 0) continue;
+        std::printf("  %-40s %8.2f x %s\n", name.c_str(), t / base->second, base->first.c_str());
+      }
     }
   }
 

@@ -1,7 +1,9 @@
 // One step of the reference MCL on the SPL field with a field-line percept of 60 points (3 cm noise), at
 // 1000 and 5000 particles (BM_MclLineStep), against the step's likelihood evaluations alone
 // (BM_MclLineStepBaseline: N evaluations of the same percept): what prediction, weighting, resampling,
-// injection and the estimate add on top of the sensor model.
+// injection and the estimate add on top of the sensor model. BM_MclGridLineStep is the same step with the
+// sensor model's line_distance_grid component (2 cm cells), against the exact step and against its own
+// likelihoods (BM_MclGridLineStepBaseline).
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -12,6 +14,7 @@
 #include "reorient/belief/mcl/spl_percepts.hpp"
 #include "reorient/belief/mcl/spl_sensor_model.hpp"
 #include "reorient/world/spl_field.hpp"
+#include "baselines.hpp"
 #include "line_percept.hpp"
 
 namespace {
@@ -21,12 +24,15 @@ using reorient::bench::kTruth;
 using reorient::bench::line_percept;
 using Mcl = MonteCarloLocalization<double, OdometryMotionModel<double>, SplSensorModel<double>>;
 
-void BM_MclLineStep(benchmark::State& state) {
+const bench::NamedBaseline kGridAgainstExact("BM_MclGridLineStep", "BM_MclLineStep");
+const bench::NamedBaseline kGridAgainstItsLikelihoods("BM_MclGridLineStep", "BM_MclGridLineStepBaseline");
+
+void line_step(benchmark::State& state, const SplSensorParams<double>& sensor) {
   const SplFieldModel<double> field(SplFieldDimensions::spl_2012());
   const SplPercepts<double> z = line_percept(field);
   MclParams<double> params;
   params.particle_count = static_cast<std::size_t>(state.range(0));
-  Mcl mcl(OdometryMotionModel<double>(), SplSensorModel<double>(field), field.symmetry_group(), params);
+  Mcl mcl(OdometryMotionModel<double>(), SplSensorModel<double>(field, sensor), field.symmetry_group(), params);
   std::mt19937 rng(2);
   mcl.initialize_around(kTruth, 0.3, 0.1, rng);
   for (auto _ : state) {
@@ -35,28 +41,45 @@ void BM_MclLineStep(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
+
+void BM_MclLineStep(benchmark::State& state) { line_step(state, {}); }
 BENCHMARK(BM_MclLineStep)->Arg(1000)->Arg(5000)->Unit(benchmark::kMicrosecond);
 
-void BM_MclLineStepBaseline(benchmark::State& state) {
+void BM_MclGridLineStep(benchmark::State& state) {
+  SplSensorParams<double> sensor;
+  sensor.line_distance_grid.emplace();
+  line_step(state, sensor);
+}
+BENCHMARK(BM_MclGridLineStep)->Arg(1000)->Arg(5000)->Unit(benchmark::kMicrosecond);
+
+void line_likelihoods(benchmark::State& state, const SplSensorParams<double>& sensor_params) {
   const SplFieldModel<double> field(SplFieldDimensions::spl_2012());
   const SplPercepts<double> z = line_percept(field);
-  const SplSensorModel<double> sensor(field);
+  const SplSensorModel<double> sensor(field, sensor_params);
   // The poses the step weighs: the filter's particles after a few steps from the same start.
   MclParams<double> params;
   params.particle_count = static_cast<std::size_t>(state.range(0));
-  Mcl mcl(OdometryMotionModel<double>(), SplSensorModel<double>(field), field.symmetry_group(), params);
+  Mcl mcl(OdometryMotionModel<double>(), sensor, field.symmetry_group(), params);
   std::mt19937 rng(2);
   mcl.initialize_around(kTruth, 0.3, 0.1, rng);
   for (int k = 0; k < 10; ++k) mcl.step(Pose2d(0.01, 0.0, 0.0), z, rng);
   std::vector<Pose2d> poses;
   for (const auto& p : mcl.particles()) poses.push_back(p.pose);
+  std::vector<double> ll(poses.size());
   for (auto _ : state) {
-    double sum = 0;
-    for (const Pose2d& p : poses) sum += sensor.log_likelihood(p, z);
-    benchmark::DoNotOptimize(sum);
+    sensor.log_likelihoods(poses.size(), [&](std::size_t i) -> const Pose2d& { return poses[i]; }, z, ll.data());
+    benchmark::DoNotOptimize(ll.data());
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
+void BM_MclLineStepBaseline(benchmark::State& state) { line_likelihoods(state, {}); }
 BENCHMARK(BM_MclLineStepBaseline)->Arg(1000)->Arg(5000)->Unit(benchmark::kMicrosecond);
+
+void BM_MclGridLineStepBaseline(benchmark::State& state) {
+  SplSensorParams<double> sensor;
+  sensor.line_distance_grid.emplace();
+  line_likelihoods(state, sensor);
+}
+BENCHMARK(BM_MclGridLineStepBaseline)->Arg(1000)->Arg(5000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

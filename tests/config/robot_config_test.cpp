@@ -20,6 +20,7 @@
 #include "reorient/features/room_awareness/twin_likelihood.hpp"
 
 using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
 using reorient::InputError;
 using reorient::RobotConfig;
 using reorient::TrainingGuardParams;
@@ -135,6 +136,7 @@ RobotConfig random_valid_config() {
   c.sensor.off_carpet_log_likelihood = *rc::gen::element(0.0, -kInf) - in(0.0, 100.0);
   c.sensor.circle_candidate_headings = 2 * in(0, 50);
   c.sensor.max_candidate_intersections = *rc::gen::arbitrary<std::size_t>();
+  if (*rc::gen::arbitrary<bool>()) c.sensor.line_distance_grid = reorient::DistanceGridParams<double>{in(0.001, 1.0), in(0.0, 100.0)};
 
   c.perception.projection.max_incidence = in(0.01, kPi);
   c.perception.histogram.thresholds.c1 = in(-128, 0);
@@ -241,7 +243,7 @@ TEST_CASE("Random valid configurations round-trip through to_yaml exactly", "[co
   });
 }
 
-TEST_CASE("Our configuration file is the library default with four components on", "[config][robot_config]") {
+TEST_CASE("Our configuration file is the library default with five components on", "[config][robot_config]") {
   const RobotConfig ours = reorient::load_robot_config(REORIENT_SOURCE_DIR "/examples/spl_nao/config/ours.yaml");
   const auto* ours_contrast = ours.room_awareness.components.get<TwinContrastParams<double>>();
   REQUIRE(ours_contrast);
@@ -255,6 +257,7 @@ TEST_CASE("Our configuration file is the library default with four components on
   expected.room_awareness.components.set(contrast);
   expected.room_awareness.components.set(TrainingGuardParams<double>{0.15, 10});
   expected.controller.ambiguity_pause.emplace();
+  expected.controller.estimate_twin_injection.emplace();
   CHECK(ours == expected);
   // Written out, an empty component is `{}` and an absent one is not there at all.
   const std::string text = reorient::to_yaml(ours);
@@ -425,7 +428,7 @@ TEST_CASE("Settings apply in order, a later one winning, and leave the rest of t
   CHECK(reorient::with_settings(expected, {}, "--set") == expected);
 }
 
-TEST_CASE("A component's key as a setting switches the component on and keeps it as it was when on",
+TEST_CASE("A component's key as a setting switches the component on (keeping it as it was when on) or, false, off",
           "[config][robot_config][settings]") {
   const RobotConfig on = reorient::with_settings(RobotConfig{}, {"room_awareness.twin_contrast={}"}, "--set");
   const auto* contrast = on.room_awareness.components.get<TwinContrastParams<double>>();
@@ -445,6 +448,16 @@ TEST_CASE("A component's key as a setting switches the component on and keeps it
   const RobotConfig paused = reorient::with_settings(RobotConfig{}, {"controller.ambiguity_pause={}"}, "--set");
   CHECK(paused.controller.ambiguity_pause);
   CHECK_FALSE(RobotConfig{}.controller.ambiguity_pause);
+  // `false` switches a component off, a quoted "false" is not a switch.
+  CHECK_FALSE(reorient::with_settings(paused, {"controller.ambiguity_pause=false"}, "--set").controller.ambiguity_pause);
+  CHECK(reorient::with_settings(gated, {"room_awareness.twin_contrast=false"}, "--set") == RobotConfig{});
+  CHECK_FALSE(reorient::with_settings(RobotConfig{}, {"controller.ambiguity_pause=false"}, "--set").controller.ambiguity_pause);
+  CHECK_THROWS_AS(reorient::with_settings(paused, {"controller.ambiguity_pause=\"false\""}, "--set"), reorient::InputError);
+  CHECK_THROWS_AS(reorient::with_settings(paused, {"controller.ambiguity_pause=true"}, "--set"), reorient::InputError);
+  const RobotConfig gridded = reorient::with_settings(RobotConfig{}, {"sensor.line_distance_grid.resolution=0.01"}, "--set");
+  REQUIRE(gridded.sensor.line_distance_grid);
+  CHECK(gridded.sensor.line_distance_grid->resolution == 0.01);
+  CHECK(gridded.sensor.line_distance_grid->margin == reorient::DistanceGridParams<double>{}.margin);
 }
 
 TEST_CASE("A malformed setting, an unknown key or a bad value is an InputError naming the setting",
@@ -464,6 +477,9 @@ TEST_CASE("A malformed setting, an unknown key or a bad value is an InputError n
              Contains("'room_awareness.filter.motion.alpha=large'") && Contains("got 'large'"));
   CHECK_THAT(settings_error({"room_awareness.filter.particles=many"}),
              Contains("room_awareness.filter.particles") && Contains("got 'many'"));
+  // A setting is no file: its message has no line and column.
+  CHECK_THAT(settings_error({"room_awareness.filter.particles=many"}),
+             StartsWith("--set 'room_awareness.filter.particles=many': room_awareness.filter.particles:"));
   CHECK_THAT(settings_error({"room_awareness.filter.motion.model=F_R"}), Contains("(allowed: about_camera"));
   CHECK_THAT(settings_error({"room_awareness.filter.motion.alpha=[1"}), Contains("is not YAML"));
   CHECK_THAT(settings_error({"room_awareness=5"}), Contains("room_awareness: expected a mapping"));

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -50,6 +51,28 @@ TEST_CASE("A bar is as high as its value, and a NaN value draws none", "[plots][
   // 60 percentage points of the 430 px axis (0 … 100) lie between the two tops.
   CHECK(std::abs((top_low - top_high) - 0.6 * 430) <= 2);
   CHECK(top_of_bar(plot_bars(one_bar(std::nan("")))) == -1);
+}
+
+TEST_CASE("The legend is as wide as its longest entry and never cut at the image's edge", "[plots][bars]") {
+  for (const std::string name : {"s", "a-rather-long-system-name", "an-even-longer-name-for-a-system-of-ours"}) {
+    INFO(name);
+    BarChart c = one_bar(50);
+    c.series = {name};
+    const cv::Mat img = plot_bars(c);
+    // The rightmost 10 columns stay white.
+    bool white = true;
+    for (int r = 0; r < img.rows; ++r)
+      for (int col = img.cols - 10; col < img.cols; ++col) white = white && img.at<cv::Vec3b>(r, col) == cv::Vec3b(255, 255, 255);
+    CHECK(white);
+    // The bar is still drawn.
+    bool bar = false;
+    for (int r = 0; r < img.rows && !bar; ++r)
+      for (int col = 0; col < img.cols && !bar; ++col) {
+        const cv::Vec3b p = img.at<cv::Vec3b>(r, col);
+        bar = p[0] == 160 && p[1] == 110 && p[2] == 0;
+      }
+    CHECK(bar);
+  }
 }
 
 TEST_CASE("Bar tables that cannot be drawn are refused with the reason", "[plots][bars]") {

@@ -1,4 +1,4 @@
-# Our configuration: the thesis' room-awareness (thesis.yaml, the library default) with four components
+# Our configuration: the thesis' room-awareness (thesis.yaml, the library default) with five components
 # switched on by their sections —
 #  - twin_aware_motion: F^R made twin-aware: each view particle rotates about the camera of the
 #    estimate's twin it is nearest to, so the feature's confidences permute exactly with the twins;
@@ -8,6 +8,9 @@
 #  - training_guard: training rejects views that contradict established tiles, so a robot that is
 #    wrong without knowing it (kidnapped) does not overwrite the hall it has learnt;
 #  - controller.ambiguity_pause: the behaviour pauses training while the evidence is against the pose;
+#  - controller.estimate_twin_injection: without the goal's identity, sensor resetting injects each
+#    hypothesis on the estimate's own twin, so the localization no longer jumps between twins by itself
+#    and only the commands change the twin;
 # and the teammates' ball fused in by the SPL/NAO example (team_ball). Keys not listed keep the library
 # defaults (docs/configuration.md).
 #
@@ -39,5 +42,6 @@ room_awareness:
     injection_rate: 0.01
 controller:
   ambiguity_pause: {}      # no training while the evidence is against the pose
+  estimate_twin_injection: {}  # goal unknown: sensor resetting keeps the estimate's twin
 team_ball:
   sigma: 0.5           # m, own minus teammate's world ball position, both errors together

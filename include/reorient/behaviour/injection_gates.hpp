@@ -3,9 +3,10 @@
 /// The injection gates of thesis §3.6.2: a landmark sighting proposes a hypothesis H, but every twin
 /// g_m·H explains the sighting equally well; a gate says which twin to inject (m) or vetoes it (nullopt).
 ///
-/// Two gates: EvidenceInjectionGate from the fused evidence (SymmetryEvidence, thresholds from
+/// Three gates: EvidenceInjectionGate from the fused evidence (SymmetryEvidence, thresholds from
 /// ReorientationControllerParams), RegionInjectionGate from the room-awareness' goal confidences
-/// (twin_by_regions on cylinder view regions). Both are small value types convertible to
+/// (twin_by_regions on cylinder view regions), and EstimateInjectionGate, which keeps every hypothesis on
+/// the estimate's twin (for a robot without the goal's identity). All are small value types convertible to
 /// MonteCarloLocalization::InjectionHook, std::function<std::optional<int>(const Pose2<S>&)>; they capture
 /// this cycle's evidence, so build a new one per cycle (injection_gate()) and pass it to
 /// set_injection_hook before the filter's update. Header-only, Eigen and std only.
@@ -92,6 +93,24 @@ class EvidenceInjectionGate {
   SymmetryGroup<Scalar> group_;
   PoseMetric<Scalar> metric_;
   std::optional<Pose2<Scalar>> target_;
+};
+
+/// The gate of estimate_twin_injection (estimate_twin_injection.hpp): every hypothesis is injected as its
+/// twin nearest `estimate` (under `metric`), never vetoed.
+template <class Scalar>
+class EstimateInjectionGate {
+ public:
+  EstimateInjectionGate(SymmetryGroup<Scalar> group, const Pose2<Scalar>& estimate, const PoseMetric<Scalar>& metric = {})
+      : group_(std::move(group)), estimate_(estimate), metric_(metric) {}
+
+  std::optional<int> operator()(const Pose2<Scalar>& hypothesis) const {
+    return group_.closest_element(hypothesis, estimate_, metric_);
+  }
+
+ private:
+  SymmetryGroup<Scalar> group_;
+  Pose2<Scalar> estimate_;
+  PoseMetric<Scalar> metric_;
 };
 
 /// The gate of twin_by_regions() (goal confidences, §3.6.2) as a function object: the camera of

@@ -25,6 +25,7 @@
 #include <optional>
 
 #include "reorient/behaviour/ambiguity_pause.hpp"
+#include "reorient/behaviour/estimate_twin_injection.hpp"
 #include "reorient/enum_names.hpp"
 #include "reorient/error.hpp"
 #include "reorient/features/confidence_calibration.hpp"
@@ -87,6 +88,9 @@ struct ReorientationControllerParams {
   /// so that the thresholds are probabilities of being at the twin. Absent, the rules read the fused
   /// evidence as it comes.
   std::optional<ConfidenceCalibrationParams<Scalar>> confidence_calibration;
+  /// Without the goal's identity, inject each sensor-resetting hypothesis on its twin nearest the
+  /// estimate (estimate_twin_injection.hpp). Absent, hypotheses are injected as proposed (the thesis).
+  std::optional<EstimateTwinInjectionParams<Scalar>> estimate_twin_injection;
 
   /// Throws InvalidArgument naming the first bad field and its value.
   void validate() const {
@@ -119,6 +123,7 @@ struct ReorientationControllerParams {
     unit_open_closed("goal_min_fraction", goal_min_fraction);
     if (ambiguity_pause) ambiguity_pause->validate();
     if (confidence_calibration) confidence_calibration->validate();
+    if (estimate_twin_injection) estimate_twin_injection->validate();
   }
 };
 

@@ -149,9 +149,13 @@ class ReorientingLocalization {
                   "ReorientingLocalization::cycle: Mcl::step must take the odometry, these percepts and Rng");
     REORIENT_CHECK(std::isfinite(in.time), "ReorientingLocalization::cycle: time must be finite, got ", in.time);
     const SymmetryGroup<Scalar>& group = mcl_.symmetry_group();
-    if (!params_.gate_injection)
-      mcl_.clear_injection_hook();
-    else if (params_.controller.injection_gate == InjectionGateKind::goal_confidences)
+    if (!params_.gate_injection) {
+      if (params_.controller.estimate_twin_injection)
+        // The estimate as the belief is now: a caller may have replaced the belief since the last cycle.
+        mcl_.set_injection_hook(EstimateInjectionGate<Scalar>(group, mcl_.estimate().pose));
+      else
+        mcl_.clear_injection_hook();
+    } else if (params_.controller.injection_gate == InjectionGateKind::goal_confidences)
       // The goal confidences of the last update: which goal the view particles say is in view (§3.6.2).
       mcl_.set_injection_hook(injection_gate(feature_.cylinder(), group, feature_.regions(), feature_.region_fractions(),
                                              params_.controller.goal_min_fraction, in.head_yaw, in.head_pitch,

@@ -17,7 +17,9 @@
 ///
 /// Model interfaces (duck-typed, value types):
 ///  - MotionModel:  `template <class Rng> Pose2<S> sample(const Pose2<S>& pose, const Pose2<S>& delta, Rng&) const`
-///  - SensorModel:  `S log_likelihood(const Pose2<S>& pose, const Percepts&) const`, and optionally
+///  - SensorModel:  `S log_likelihood(const Pose2<S>& pose, const Percepts&) const`, optionally
+///                  `void log_likelihoods(std::size_t n, PoseAt pose_at, const Percepts&, S* out) const`
+///                  (the same for n poses at once, used by update() when present), and optionally
 ///                  `void candidate_poses(const Percepts&, std::vector<Pose2<S>>& out) const` (appends)
 ///                  for sensor resetting; without it inject() does nothing.
 /// OdometryMotionModel and SplSensorModel are the reference models.
@@ -231,6 +233,15 @@ struct HasCandidatePoses<Sensor, Percepts, Pose,
                          std::void_t<decltype(std::declval<const Sensor&>().candidate_poses(
                              std::declval<const Percepts&>(), std::declval<std::vector<Pose>&>()))>> : std::true_type {
 };
+/// Whether the sensor model weighs a whole belief at once (`log_likelihoods(n, pose_at, z, out)`).
+template <class Sensor, class Percepts, class Scalar, class = void>
+struct HasBatchLogLikelihood : std::false_type {};
+template <class Sensor, class Percepts, class Scalar>
+struct HasBatchLogLikelihood<Sensor, Percepts, Scalar,
+                             std::void_t<decltype(std::declval<const Sensor&>().log_likelihoods(
+                                 std::size_t(0), std::declval<const Pose2<Scalar>& (*)(std::size_t)>(),
+                                 std::declval<const Percepts&>(), std::declval<Scalar*>()))>>
+    : std::true_type {};
 }  // namespace detail
 
 template <class Scalar, class MotionModel, class SensorModel>
@@ -325,8 +336,15 @@ class MonteCarloLocalization {
     log_weights_.resize(particles_.size());
     const Scalar neg_inf = -std::numeric_limits<Scalar>::infinity();
     Scalar best = neg_inf;
+    // The log-likelihoods first, into log_weights_ (a sensor model may weigh the belief at once).
+    if constexpr (detail::HasBatchLogLikelihood<SensorModel, Percepts, Scalar>::value)
+      sensor_.log_likelihoods(
+          particles_.size(), [this](std::size_t i) -> const Pose& { return particles_[i].pose; }, z,
+          log_weights_.data());
+    else
+      for (std::size_t i = 0; i < particles_.size(); ++i) log_weights_[i] = sensor_.log_likelihood(particles_[i].pose, z);
     for (std::size_t i = 0; i < particles_.size(); ++i) {
-      Scalar ll = sensor_.log_likelihood(particles_[i].pose, z);
+      Scalar ll = log_weights_[i];
       if (std::isnan(ll) || ll == std::numeric_limits<Scalar>::infinity()) {
         ++status.invalid_likelihoods;
         ll = neg_inf;

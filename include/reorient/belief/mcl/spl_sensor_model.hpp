@@ -23,10 +23,18 @@
 ///
 /// The model returns log-likelihoods: a frame holds tens of percepts, and a product of factors ≥ ε
 /// underflows single precision within a few dozen of them. The filter normalises in the log domain.
+///
+/// Line points dominate the cost (tens per frame, each against every line). With the optional component
+/// `line_distance_grid` the distance to the nearest line is read from a DistanceGrid sampled once
+/// (distance_grid.hpp) and the factor from an OutlierMixtureTable; log_likelihoods() then also computes
+/// each point's σ once per frame instead of once per particle. The grid's answer is the distance at the
+/// centre of the cell that holds the point, within resolution/√2 of the exact one.
 
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -38,6 +46,7 @@
 #include "reorient/geometry/angle.hpp"
 #include "reorient/geometry/pose2.hpp"
 #include "reorient/geometry/two_point_rigid_fit.hpp"
+#include "reorient/world/distance_grid.hpp"
 #include "reorient/world/spl_field.hpp"
 
 namespace reorient {
@@ -67,6 +76,9 @@ struct SplSensorParams {
   Scalar line_point_weight{Scalar(0.5)};
   /// Log-likelihood added for a pose off the carpet (field plus border strip), ≤ 0.
   Scalar off_carpet_log_likelihood{Scalar(-20)};
+  /// Line points weighed against the distance sampled on a grid around the carpet instead of the exact
+  /// distance to every line (see the file comment). Absent, the distance is exact.
+  std::optional<DistanceGridParams<Scalar>> line_distance_grid;
 
   /// Candidate generation (sensor resetting): headings tried around a centre circle percept (even, so
   /// that every candidate's twin is also a candidate), the tolerance on the apparent goal width for a
@@ -94,6 +106,7 @@ struct SplSensorParams {
     REORIENT_CHECK(circle_candidate_headings >= 0 && circle_candidate_headings % 2 == 0,
                    "SplSensorParams: circle_candidate_headings must be even and >= 0, got ", circle_candidate_headings);
     non_negative("goal_width_tolerance", goal_width_tolerance);
+    if (line_distance_grid) line_distance_grid->validate();
   }
 
  private:
@@ -111,6 +124,8 @@ struct SplSensorParams {
 ///
 /// Interface used by MonteCarloLocalization:
 ///   - `Scalar log_likelihood(const Pose2<Scalar>&, const SplPercepts<Scalar>&) const`
+///   - `void log_likelihoods(std::size_t n, PoseAt pose_at, const SplPercepts<Scalar>&, Scalar* out) const`
+///     (the same for the poses pose_at(0) … pose_at(n − 1), equal to n calls of log_likelihood)
 ///   - `void candidate_poses(const SplPercepts<Scalar>&, std::vector<Pose2<Scalar>>& out) const` (appends)
 template <class Scalar>
 class SplSensorModel {
@@ -120,7 +135,15 @@ class SplSensorModel {
   using Percepts = SplPercepts<Scalar>;
 
   explicit SplSensorModel(SplFieldModel<Scalar> field, const SplSensorParams<Scalar>& params = {})
-      : field_(std::move(field)), params_(validated(params)), factor_(params_.outlier_probability) {}
+      : field_(std::move(field)), params_(validated(params)), factor_(params_.outlier_probability) {
+    if (params_.line_distance_grid) {
+      // Shared: the model stays a cheap value type, and the grid never changes after construction.
+      grid_ = std::make_shared<const DistanceGrid<Scalar>>(
+          field_.carpet_half_extent(), *params_.line_distance_grid,
+          [this](const Vector2& p) { return field_.distance_to_nearest_line(p); });
+      table_.emplace(params_.outlier_probability);
+    }
+  }
 
   const SplFieldModel<Scalar>& field() const { return field_; }
   const SplSensorParams<Scalar>& params() const { return params_; }
@@ -129,57 +152,38 @@ class SplSensorModel {
   /// percept contributes at least log ε, so the result is finite and bounded below by
   /// |z| · log ε + off_carpet_log_likelihood.
   Scalar log_likelihood(const Pose& pose, const Percepts& z) const {
-    using std::atan2;
-    Scalar ll = field_.on_carpet(pose.translation()) ? Scalar(0) : params_.off_carpet_log_likelihood;
-    const Pose inv = pose.inverse();
-
-    for (const auto& gp : z.goal_posts) {
-      Scalar best = std::numeric_limits<Scalar>::infinity();
-      for (const Vector2& post : field_.goal_posts()) {
-        const Vector2 r = inv * post;
-        const Scalar dp = r.norm();
-        const Scalar eb = angle_diff(gp.bearing, atan2(r.y(), r.x())) / params_.goal_post_bearing_sigma;
-        const Scalar ed =
-            (gp.distance - dp) / (params_.goal_post_distance_sigma + params_.goal_post_distance_ratio * dp);
-        best = min_of(best, eb * eb + ed * ed);
+    Scalar ll = log_likelihood_before_line_points(pose, z);
+    if (grid_) {
+      const GridFrame frame(pose);
+      for (const auto& lp : z.line_points) ll += gridded_line_point(frame, line_point_term(lp));
+    } else {
+      for (const auto& lp : z.line_points) {
+        const Scalar s = line_point_sigma(lp);
+        const Scalar e = field_.distance_to_nearest_line(pose * lp.position) / s;
+        ll += params_.line_point_weight * factor_(e * e);
       }
-      ll += factor_(best);
     }
+    return add_after_line_points(pose, z, ll);
+  }
 
-    for (const auto& lp : z.line_points) {
-      const Scalar s = params_.line_point_sigma + params_.line_point_ratio * lp.position.norm();
-      const Scalar e = field_.distance_to_nearest_line(pose * lp.position) / s;
-      ll += params_.line_point_weight * factor_(e * e);
+  /// log_likelihood of pose_at(i) into out[i], i < n; with the line distance grid the per-point terms
+  /// are computed once for all poses.
+  template <class PoseAt>
+  void log_likelihoods(std::size_t n, PoseAt&& pose_at, const Percepts& z, Scalar* out) const {
+    if (!grid_) {
+      for (std::size_t i = 0; i < n; ++i) out[i] = log_likelihood(pose_at(i), z);
+      return;
     }
-
-    for (const auto& ip : z.intersections) {
-      const Vector2 w = pose * ip.position;
-      const Scalar s = params_.point_sigma + params_.point_ratio * ip.position.norm();
-      const Scalar heading = pose.heading() + ip.orientation;
-      Scalar best = std::numeric_limits<Scalar>::infinity();
-      for (const auto& x : field_.intersections()) {
-        if (x.type != ip.type) continue;
-        const Scalar eo =
-            intersection_orientation_diff(x.type, heading, x.orientation) / params_.intersection_orientation_sigma;
-        best = min_of(best, (w - x.position).squaredNorm() / (s * s) + eo * eo);
-      }
-      ll += factor_(best);
+    std::vector<LinePointTerm> terms;
+    terms.reserve(z.line_points.size());
+    for (const auto& lp : z.line_points) terms.push_back(line_point_term(lp));
+    for (std::size_t i = 0; i < n; ++i) {
+      const Pose& pose = pose_at(i);
+      Scalar ll = log_likelihood_before_line_points(pose, z);
+      const GridFrame frame(pose);
+      for (const LinePointTerm& t : terms) ll += gridded_line_point(frame, t);
+      out[i] = add_after_line_points(pose, z, ll);
     }
-
-    if (z.center_circle) {
-      const Vector2& c = z.center_circle->center;
-      const Scalar s = params_.point_sigma + params_.point_ratio * c.norm();
-      ll += factor_((pose * c - field_.center_circle().center).squaredNorm() / (s * s));
-    }
-
-    for (const auto& pm : z.penalty_marks) {
-      const Vector2 w = pose * pm.position;
-      const Scalar s = params_.point_sigma + params_.point_ratio * pm.position.norm();
-      Scalar best = std::numeric_limits<Scalar>::infinity();
-      for (const Vector2& m : field_.penalty_marks()) best = min_of(best, (w - m).squaredNorm() / (s * s));
-      ll += factor_(best);
-    }
-    return ll;
   }
 
   /// exp(log_likelihood): may underflow to 0 for large frames in float; prefer log_likelihood.
@@ -246,6 +250,92 @@ class SplSensorModel {
  private:
   static Scalar min_of(Scalar a, Scalar b) { return b < a ? b : a; }
 
+  // The terms are summed in the order of the percept kinds — off the carpet, goal posts, line points,
+  // intersections, centre circle, penalty marks — in both paths, so that the exact model's sums are the
+  // same to the last bit as they were before the grid existed (recorded streams replay exactly).
+  Scalar log_likelihood_before_line_points(const Pose& pose, const Percepts& z) const {
+    using std::atan2;
+    Scalar ll = field_.on_carpet(pose.translation()) ? Scalar(0) : params_.off_carpet_log_likelihood;
+    const Pose inv = pose.inverse();
+
+    for (const auto& gp : z.goal_posts) {
+      Scalar best = std::numeric_limits<Scalar>::infinity();
+      for (const Vector2& post : field_.goal_posts()) {
+        const Vector2 r = inv * post;
+        const Scalar dp = r.norm();
+        const Scalar eb = angle_diff(gp.bearing, atan2(r.y(), r.x())) / params_.goal_post_bearing_sigma;
+        const Scalar ed =
+            (gp.distance - dp) / (params_.goal_post_distance_sigma + params_.goal_post_distance_ratio * dp);
+        best = min_of(best, eb * eb + ed * ed);
+      }
+      ll += factor_(best);
+    }
+    return ll;
+  }
+
+  Scalar add_after_line_points(const Pose& pose, const Percepts& z, Scalar ll) const {
+    for (const auto& ip : z.intersections) {
+      const Vector2 w = pose * ip.position;
+      const Scalar s = params_.point_sigma + params_.point_ratio * ip.position.norm();
+      const Scalar heading = pose.heading() + ip.orientation;
+      Scalar best = std::numeric_limits<Scalar>::infinity();
+      for (const auto& x : field_.intersections()) {
+        if (x.type != ip.type) continue;
+        const Scalar eo =
+            intersection_orientation_diff(x.type, heading, x.orientation) / params_.intersection_orientation_sigma;
+        best = min_of(best, (w - x.position).squaredNorm() / (s * s) + eo * eo);
+      }
+      ll += factor_(best);
+    }
+
+    if (z.center_circle) {
+      const Vector2& c = z.center_circle->center;
+      const Scalar s = params_.point_sigma + params_.point_ratio * c.norm();
+      ll += factor_((pose * c - field_.center_circle().center).squaredNorm() / (s * s));
+    }
+
+    for (const auto& pm : z.penalty_marks) {
+      const Vector2 w = pose * pm.position;
+      const Scalar s = params_.point_sigma + params_.point_ratio * pm.position.norm();
+      Scalar best = std::numeric_limits<Scalar>::infinity();
+      for (const Vector2& m : field_.penalty_marks()) best = min_of(best, (w - m).squaredNorm() / (s * s));
+      ll += factor_(best);
+    }
+    return ll;
+  }
+
+  /// A line point's σ of the distance to the nearest line: it grows with the point's range.
+  Scalar line_point_sigma(const LinePointPercept<Scalar>& lp) const {
+    return params_.line_point_sigma + params_.line_point_ratio * lp.position.norm();
+  }
+
+  /// What the gridded factor of one line point needs, independent of the pose.
+  struct LinePointTerm {
+    Scalar x, y, inverse_variance;
+  };
+  LinePointTerm line_point_term(const LinePointPercept<Scalar>& lp) const {
+    const Scalar s = line_point_sigma(lp);
+    return LinePointTerm{lp.position.x(), lp.position.y(), Scalar(1) / (s * s)};
+  }
+
+  /// A pose's rotation and translation, computed once for all its line points.
+  struct GridFrame {
+    explicit GridFrame(const Pose& pose) {
+      using std::cos;
+      using std::sin;
+      c = cos(pose.heading());
+      s = sin(pose.heading());
+      tx = pose.x();
+      ty = pose.y();
+    }
+    Scalar c, s, tx, ty;
+  };
+  Scalar gridded_line_point(const GridFrame& f, const LinePointTerm& t) const {
+    const Scalar d2 = grid_->squared_distance(f.c * t.x - f.s * t.y + f.tx, f.s * t.x + f.c * t.y + f.ty);
+    return params_.line_point_weight * (*table_)(d2 * t.inverse_variance);
+  }
+
+
   static const SplSensorParams<Scalar>& validated(const SplSensorParams<Scalar>& params) {
     params.validate();
     return params;
@@ -255,6 +345,9 @@ class SplSensorModel {
   SplSensorParams<Scalar> params_;
   /// log(ε + (1 − ε) exp(−½ m²)) of one percept's squared normalised residual m².
   OutlierMixture<Scalar> factor_;
+  /// With line_distance_grid: the sampled distance and the tabulated factor.
+  std::shared_ptr<const DistanceGrid<Scalar>> grid_;
+  std::optional<OutlierMixtureTable<Scalar>> table_;
 };
 
 }  // namespace reorient

@@ -45,6 +45,7 @@ struct ComponentSlot {
   bool has_value() const { return static_cast<bool>(*this); }
   auto& operator*() const { return *set.template get<P>(); }
   P& emplace() const { return set.set(P{}); }
+  void reset() const { set.template erase<P>(); }
 };
 
 /// component_slot<TrainingGuardParams>(p.components): the slot of that component in `p`.
@@ -169,6 +170,7 @@ void controller_fields(V& v, P&... p) {
   v.choice("injection_gate", p.injection_gate...);
   v.field("goal_min_fraction", p.goal_min_fraction...);
   v.component("ambiguity_pause", [](auto&, auto&...) {}, p.ambiguity_pause...);
+  v.component("estimate_twin_injection", [](auto&, auto&...) {}, p.estimate_twin_injection...);
   v.component("confidence_calibration", [](auto& s, auto&... c) { confidence_calibration_fields(s, c...); },
               p.confidence_calibration...);
 }
@@ -201,6 +203,10 @@ void sensor_fields(V& v, P&... p) {
   v.field("circle_candidate_headings", p.circle_candidate_headings...);
   v.field("goal_width_tolerance", p.goal_width_tolerance...);
   v.field("max_candidate_intersections", p.max_candidate_intersections...);
+  v.component("line_distance_grid", [](auto& s, auto&... g) {
+    s.field("resolution", g.resolution...);
+    s.field("margin", g.margin...);
+  }, p.line_distance_grid...);
 }
 
 template <class V, class... P>

@@ -42,11 +42,14 @@ namespace reorient {
 
 class YamlFields {
  public:
+  struct State;
+
   /// `map` must be a mapping, or null/undefined (an empty document or an absent section: no keys).
   /// `source` names the file (or "<string>") in messages; `path` is this mapping's dotted key path
   /// ("" at the document root). Throws InputError when `map` is a scalar or a sequence, when a key is not
-  /// a scalar, or when a key appears twice (yaml-cpp would silently keep the first).
-  YamlFields(const YAML::Node& map, std::string source, std::string path = "");
+  /// a scalar, or when a key appears twice (yaml-cpp would silently keep the first). Without `positions`
+  /// messages name the source alone, for text nobody wrote as a file (a command-line setting).
+  YamlFields(const YAML::Node& map, std::string source, std::string path = "", bool positions = true);
 
   /// Reads `key` into `value` if present. T: bool, std::string, any integer type (range-checked), float or
   /// double (finite), std::array<U, N> of those (a YAML sequence of exactly N items).
@@ -84,6 +87,9 @@ class YamlFields {
     return get_enum<E, std::initializer_list<std::pair<const char*, E>>>(key, value, names);
   }
 
+  /// Whether `key` is present as the scalar `false` (a component switched off); such a key counts as read.
+  bool is_false(const char* key);
+
   /// The nested mapping at `key`; absent or null gives an empty mapping. The root's finish() checks it.
   YamlFields sub(const char* key);
 
@@ -104,8 +110,6 @@ class YamlFields {
                          const std::string& text) const;
 
  private:
-  struct State;
-
   explicit YamlFields(std::shared_ptr<State> state) : state_(std::move(state)) {}
 
   /// The value at `key`, or nullptr when absent; records `key` as known.
