@@ -94,6 +94,7 @@ RobotConfig random_valid_config() {
     tc.floor = in(0.0, 1.0);
     if (*rc::gen::arbitrary<bool>()) tc.gate = reorient::TwinContrastGateParams<double>{in(0.01, 1.0)};
     if (*rc::gen::arbitrary<bool>()) tc.evidence = reorient::ContrastEvidenceParams<double>{in(1e-3, 1.0)};
+    if (*rc::gen::arbitrary<bool>()) tc.tile_outliers = reorient::TileOutlierParams<double>{in(1e-3, 2.0)};
     ra.components.set(tc);
   }
   if (*rc::gen::arbitrary<bool>())

@@ -4,6 +4,8 @@
 #include <rapidcheck/catch.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <limits>
 #include <random>
 #include <vector>
@@ -109,6 +111,67 @@ TEST_CASE("Unseen twin tiles cost the unseen penalty or are skipped as the view 
   twin_distances(cyl, half, seen, 2, p, 3, d);
   CHECK(d[0] == std::numeric_limits<double>::infinity());
   CHECK(twin_contrast(d, 0.2) == 0.0);
+}
+
+TEST_CASE("With truncated tile distances one tile that matches the twin's model cannot outvote the rest",
+          "[room_awareness][contrast]") {
+  const Cylinderd cyl(CylinderParams<double>{});
+  std::mt19937 rng(13);
+  // The estimate is right and sees columns 3…5. One of those tiles was trained while something stood in
+  // front of the wall (one colour), its twin tile shows the bare wall (another colour), and so does the
+  // view now: that tile alone says "twin" — by far more than the others say "estimate".
+  const int odd = cyl.tile(0, 3), odd_twin = cyl.rotate_tile(odd, 1, 2);
+  ColourHistogram<double> occluder = ColourHistogram<double>::Zero(), wall = ColourHistogram<double>::Zero();
+  occluder[2] = 1.0;
+  wall[9] = 1.0;
+  BackgroundModel<double> room(cyl.tiles(), 10);
+  for (int t = 0; t < cyl.tiles(); ++t)
+    room.update(t, t == odd ? occluder : t == odd_twin ? wall : random_histogram<double>(rng));
+  auto seen = perceive_columns(cyl, room, 4, 4, 0.002, rng);
+  REQUIRE(seen.front().first == odd);
+  seen.front().second = wall;
+  double closest_other_twin = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < seen.size(); ++i)
+    closest_other_twin = std::min(closest_other_twin,
+                                  ssd_distance(room.mean(cyl.rotate_tile(seen[i].first, 1, 2)), seen[i].second));
+  std::vector<double> plain, truncated;
+  twin_distances(cyl, room, seen, 2, ViewDistanceParams<double>{}, 3, plain);
+  CHECK(plain[1] < plain[0]);  // the mean lets the one tile decide
+  twin_distances(cyl, room, seen, 2, ViewDistanceParams<double>{}, 3, truncated, closest_other_twin / 2);
+  CHECK(truncated[0] < truncated[1]);
+}
+
+TEST_CASE("Truncation bounds each tile's share of a twin distance and an infinite bound changes nothing",
+          "[room_awareness][contrast]") {
+  rc::prop("truncated twin distances", [] {
+    const Cylinderd cyl(CylinderParams<double>{});
+    std::mt19937 rng(*rc::gen::inRange(0, 100000));
+    const BackgroundModel<double> room = random_room(cyl, rng);
+    const int column = *rc::gen::inRange(0, cyl.columns());
+    const int label = *rc::gen::inRange(0, cyl.columns());
+    auto seen = perceive_columns(cyl, room, column, label, 0.01, rng);
+    // Any one tile may be replaced by anything at all.
+    const auto k = *rc::gen::inRange<std::size_t>(0, seen.size());
+    seen[k].second = random_histogram<double>(rng);
+    const double cap = *rc::gen::inRange(1, 2000) / 1000.0;
+    std::vector<double> plain, truncated, unbounded;
+    twin_distances(cyl, room, seen, 2, ViewDistanceParams<double>{}, 3, plain);
+    twin_distances(cyl, room, seen, 2, ViewDistanceParams<double>{}, 3, truncated, cap);
+    twin_distances(cyl, room, seen, 2, ViewDistanceParams<double>{}, 3, unbounded,
+                   std::numeric_limits<double>::infinity());
+    RC_ASSERT(unbounded == plain);
+    auto others = seen;
+    others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
+    std::vector<double> rest;
+    twin_distances(cyl, room, others, 2, ViewDistanceParams<double>{}, 1, rest, cap);
+    const double count = static_cast<double>(seen.size());
+    for (std::size_t m = 0; m < 2; ++m) {
+      RC_ASSERT(truncated[m] <= plain[m] + 1e-12);
+      RC_ASSERT(truncated[m] <= cap + 1e-12);
+      // Whatever the replaced tile shows, the distance moves by at most cap / count from the others'.
+      RC_ASSERT(std::abs(truncated[m] - rest[m] * (count - 1) / count) <= cap / count + 1e-12);
+    }
+  });
 }
 
 TEST_CASE("With the twin-contrast gate the room-awareness abstains in a symmetric hall and not in an asymmetric one",

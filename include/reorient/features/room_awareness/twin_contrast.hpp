@@ -29,6 +29,9 @@
 /// count under the best two twins, or n = 1. So a robot that trained one side of the hall and now sees
 /// that side where its estimate expects the untrained one gets a high contrast — the assumption, as in the
 /// view filter, that unseen parts of the hall do not look like the seen ones.
+///
+/// With a bound c on a tile's term (TileOutlierParams), D_m = mean of min(f_ssd, c): a truncated mean, the
+/// robust estimate's answer to a view some of whose tiles show something the model never held.
 
 #include <algorithm>
 #include <cstddef>
@@ -42,25 +45,30 @@
 namespace reorient {
 
 /// D_m for m = 0 … n−1 into `out` (resized to n; +∞ where fewer than `min_matched` tiles matched).
+/// Each tile's term counts at most `max_tile_distance` (a truncated mean, file comment); +∞ keeps every
+/// term as it is.
 template <class Scalar>
 void twin_distances(const Cylinder<Scalar>& cylinder, const BackgroundModel<Scalar>& model,
                     const PerceivedTiles<Scalar>& perceived, int n, const ViewDistanceParams<Scalar>& distance,
-                    int min_matched, std::vector<Scalar>& out) {
+                    int min_matched, std::vector<Scalar>& out,
+                    Scalar max_tile_distance = std::numeric_limits<Scalar>::infinity()) {
   out.assign(static_cast<std::size_t>(n), std::numeric_limits<Scalar>::infinity());
   for (int m = 0; m < n; ++m) {
     Scalar sum(0);
     int matched = 0;
     for (const auto& [tile, h] : perceived) {
       const int t = cylinder.rotate_tile(tile, m, n);
+      Scalar d;
       if (model.seen(t)) {
-        sum += ssd_distance(model.mean(t), h);
+        d = ssd_distance(model.mean(t), h);
       } else if (distance.unseen == UnseenTiles::penalty) {
-        sum += distance.unseen_penalty;
+        d = distance.unseen_penalty;
       } else if (distance.unseen == UnseenTiles::empty) {
-        sum += h.squaredNorm();  // f_ssd(0, h)
+        d = h.squaredNorm();  // f_ssd(0, h)
       } else {
         continue;
       }
+      sum += std::min(d, max_tile_distance);
       ++matched;
     }
     if (matched >= std::max(1, min_matched)) out[static_cast<std::size_t>(m)] = sum / Scalar(matched);

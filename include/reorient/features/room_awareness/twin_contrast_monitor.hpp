@@ -5,7 +5,7 @@
 ///
 /// Each frame it computes the twin distances D_m and the contrast κ of twin_contrast.hpp and keeps
 /// κ̄, the mean of κ over the confidence's average_cycles frames (frames without a contrast count 0).
-/// Two optional parts act on them:
+/// Three optional parts act on them:
 ///
 /// * the gate (`gate`): the room-awareness' evidence is available only while κ̄ reaches `open_at`, and
 ///   stays so until κ̄ falls below half of it, so that it does not flicker while the head sweeps across
@@ -17,6 +17,11 @@
 ///   twin, next to the view filter's. It is available only while the gate is open (or there is no gate):
 ///   where the hall does not tell the twins apart, the small differences left in D̄ are noise and the
 ///   training history, not evidence.
+///
+/// * truncation (`tile_outliers`): each perceived tile's term of D_m counts at most `max_distance`, for
+///   the gate's κ and the evidence alike. The mean of eq. 3.21 over the view lets one tile that is far
+///   from its model — a person before the wall, or a model tile learnt while one stood there — and
+///   happens to match the twin's tile outvote every other tile of the view.
 ///
 /// Indexing follows the estimate: when the estimate moves to its k-th twin, relabel(k) re-indexes D̄.
 
@@ -65,6 +70,23 @@ struct ContrastEvidenceParams {
   bool operator==(const ContrastEvidenceParams& o) const { return temperature == o.temperature; }
 };
 
+/// Truncated twin distances (twin_distances): one tile's term counts at most `max_distance`, so that a
+/// tile that matches no model — something in front of the wall now, or while it was trained — cannot
+/// outvote the rest of the view.
+template <class Scalar>
+struct TileOutlierParams {
+  /// SSD units (eq. 3.21), > 0: the most one tile's distance counts. Another part of a hall is typically
+  /// 0.1–1 away (docs/room-awareness.md); beyond that a tile only says "not this".
+  Scalar max_distance{0.5};
+
+  void validate() const {
+    using std::isfinite;
+    REORIENT_CHECK(isfinite(max_distance) && max_distance > Scalar(0),
+                   "TileOutlierParams: max_distance must be finite and > 0, got ", max_distance);
+  }
+  bool operator==(const TileOutlierParams& o) const { return max_distance == o.max_distance; }
+};
+
 template <class Scalar>
 class TwinContrastMonitor;
 
@@ -75,6 +97,7 @@ struct TwinContrastParams {
   Scalar floor{0.2};      ///< τ of the contrast, in the SSD units of eq. 3.21, ≥ 0
   std::optional<TwinContrastGateParams<Scalar>> gate;     ///< absent: the evidence is never held back
   std::optional<ContrastEvidenceParams<Scalar>> evidence;  ///< absent: no contrast evidence
+  std::optional<TileOutlierParams<Scalar>> tile_outliers;  ///< absent: every perceived tile counts
 
   void validate() const {
     using std::isfinite;
@@ -83,9 +106,11 @@ struct TwinContrastParams {
                    floor);
     if (gate) gate->validate();
     if (evidence) evidence->validate();
+    if (tile_outliers) tile_outliers->validate();
   }
   bool operator==(const TwinContrastParams& o) const {
-    return min_tiles == o.min_tiles && floor == o.floor && gate == o.gate && evidence == o.evidence;
+    return min_tiles == o.min_tiles && floor == o.floor && gate == o.gate && evidence == o.evidence &&
+           tile_outliers == o.tile_outliers;
   }
 };
 
@@ -108,7 +133,9 @@ class TwinContrastMonitor : public ComponentBase<TwinContrastMonitor<Scalar>, Sc
   /// One frame's perception, labelled by the estimate's projection, against the model.
   void observe(const Cylinder<Scalar>& cylinder, const BackgroundModel<Scalar>& model,
                const PerceivedTiles<Scalar>& perceived) override {
-    reorient::twin_distances(cylinder, model, perceived, order_, distance_, params_.min_tiles, distances_);
+    reorient::twin_distances(cylinder, model, perceived, order_, distance_, params_.min_tiles, distances_,
+                             params_.tile_outliers ? params_.tile_outliers->max_distance
+                                                   : std::numeric_limits<Scalar>::infinity());
     const Scalar k = reorient::twin_contrast(distances_, params_.floor);
     history_[next_] = k;
     next_ = (next_ + 1) % history_.size();

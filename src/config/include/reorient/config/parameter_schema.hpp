@@ -106,6 +106,8 @@ void twin_contrast_fields(V& v, P&... p) {
   v.field("floor", p.floor...);
   v.component("gate", [](auto& s, auto&... g) { s.field("open_at", g.open_at...); }, p.gate...);
   v.component("evidence", [](auto& s, auto&... e) { s.field("temperature", e.temperature...); }, p.evidence...);
+  v.component("tile_outliers", [](auto& s, auto&... o) { s.field("max_distance", o.max_distance...); },
+              p.tile_outliers...);
 }
 
 template <class V, class... P>
