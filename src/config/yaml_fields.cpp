@@ -30,11 +30,6 @@ struct YamlFields::State {
 
 namespace {
 
-std::string position(const YamlFields::State& state, const YAML::Mark& mark) {
-  if (!state.positions || mark.is_null()) return state.source;
-  return state.source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
-}
-
 const char* type_name(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Null:
@@ -65,21 +60,21 @@ YamlFields::YamlFields(const YAML::Node& map, std::string source, std::string pa
   state_->mark = map.IsDefined() ? map.Mark() : YAML::Mark::null_mark();
   if (!map.IsDefined() || map.IsNull()) return;
   if (!map.IsMap()) {
-    throw InputError(position(*state_, map.Mark()) + ": " +
+    throw InputError(at(map.Mark()) + ": " +
                      (state_->path.empty() ? std::string("document") : state_->path) + ": expected a mapping, got " +
                      type_name(map) + (map.IsScalar() ? " '" + map.Scalar() + "'" : std::string()));
   }
   for (auto it = map.begin(); it != map.end(); ++it) {
     const YAML::Node key = it->first;
     if (!key.IsScalar()) {
-      throw InputError(position(*state_, key.Mark()) + ": " +
+      throw InputError(at(key.Mark()) + ": " +
                        (state_->path.empty() ? std::string("document") : state_->path) +
                        ": keys must be plain names, got " + type_name(key));
     }
     for (const State::Entry& e : state_->entries) {
       if (e.key == key.Scalar()) {
-        throw InputError(position(*state_, key.Mark()) + ": " + key_path(e.key.c_str()) +
-                         ": duplicate key (first at " + position(*state_, e.key_node.Mark()) + ")");
+        throw InputError(at(key.Mark()) + ": " + key_path(e.key.c_str()) +
+                         ": duplicate key (first at " + at(e.key_node.Mark()) + ")");
       }
     }
     state_->entries.push_back(State::Entry{key.Scalar(), key, it->second, false});
@@ -106,6 +101,11 @@ const YAML::Node* YamlFields::find(const char* key) {
 
 bool YamlFields::has(const char* key) { return find(key) != nullptr; }
 
+std::string YamlFields::at(const YAML::Mark& mark) const {
+  if (!state_->positions || mark.is_null()) return state_->source;
+  return state_->source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
 bool YamlFields::is_false(const char* key) {
   const YAML::Node* node = find(key);
   return node && plain_scalar(*node) && node->Scalar() == "false";
@@ -119,7 +119,7 @@ void YamlFields::fail(const YAML::Node& node, const std::string& path, const std
     for (const State::Entry& e : state_->entries)
       if (path == key_path(e.key.c_str())) mark = e.key_node.Mark();
   }
-  std::string message = position(*state_, mark) + ": " + path + ": " + what;
+  std::string message = at(mark) + ": " + path + ": " + what;
   if (node.IsScalar()) {
     message += ", got '" + text + "'";
   } else if (text.empty()) {
@@ -137,8 +137,7 @@ YamlFields& YamlFields::get_allow_infinite(const char* key, double& value) {
 
 YamlFields YamlFields::sub(const char* key) {
   const YAML::Node* node = find(key);
-  YamlFields child = node ? YamlFields(*node, state_->source, key_path(key), state_->positions)
-                          : YamlFields(YAML::Node(), state_->source, key_path(key), state_->positions);
+  YamlFields child(node ? *node : YAML::Node(), state_->source, key_path(key), state_->positions);
   state_->children.push_back(child.state_);
   return child;
 }
@@ -151,7 +150,7 @@ void YamlFields::finish() const {
       if (known.find("'" + k + "'") != std::string::npos) continue;
       known += (known.empty() ? "'" : ", '") + k + "'";
     }
-    throw InputError(position(*state_, e.key_node.Mark()) + ": " + key_path(e.key.c_str()) +
+    throw InputError(at(e.key_node.Mark()) + ": " + key_path(e.key.c_str()) +
                      ": unknown key" + (known.empty() ? std::string(" (no keys are read here)")
                                                       : " (known here: " + known + ")"));
   }

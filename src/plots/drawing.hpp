@@ -34,10 +34,10 @@ extern const cv::Scalar kTrainingShade;
 /// The legend entry of that shade: a framed swatch and "training phase".
 void legend_training(cv::Mat& img, cv::Point at);
 
-/// A legend line (or dot) in colour c and its label to the right.
 /// Width of legend_entry(…, label) from its left end, in pixels.
 int legend_entry_width(const std::string& label);
 
+/// A legend line (or dot) in colour c and its label to the right.
 void legend_entry(cv::Mat& img, cv::Point at, const cv::Scalar& c, const std::string& label, bool dot = false);
 
 /// The plotting area of a chart: [x0, x1] × [y0, y1] in data units onto the pixel rectangle `area`.

@@ -335,7 +335,6 @@ class SplSensorModel {
     return params_.line_point_weight * (*table_)(d2 * t.inverse_variance);
   }
 
-
   static const SplSensorParams<Scalar>& validated(const SplSensorParams<Scalar>& params) {
     params.validate();
     return params;

@@ -42,8 +42,6 @@ namespace reorient {
 
 class YamlFields {
  public:
-  struct State;
-
   /// `map` must be a mapping, or null/undefined (an empty document or an absent section: no keys).
   /// `source` names the file (or "<string>") in messages; `path` is this mapping's dotted key path
   /// ("" at the document root). Throws InputError when `map` is a scalar or a sequence, when a key is not
@@ -110,11 +108,15 @@ class YamlFields {
                          const std::string& text) const;
 
  private:
+  struct State;
+
   explicit YamlFields(std::shared_ptr<State> state) : state_(std::move(state)) {}
 
   /// The value at `key`, or nullptr when absent; records `key` as known.
   const YAML::Node* find(const char* key);
   std::string key_path(const char* key) const;
+  /// "source:line:column" of `mark` (the source alone without positions or a mark).
+  std::string at(const YAML::Mark& mark) const;
 
   // Scalar conversions, each throwing through fail() with the node's text.
   double read_double(const YAML::Node& node, const std::string& path, bool allow_infinite) const;
