@@ -1,5 +1,6 @@
 #include "reorient/calibration/camera_calibration.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
@@ -103,13 +104,13 @@ CameraExtrinsicsd frame_camera(const CameraMount<double>& mount, const LineObser
   return CameraExtrinsicsd(body * head_extrinsics(mount, fr.head_yaw, fr.head_pitch).camera_to_robot());
 }
 
-/// The pixels of every frame on their nearest lines under the offsets x and the body turns.
+/// The pixels of every `stride`-th frame on their nearest lines under the offsets x and the body turns.
 std::vector<Association> associate(const std::vector<LineObservationFrame>& frames,
                                    const std::vector<LineSegment<double>>& lines, const CameraMount<double>& mount,
                                    const std::vector<std::array<double, 3>>& body, const PinholeCamerad& camera,
-                                   const CameraCalibrationParams& p) {
+                                   const CameraCalibrationParams& p, std::size_t stride = 1) {
   std::vector<Association> out;
-  for (std::size_t f = 0; f < frames.size(); ++f) {
+  for (std::size_t f = 0; f < frames.size(); f += stride) {
     const LineObservationFrame& fr = frames[f];
     const CameraExtrinsicsd ext = frame_camera(mount, fr, body[f].data());
     const Vector3 c = ext.center_in_robot();
@@ -142,6 +143,41 @@ std::vector<Association> associate(const std::vector<LineObservationFrame>& fram
   return out;
 }
 
+/// The start of the local solve (InitialSearchParams): the (yaw, pitch) offsets of the grid with the
+/// least truncated cost Σ min(d, max_association_px)² over the line pixels of at most max_frames frames
+/// spread over the recording, a pixel whose ray misses the ground or the range counting the bound; the bodies stand as the
+/// frames say. Ties keep the grid point nearest the nominal mount, which the grid visits first.
+std::array<double, 2> initial_offsets(const std::vector<LineObservationFrame>& frames,
+                                      const std::vector<LineSegment<double>>& lines, const CameraMount<double>& nominal,
+                                      const PinholeCamerad& camera, const CameraCalibrationParams& p) {
+  const InitialSearchParams& s = *p.initial_search;
+  const std::size_t stride = std::max<std::size_t>(1, frames.size() / static_cast<std::size_t>(s.max_frames));
+  const std::vector<std::array<double, 3>> body(frames.size(), {0.0, 0.0, 0.0});
+  std::size_t pixels = 0;
+  for (std::size_t f = 0; f < frames.size(); f += stride) pixels += frames[f].pixels.size();
+  const double bound = p.max_association_px * p.max_association_px;
+  // Grid offsets in the order 0, +1, −1, +2, −2, … steps: nearest the nominal mount first.
+  const auto grid = [&](double range) {
+    std::vector<double> v{0.0};
+    for (int k = 1; k * s.step <= range * (1 + 1e-12); ++k) {
+      v.push_back(k * s.step);
+      v.push_back(-k * s.step);
+    }
+    return v;
+  };
+  std::array<double, 2> best{0.0, 0.0};
+  double best_cost = INFINITY;
+  for (const double pitch : grid(s.pitch_range))
+    for (const double yaw : grid(s.yaw_range)) {
+      const std::vector<Association> a =
+          associate(frames, lines, offset_mount(nominal, MountOffsets{yaw, pitch, 0.0, 0.0}), body, camera, p, stride);
+      double cost = bound * double(pixels - a.size());
+      for (const Association& x : a) cost += x.distance_px * x.distance_px;
+      if (cost < best_cost) best_cost = cost, best = {yaw, pitch};
+    }
+  return best;
+}
+
 }  // namespace
 
 void CameraCalibrationParams::validate() const {
@@ -161,6 +197,17 @@ void CameraCalibrationParams::validate() const {
                    "CameraCalibrationParams: body_turn.yaw_sigma must be > 0 rad, got ", body_turn->yaw_sigma);
     REORIENT_CHECK(isfinite(body_turn->tilt_sigma) && body_turn->tilt_sigma > 0,
                    "CameraCalibrationParams: body_turn.tilt_sigma must be > 0 rad, got ", body_turn->tilt_sigma);
+  }
+  if (initial_search) {
+    const InitialSearchParams& s = *initial_search;
+    REORIENT_CHECK(isfinite(s.yaw_range) && s.yaw_range >= 0 && s.yaw_range < 0.5,
+                   "CameraCalibrationParams: initial_search.yaw_range must be in [0, 0.5) rad, got ", s.yaw_range);
+    REORIENT_CHECK(isfinite(s.pitch_range) && s.pitch_range >= 0 && s.pitch_range < 0.5,
+                   "CameraCalibrationParams: initial_search.pitch_range must be in [0, 0.5) rad, got ", s.pitch_range);
+    REORIENT_CHECK(isfinite(s.step) && s.step > 1e-4, "CameraCalibrationParams: initial_search.step must be > 1e-4 rad, got ",
+                   s.step);
+    REORIENT_CHECK(s.max_frames >= 1, "CameraCalibrationParams: initial_search.max_frames must be >= 1, got ",
+                   s.max_frames);
   }
   if (neck_height_prior)
     REORIENT_CHECK(isfinite(neck_height_prior->sigma) && neck_height_prior->sigma > 0,
@@ -202,6 +249,11 @@ CameraCalibration calibrate_camera(const std::vector<LineObservationFrame>& fram
   }
 
   double x[4] = {0, 0, 0, 0};
+  if (params.initial_search) {
+    const std::array<double, 2> start = initial_offsets(frames, lines, nominal, camera, params);
+    x[0] = start[0];
+    x[1] = start[1];
+  }
   std::vector<std::array<double, 3>> body(frames.size(), {0.0, 0.0, 0.0});
   std::vector<Association> assoc;
   ceres::Solver::Summary summary;

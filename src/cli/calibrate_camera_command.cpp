@@ -28,6 +28,7 @@ struct CalibrateCameraOptions {
   std::string stream;
   std::string out;
   bool body_turn{false};
+  bool no_search{false};
   std::optional<double> neck_sigma;
   bool json{false};
 };
@@ -68,6 +69,9 @@ std::function<int()> add_calibrate_camera_command(CLI::App& calibrate) {
                   "Hold the neck height to the nominal one under a prior of this standard deviation [m] (a walking "
                   "training, whose stance trades the neck height for the pitch)")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--no-search", opt->no_search,
+                "Start the solve at the nominal mount instead of the best point of a grid over yaw and pitch "
+                "(CameraCalibrationParams::initial_search)");
   cmd->add_option("--out", opt->out, "Write the calibrated `mount` section of a robot configuration here");
   cmd->add_flag("--json", opt->json, "Print one JSON object instead of the human-readable report");
   return [opt]() {
@@ -82,6 +86,7 @@ std::function<int()> add_calibrate_camera_command(CLI::App& calibrate) {
       throw InputError("calibrate camera: '" + opt->stream + "' names no field lines the pixels lie on");
     calibration::CameraCalibrationParams params;
     if (opt->body_turn) params.body_turn.emplace();
+    if (opt->no_search) params.initial_search.reset();
     if (opt->neck_sigma) params.neck_height_prior = calibration::NeckHeightPrior{*opt->neck_sigma};
     calibration::CameraCalibration c;
     try {

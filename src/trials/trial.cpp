@@ -167,6 +167,7 @@ class Run {
   void start_trial() {
     if (s_.calibrate) calibrate();
     if (s_.calibrate_cylinder) fit_cylinder();
+    else if (s_.calibrate) relearn_on_calibrated_mount();
     const SymmetryGroupd& g = world_.group;
     // After a training walk the robot is put at the start, its localization told (a kick-off placement).
     if (body_.end_training()) initialize_around({body_.truth()}, 0.05, 0.03);
@@ -253,7 +254,7 @@ class Run {
     if (observer_ && feature_fresh_) feature_start = std::make_shared<const RoomAwarenessd>(robot_.feature());
     feature_fresh_ = false;
 
-    const bool keeps_view = s_.calibrate_cylinder && !trial_time && !yuyv.empty();
+    const bool keeps_view = (s_.calibrate_cylinder || s_.calibrate) && !trial_time && !yuyv.empty();
     if (keeps_view) {
       training_images_.push_back(yuyv);
       training_views_.push_back(TrainingView<double>{*in.image, Pose2d(), yaw, pitch, in.obstacles});
@@ -355,6 +356,16 @@ class Run {
     } catch (const calibration::CalibrationError&) {
       calibration_failed_ = true;
     }
+  }
+
+  /// After the camera's calibration: the background learned again from every training image, seen
+  /// through the calibrated mount, so that the trial's perception and the model it is compared with
+  /// project through the same camera (training through the nominal mount and perceiving through the
+  /// calibrated one would shift every tile by the calibration's correction). The images are dropped.
+  void relearn_on_calibrated_mount() {
+    if (!calibration_failed_) robot_.relearn_background(robot_.params().room_awareness.cylinder, training_views_);
+    training_views_.clear();
+    training_images_.clear();
   }
 
   /// The end of a walking training: the cylinder fitted to every view_stride-th training image, with

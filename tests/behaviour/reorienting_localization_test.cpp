@@ -317,6 +317,27 @@ TEST_CASE("reorienting localization - relearn_background on the training's own c
   require_same_model(k.rig.loc.feature().model(), k.trained);
 }
 
+TEST_CASE("reorienting localization - relearn_background sees the training's views through the mount in use",
+          "[behaviour][reorienting]") {
+  // A calibration at the end of training changes the mount; the background learned again from the same
+  // views must then project them through the new camera (the trials' --calibrate), and through the old
+  // one it gives the training's model back.
+  KeptTraining k(8);
+  const CameraMount<double> nominal = k.rig.loc.params().mount;
+  CameraMount<double> calibrated = nominal;
+  calibrated.camera_pitch += 0.05;
+  k.rig.loc.set_mount(calibrated);
+  k.rig.loc.relearn_background(k.rig.loc.params().room_awareness.cylinder, k.views);
+  const BackgroundModel<double>& moved = k.rig.loc.feature().model();
+  bool differs = false;
+  for (int t = 0; t < moved.tiles(); ++t)
+    differs = differs || moved.count(t) != k.trained.count(t) || moved.mean(t) != k.trained.mean(t);
+  CHECK(differs);
+  k.rig.loc.set_mount(nominal);
+  k.rig.loc.relearn_background(k.rig.loc.params().room_awareness.cylinder, k.views);
+  require_same_model(k.rig.loc.feature().model(), k.trained);
+}
+
 TEST_CASE("reorienting localization - relearn_background moves to the new cylinder and leaves the belief alone",
           "[behaviour][reorienting]") {
   KeptTraining k(8);

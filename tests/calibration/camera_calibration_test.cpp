@@ -157,3 +157,41 @@ TEST_CASE("With body turns per frame, a localization's heading errors do not bia
   bad.body_turn.emplace().yaw_sigma = 0;
   CHECK_THROWS_WITH(calibrate_camera(frames, lines, CameraMount<double>{}, camera, bad), Contains("yaw_sigma"));
 }
+
+TEST_CASE("A camera pitched far from its nominal mount is found by the initial search", "[calibration]") {
+  // 7° further down and 3° to the right: from the nominal mount the far line pixels' ground points lie
+  // metres off or past the range, and the iterated closest line settles on a wrong association.
+  const SplFieldModel<double> field;
+  const auto lines = field_line_segments(field);
+  const PinholeCamerad camera = PinholeCamerad::nao_v4(160, 120);
+  sim::CameraOffsets o;
+  o.yaw = -3 * kDeg;
+  o.pitch = 7 * kDeg;
+  o.roll = 1 * kDeg;
+  o.neck_height = 0.006;
+  const std::vector<LineObservationFrame> frames = sweep(o, 200, {}, 61);
+  const CameraCalibration c = calibrate_camera(frames, lines, CameraMount<double>{}, camera);
+  CHECK(std::abs(c.offsets.yaw - o.yaw) < 0.1 * kDeg);
+  CHECK(std::abs(c.offsets.pitch - o.pitch) < 0.1 * kDeg);
+  CHECK(std::abs(c.offsets.roll - o.roll) < 0.1 * kDeg);
+  CHECK(std::abs(c.offsets.neck_height - o.neck_height) < 0.002);
+  CameraCalibrationParams nominal_start;
+  nominal_start.initial_search.reset();
+  const CameraCalibration from_nominal = calibrate_camera(frames, lines, CameraMount<double>{}, camera, nominal_start);
+  INFO("from the nominal mount: pitch " << from_nominal.offsets.pitch / kDeg << "°, yaw "
+                                        << from_nominal.offsets.yaw / kDeg << "°, RMS " << from_nominal.rms_px << " px");
+  CHECK(std::abs(from_nominal.offsets.pitch - o.pitch) > 0.5 * kDeg);
+  CHECK(c.rms_px < from_nominal.rms_px);
+
+  CameraCalibrationParams bad;
+  bad.initial_search->step = 0;
+  CHECK_THROWS_WITH(calibrate_camera(frames, lines, CameraMount<double>{}, camera, bad), Contains("initial_search.step"));
+  bad = {};
+  bad.initial_search->pitch_range = 0.6;
+  CHECK_THROWS_WITH(calibrate_camera(frames, lines, CameraMount<double>{}, camera, bad),
+                    Contains("initial_search.pitch_range"));
+  bad = {};
+  bad.initial_search->max_frames = 0;
+  CHECK_THROWS_WITH(calibrate_camera(frames, lines, CameraMount<double>{}, camera, bad),
+                    Contains("initial_search.max_frames"));
+}

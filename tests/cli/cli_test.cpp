@@ -478,6 +478,11 @@ TEST_CASE("calibrate camera estimates the mount from the stream simulate recorde
   const Run loaded = run("replay '" + stream + "' --config '" + mount.string() + "' --json", false);
   REQUIRE(loaded.status == 0);
   CHECK(nlohmann::json::parse(loaded.out).at("bit_identical") == true);
+  // Started at the nominal mount instead of the initial search's best grid point, the solve on this
+  // trial (3.6° pitch offset) settles on a worse association (docs/calibration.md, "Where the solve starts").
+  const Run nominal = run("calibrate camera '" + stream + "' --body-turn --neck-sigma 0.005 --no-search --json", false);
+  REQUIRE(nominal.status == 0);
+  CHECK(j.at("rms_px").get<double>() < nlohmann::json::parse(nominal.out).at("rms_px").get<double>());
   const Run human = run("calibrate camera '" + stream + "'");
   CHECK(human.status == 0);
   CHECK_THAT(human.out, Catch::Contains("camera pitch") && Catch::Contains("frames"));

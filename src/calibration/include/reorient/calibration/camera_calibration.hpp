@@ -58,6 +58,18 @@ struct NeckHeightPrior {
   double sigma{0.005};  ///< m, > 0
 };
 
+/// Where the local solve starts: a grid over the camera's yaw and pitch offsets, the point whose
+/// nearest-line association leaves the least truncated pixel distance (camera_calibration.cpp). The
+/// iterated closest line converges only from offsets whose association is mostly right; a camera pitched
+/// a few degrees further than nominal moves its far ground points by metres and past the range, and the
+/// solve from the nominal mount then settles on a wrong association (docs/calibration.md).
+struct InitialSearchParams {
+  double yaw_range{0.07};    ///< rad, in [0, 0.5): the grid spans ±yaw_range about the nominal yaw
+  double pitch_range{0.16};  ///< rad, in [0, 0.5): ±pitch_range about the nominal pitch
+  double step{0.0175};       ///< rad, > 1e-4: grid spacing (1°: within the local solve's reach)
+  int max_frames{30};        ///< ≥ 1: the search scores at most about this many frames, evenly spread
+};
+
 struct CameraCalibrationParams {
   double huber_px{2.0};           ///< px, > 0: residuals beyond it count linearly (false line points)
   double max_association_px{25};  ///< px, > 0: farther from every line a pixel is not used in a solve
@@ -69,6 +81,8 @@ struct CameraCalibrationParams {
   double max_std{0.02};
   /// Absent: the frames' bodies stand as the frames say (a standing robot with a good localization).
   std::optional<BodyTurnParams> body_turn;
+  /// Absent: the solve starts at the nominal mount.
+  std::optional<InitialSearchParams> initial_search{InitialSearchParams{}};
   /// Absent: the neck height is estimated from the lines alone.
   std::optional<NeckHeightPrior> neck_height_prior;
 

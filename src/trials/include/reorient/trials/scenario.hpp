@@ -181,7 +181,9 @@ struct Scenario {
   std::optional<Peer> peer;
   /// The robot calibrates its camera at the end of training (calibration::calibrate_camera, docs/
   /// calibration.md) from the line pixels its vision reports during training (these levels) at the poses
-  /// its localization then holds, and uses the result in the trial. Absent: the nominal mount.
+  /// its localization then holds, learns the background again from the training's images through the
+  /// calibrated mount (ReorientingLocalization::relearn_background), and uses both in the trial. A
+  /// refused calibration keeps the nominal mount and its background. Absent: the nominal mount.
   std::optional<sim::LinePixelParams> calibrate;
   /// The robot fits its histogram cylinder at the end of a walking training (calibration::
   /// calibrate_cylinder, docs/calibration.md) from every `view_stride`-th training image at the pose its
