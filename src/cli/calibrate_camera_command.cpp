@@ -29,6 +29,7 @@ struct CalibrateCameraOptions {
   std::string out;
   bool body_turn{false};
   bool no_search{false};
+  std::optional<double> tilt_sigma;
   std::optional<double> neck_sigma;
   bool json{false};
 };
@@ -65,6 +66,10 @@ std::function<int()> add_calibrate_camera_command(CLI::App& calibrate) {
   cmd->add_option("STREAM", opt->stream, "Recorded stream file (the stream.bin of `reorient simulate`)")->required();
   cmd->add_flag("--body-turn", opt->body_turn,
                 "Give every frame its own small turn of the body (a walking training: sway, heading error)");
+  cmd->add_option("--tilt-sigma", opt->tilt_sigma,
+                  "With --body-turn: the prior's standard deviation of each frame's pitch and roll [rad] "
+                  "(BodyTurnParams::tilt_sigma)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--neck-sigma", opt->neck_sigma,
                   "Hold the neck height to the nominal one under a prior of this standard deviation [m] (a walking "
                   "training, whose stance trades the neck height for the pitch)")
@@ -85,7 +90,10 @@ std::function<int()> add_calibrate_camera_command(CLI::App& calibrate) {
     if (stream.camera->lines.empty())
       throw InputError("calibrate camera: '" + opt->stream + "' names no field lines the pixels lie on");
     calibration::CameraCalibrationParams params;
+    if (opt->tilt_sigma && !opt->body_turn)
+      throw InputError("calibrate camera: --tilt-sigma needs --body-turn (it is the body turns' prior)");
     if (opt->body_turn) params.body_turn.emplace();
+    if (opt->tilt_sigma) params.body_turn->tilt_sigma = *opt->tilt_sigma;
     if (opt->no_search) params.initial_search.reset();
     if (opt->neck_sigma) params.neck_height_prior = calibration::NeckHeightPrior{*opt->neck_sigma};
     calibration::CameraCalibration c;

@@ -43,8 +43,9 @@ void WorldOptions::add_to(CLI::App& cmd) {
                  "sweep|active: the head in the trial phase sweeps, or looks where the feature says the twins differ "
                  "most (docs/trials.md); default: the scenario's (sweep)");
   cmd.add_flag("--calibrate", calibrate,
-               "The robot calibrates its camera on the head at the end of training from its vision's line pixels "
-               "and uses the result (docs/calibration.md); the scenario's calibrate section, or its defaults");
+               "The robot calibrates its camera on the head at the end of training from its vision's line pixels, "
+               "learns the background again through the calibrated mount and uses both (docs/calibration.md); the "
+               "scenario's calibrate section, or its defaults");
   cmd.add_flag("--calibrate-cylinder", calibrate_cylinder,
                "The robot fits its histogram cylinder at the end of its walking training and learns the background "
                "again on it (docs/calibration.md); the scenario's calibrate_cylinder section, or its defaults");

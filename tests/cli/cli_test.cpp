@@ -499,6 +499,9 @@ TEST_CASE("calibrate camera estimates the mount from the stream simulate recorde
   CHECK_THAT(missing.out, Catch::Contains("nope.bin"));
   const Run bad_sigma = run("calibrate camera '" + stream + "' --neck-sigma -1");
   CHECK(bad_sigma.status == 2);
+  const Run tilt_alone = run("calibrate camera '" + stream + "' --tilt-sigma 0.02");
+  CHECK(tilt_alone.status == 2);
+  CHECK_THAT(tilt_alone.out, Catch::Contains("--tilt-sigma needs --body-turn"));
   const Run help = run("calibrate --help");
   CHECK(help.status == 0);
   CHECK_THAT(help.out, Catch::Contains("camera"));

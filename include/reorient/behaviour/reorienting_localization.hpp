@@ -243,7 +243,9 @@ class ReorientingLocalization {
   }
 
   /// Uses `mount` for the camera from now on, e.g. a calibration's result after the training phase
-  /// (docs/calibration.md). Throws InvalidArgument for a non-finite mount.
+  /// (docs/calibration.md). The background keeps what was learnt through the old mount; after a
+  /// calibration, relearn_background() from the training's views, or the trial's tiles fall where the
+  /// correction moved them, away from the model. Throws InvalidArgument for a non-finite mount.
   void set_mount(const CameraMount<Scalar>& mount) {
     mount.validate();
     params_.mount = mount;
