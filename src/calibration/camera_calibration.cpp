@@ -144,9 +144,9 @@ std::vector<Association> associate(const std::vector<LineObservationFrame>& fram
 }
 
 /// The start of the local solve (InitialSearchParams): the (yaw, pitch) offsets of the grid with the
-/// least truncated cost Σ min(d, max_association_px)² over the line pixels of at most max_frames frames
-/// spread over the recording, a pixel whose ray misses the ground or the range counting the bound; the bodies stand as the
-/// frames say. Ties keep the grid point nearest the nominal mount, which the grid visits first.
+/// least truncated cost Σ min(d, max_association_px)² over the line pixels of about max_frames frames
+/// spread over the recording, a pixel whose ray misses the ground or the range counting the bound; the
+/// bodies stand as the frames say. Ties keep the first point visited (the nominal mount comes first).
 std::array<double, 2> initial_offsets(const std::vector<LineObservationFrame>& frames,
                                       const std::vector<LineSegment<double>>& lines, const CameraMount<double>& nominal,
                                       const PinholeCamerad& camera, const CameraCalibrationParams& p) {
