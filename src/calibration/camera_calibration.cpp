@@ -146,13 +146,13 @@ std::vector<Association> associate(const std::vector<LineObservationFrame>& fram
 /// The start of the local solve (InitialSearchParams): the (yaw, pitch) offsets of the grid with the
 /// least truncated cost Σ min(d, max_association_px)² over the line pixels of about max_frames frames
 /// spread over the recording, a pixel whose ray misses the ground or the range counting the bound; the
-/// bodies stand as the frames say. Ties keep the first point visited (the nominal mount comes first).
+/// bodies stand turned by `body`. Ties keep the first point visited (the nominal mount comes first).
 std::array<double, 2> initial_offsets(const std::vector<LineObservationFrame>& frames,
                                       const std::vector<LineSegment<double>>& lines, const CameraMount<double>& nominal,
-                                      const PinholeCamerad& camera, const CameraCalibrationParams& p) {
+                                      const std::vector<std::array<double, 3>>& body, const PinholeCamerad& camera,
+                                      const CameraCalibrationParams& p) {
   const InitialSearchParams& s = *p.initial_search;
   const std::size_t stride = std::max<std::size_t>(1, frames.size() / static_cast<std::size_t>(s.max_frames));
-  const std::vector<std::array<double, 3>> body(frames.size(), {0.0, 0.0, 0.0});
   std::size_t pixels = 0;
   for (std::size_t f = 0; f < frames.size(); f += stride) pixels += frames[f].pixels.size();
   const double bound = p.max_association_px * p.max_association_px;
@@ -249,12 +249,12 @@ CameraCalibration calibrate_camera(const std::vector<LineObservationFrame>& fram
   }
 
   double x[4] = {0, 0, 0, 0};
+  std::vector<std::array<double, 3>> body(frames.size(), {0.0, 0.0, 0.0});
   if (params.initial_search) {
-    const std::array<double, 2> start = initial_offsets(frames, lines, nominal, camera, params);
+    const std::array<double, 2> start = initial_offsets(frames, lines, nominal, body, camera, params);
     x[0] = start[0];
     x[1] = start[1];
   }
-  std::vector<std::array<double, 3>> body(frames.size(), {0.0, 0.0, 0.0});
   std::vector<Association> assoc;
   ceres::Solver::Summary summary;
   for (int round = 0; round < params.association_rounds; ++round) {

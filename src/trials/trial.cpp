@@ -167,7 +167,7 @@ class Run {
   void start_trial() {
     if (s_.calibrate) calibrate();
     if (s_.calibrate_cylinder) fit_cylinder();
-    else if (s_.calibrate) relearn_on_calibrated_mount();
+    relearn_after_calibration();
     const SymmetryGroupd& g = world_.group;
     // After a training walk the robot is put at the start, its localization told (a kick-off placement).
     if (body_.end_training()) initialize_around({body_.truth()}, 0.05, 0.03);
@@ -358,19 +358,21 @@ class Run {
     }
   }
 
-  /// After the camera's calibration: the background learned again from every training image, seen
-  /// through the calibrated mount, so that the trial's perception and the model it is compared with
-  /// project through the same camera (training through the nominal mount and perceiving through the
-  /// calibrated one would shift every tile by the calibration's correction). The images are dropped.
-  void relearn_on_calibrated_mount() {
-    if (!calibration_failed_) robot_.relearn_background(robot_.params().room_awareness.cylinder, training_views_);
+  /// After the calibrations: when either changed the projection (the mount, the cylinder), the
+  /// background learned again from every training image through the mount and on the cylinder now in
+  /// use, so that the trial's perception and the model it is compared with project alike (a model learnt
+  /// through the old projection would sit shifted by the correction). The images are dropped.
+  void relearn_after_calibration() {
+    if (calibration_error_ || cylinder_fit_)
+      robot_.relearn_background(cylinder_fit_ ? cylinder_fit_->cylinder : robot_.params().room_awareness.cylinder,
+                                training_views_);
     training_views_.clear();
     training_images_.clear();
   }
 
   /// The end of a walking training: the cylinder fitted to every view_stride-th training image, with
-  /// the mount the robot now uses, and the background learned again on it from every training image;
-  /// the configured cylinder when the views are refused. The images are dropped either way.
+  /// the mount the robot now uses (relearn_after_calibration() then learns the background on it); the
+  /// configured cylinder when the views are refused.
   void fit_cylinder() {
     const Scenario::CylinderFit& fit = *s_.calibrate_cylinder;
     std::vector<calibration::ViewFrame> frames;
@@ -381,13 +383,10 @@ class Run {
     try {
       const calibration::CylinderCalibration c = calibration::calibrate_cylinder(
           frames, camera_, robot_.params().mount, robot_.params().room_awareness.cylinder, fit.params);
-      robot_.relearn_background(c.cylinder, training_views_);
       cylinder_fit_ = TrialResult::CylinderFit{c.cylinder, c.before.mean, c.after.mean};
     } catch (const calibration::CalibrationError&) {
       cylinder_fit_failed_ = true;
     }
-    training_views_.clear();
-    training_images_.clear();
   }
 
   /// The cycle, with the teammates' ball fused in when the scenario has one: the robot's own sighting
@@ -535,7 +534,8 @@ class Run {
   std::mt19937 line_rng_;
   std::optional<calibration::MountOffsets> calibration_error_;
   bool calibration_failed_{false};
-  /// With calibrate_cylinder: the training's YUYV images and what each was perceived with, until the fit.
+  /// With either calibration: the training's YUYV images and what each was perceived with, until the
+  /// background is learnt again on the calibrated projection.
   std::vector<cv::Mat> training_images_;
   std::vector<TrainingView<double>> training_views_;
   std::optional<TrialResult::CylinderFit> cylinder_fit_;
