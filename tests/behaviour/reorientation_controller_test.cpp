@@ -263,12 +263,48 @@ TEST_CASE("Cooldown holds back the next command and it comes right after", "[beh
   for (std::size_t i = 1; i < issued.size(); ++i) CHECK(issued[i].time - issued[i - 1].time >= p.cooldown_s);
 }
 
+TEST_CASE("The silence bound only adds training pauses and never changes a command", "[behaviour][property]") {
+  rc::prop("with it, the same inputs give the same commands and train in a subset of the cycles", [] {
+    const int n = *rc::gen::inRange(2, 7);
+    ReorientationControllerParams<double> p;
+    p.min_cycles = *rc::gen::inRange(1, 12);
+    p.ambiguity_pause.emplace();
+    Controller plain(n, p);
+    p.ambiguity_pause->silence = SilenceParams<double>{*rc::gen::inRange(0, 30) * 0.1};
+    Controller bounded(n, p);
+    std::mt19937 rng(*rc::gen::arbitrary<std::uint32_t>());
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    double t = 0;
+    int fewer = 0;
+    for (int k = 0; k < 1500; ++k) {
+      t += 0.2 * u(rng);
+      std::vector<double> conf(static_cast<std::size_t>(n));
+      for (auto& v : conf) v = u(rng);
+      Input in = input(evidence(conf, u(rng) < 0.7), t);
+      in.reset = u(rng) < 0.01;
+      in.twin_weight = u(rng);
+      in.cluster_weight = 0.5 + 0.5 * u(rng);
+      in.cluster_spread = 0.4 * u(rng);
+      const auto a = bounded.step(in), b = plain.step(in);
+      RC_ASSERT(a.command == b.command);
+      RC_ASSERT(a.m == b.m);
+      RC_ASSERT(!a.train_background || b.train_background);
+      if (b.train_background && !a.train_background) {
+        RC_ASSERT(a.pause == TrainingPause::ambiguous);
+        ++fewer;
+      }
+    }
+    RC_TAG(fewer > 0 ? "more pauses" : "no difference");
+  });
+}
+
 TEST_CASE("Any evidence sequence gives at most one command per cooldown window", "[behaviour][property]") {
   rc::prop("commands are at least cooldown_s apart and each resets the confidences", [] {
     const int n = *rc::gen::inRange(1, 7);
     ReorientationControllerParams<double> p;
     p.min_cycles = *rc::gen::inRange(1, 12);
     p.cooldown_s = *rc::gen::inRange(0, 50) * 0.1;
+    if (*rc::gen::arbitrary<bool>()) p.streaks_through_silence.emplace();
     const auto seed = *rc::gen::arbitrary<std::uint32_t>();
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -303,6 +339,50 @@ TEST_CASE("Any evidence sequence gives at most one command per cooldown window",
   });
 }
 
+TEST_CASE("With streaks through silence, spells of evidence shorter than min_cycles add up to a command",
+          "[behaviour]") {
+  ReorientationControllerParams<double> p;
+  REQUIRE(p.min_cycles == 10);
+  Controller rule2(2, p);
+  p.streaks_through_silence.emplace();
+  Controller patient(2, p);
+  double t = 0;
+  std::vector<Command> issued_rule2, issued_patient;
+  const auto cycle = [&](std::vector<double> c, bool available) {
+    Input in = input(evidence(std::move(c), available), t += kDt);
+    in.twin_weight = 0.3;  // something to purge
+    const auto a = rule2.step(in), b = patient.step(in);
+    if (a.command != Command::none) issued_rule2.push_back(a.command);
+    if (b.command != Command::none) issued_patient.push_back(b.command);
+    return b;
+  };
+  // Spells of 7 cycles for the twin, 40 silent cycles between them (the kidnapped robot's gate).
+  for (int k = 0; k < 7; ++k) cycle({0.05, 0.95}, true);
+  for (int k = 0; k < 40; ++k) CHECK(cycle({0.5, 0.5}, false).command == Command::none);  // never on silence
+  CHECK(patient.flip_streak() == 7);
+  CHECK(rule2.flip_streak() == 0);
+  for (int k = 0; k < 2; ++k) cycle({0.05, 0.95}, true);
+  CHECK(issued_patient.empty());
+  const auto d = cycle({0.05, 0.95}, true);  // the tenth cycle of evidence
+  CHECK(d.command == Command::flip);
+  CHECK(d.m == 1);
+  CHECK(issued_rule2.empty());
+  // Evidence without the condition ends a streak; silence does not.
+  t += p.cooldown_s;
+  for (int k = 0; k < 5; ++k) cycle({0.95, 0.05}, true);
+  cycle({0.5, 0.5}, true);
+  CHECK(patient.purge_streak() == 0);
+  for (int k = 0; k < 5; ++k) cycle({0.95, 0.05}, true);
+  for (int k = 0; k < 5; ++k) cycle({0.5, 0.5}, false);
+  CHECK(patient.purge_streak() == 5);
+  // A fall clears the streaks as in rule 1.
+  Input fallen = input(evidence({0.95, 0.05}), t += kDt);
+  fallen.twin_weight = 0.3;
+  fallen.fallen = true;
+  patient.step(fallen);
+  CHECK(patient.purge_streak() == 0);
+}
+
 TEST_CASE("With the thesis training policy ambiguous evidence does not pause training", "[behaviour]") {
   ReorientationControllerParams<double> p;
   REQUIRE_FALSE(p.ambiguity_pause);  // absent by default: the thesis trains whenever localized
@@ -316,6 +396,38 @@ TEST_CASE("With the thesis training policy ambiguous evidence does not pause tra
   in.time = 0.2;
   in.fallen = true;  // the other pauses still hold
   CHECK(c.step(in).pause == TrainingPause::fallen);
+}
+
+TEST_CASE("With the silence bound silent evidence trains only shortly after a verdict", "[behaviour]") {
+  ReorientationControllerParams<double> p;
+  p.ambiguity_pause.emplace();
+  p.ambiguity_pause->silence = SilenceParams<double>{0.5};
+  Controller c(2, p);
+  double t = 0;
+  const auto step = [&](std::vector<double> conf, bool available, bool reset = false) {
+    Input in = input(evidence(std::move(conf), available), t);
+    in.cluster_weight = 0.8;
+    in.cluster_spread = 0.1;
+    in.reset = reset;
+    t += 0.1;
+    return c.step(in);
+  };
+  // No verdict yet: silent evidence does not train (the model bootstraps on a trusted pose instead).
+  for (int k = 0; k < 20; ++k) CHECK(step({0.5, 0.5}, false).pause == TrainingPause::ambiguous);
+  CHECK(step({0.9, 0.1}, true).train_background);  // a verdict for the pose, at t = 2.0 s
+  for (int k = 1; k <= 4; ++k) CHECK(step({0.5, 0.5}, false).train_background);  // 0.1–0.4 s after it
+  step({0.5, 0.5}, false);                 // 0.5 s: the bound itself, either way in floating point
+  const auto d = step({0.5, 0.5}, false);  // 0.6 s after it: the verdict has expired
+  CHECK_FALSE(d.train_background);
+  CHECK(d.pause == TrainingPause::ambiguous);
+  CHECK(step({0.9, 0.1}, true).train_background);  // a fresh verdict trains again
+  // A localization reset forgets the verdict: after the settle time, silent evidence still waits.
+  step({0.5, 0.5}, false, true);
+  t += p.settle_s;
+  CHECK(step({0.5, 0.5}, false).pause == TrainingPause::ambiguous);
+  CHECK(step({0.9, 0.1}, true).train_background);
+  CHECK_THROWS_WITH(SilenceParams<double>{-1.0}.validate(), Contains("after_s"));
+  CHECK_THROWS_WITH(SilenceParams<double>{std::nan("")}.validate(), Contains("after_s"));
 }
 
 TEST_CASE("Training is paused in each pause condition and runs when the pose is trusted", "[behaviour]") {

@@ -115,7 +115,12 @@ RobotConfig random_valid_config() {
     if (*rc::gen::arbitrary<bool>()) tl.pause_training = reorient::TwinLikelihoodPauseParams<double>{in(0.0, 10.0)};
     ra.components.set(tl);
   }
-  if (*rc::gen::arbitrary<bool>()) c.controller.ambiguity_pause.emplace();
+  if (*rc::gen::arbitrary<bool>()) c.controller.streaks_through_silence.emplace();
+  if (*rc::gen::arbitrary<bool>()) {
+    c.controller.ambiguity_pause.emplace();
+    if (*rc::gen::arbitrary<bool>())
+      c.controller.ambiguity_pause->silence = reorient::SilenceParams<double>{in(0.0, 10.0)};
+  }
   if (*rc::gen::arbitrary<bool>())
     c.controller.confidence_calibration = reorient::ConfidenceCalibrationParams<double>{in(0.05, 20.0), in(1e-6, 1.0)};
 

@@ -26,6 +26,7 @@
 
 #include "reorient/behaviour/ambiguity_pause.hpp"
 #include "reorient/behaviour/estimate_twin_injection.hpp"
+#include "reorient/behaviour/streaks_through_silence.hpp"
 #include "reorient/enum_names.hpp"
 #include "reorient/error.hpp"
 #include "reorient/features/confidence_calibration.hpp"
@@ -91,6 +92,9 @@ struct ReorientationControllerParams {
   /// Without the goal's identity, inject each sensor-resetting hypothesis on its twin nearest the
   /// estimate (estimate_twin_injection.hpp). Absent, hypotheses are injected as proposed (the thesis).
   std::optional<EstimateTwinInjectionParams<Scalar>> estimate_twin_injection;
+  /// Cycles without evidence neither count nor clear the flip and purge streaks
+  /// (streaks_through_silence.hpp). Absent, such a cycle clears them (rule 2).
+  std::optional<StreaksThroughSilenceParams<Scalar>> streaks_through_silence;
 
   /// Throws InvalidArgument naming the first bad field and its value.
   void validate() const {
@@ -124,6 +128,7 @@ struct ReorientationControllerParams {
     if (ambiguity_pause) ambiguity_pause->validate();
     if (confidence_calibration) confidence_calibration->validate();
     if (estimate_twin_injection) estimate_twin_injection->validate();
+    if (streaks_through_silence) streaks_through_silence->validate();
   }
 };
 
@@ -204,7 +209,8 @@ class ReorientationController {
   /// One behaviour cycle. Rules (defaults in ReorientationControllerParams); with
   /// confidence_calibration, every c_m below is the calibrated probability of twin m:
   ///  1. Fallen or penalised: the evidence is ignored (no command, streaks cleared), training paused.
-  ///  2. Unavailable evidence: no command, streaks cleared; training by the other rules.
+  ///  2. Unavailable evidence: no command, streaks cleared (with streaks_through_silence: kept as they
+  ///     are); training by the other rules.
   ///  3. flip(m): c_m > flip_threshold and c_m − c_0 > margin (m = the most confident twin ≠ 0) for
   ///     min_cycles consecutive cycles with the same m, and flips are armed.
   ///  4. purge: c_0 > purge_threshold, c_0 − max_{m≠0} c_m > margin and twin_weight >
@@ -218,7 +224,8 @@ class ReorientationController {
   ///     with c_0 < max_{m≠0} c_m + margin — the current evidence, or while it is unavailable the last
   ///     available one since the last command or reset (so a feature that falls silent for a few frames
   ///     does not let a robot on the wrong twin learn its wrong view; with no verdict yet, training
-  ///     bootstraps).
+  ///     bootstraps). With ambiguity_pause.silence, unavailable evidence trains only within after_s of
+  ///     the last available evidence since the last command or reset, and not before it.
   /// Throws InvalidArgument for evidence of another order, invalid available evidence, an input number
   /// out of range, or a time earlier than the previous cycle's (the state is then unchanged).
   Decision step(const Input& in) {
@@ -244,16 +251,20 @@ class ReorientationController {
                         in.twin_weight > params_.purge_min_twin_weight;
     }
     if (!in.fallen && !in.penalised && flip_m < 0) flip_armed_ = true;  // rule 6: re-armed
-    if (flip_m >= 0 && flip_armed_) {
-      flip_streak_ = flip_m == flip_m_ ? flip_streak_ + 1 : 1;
-      flip_m_ = flip_m;
-    } else {
-      flip_streak_ = 0;
+    const bool silent = !in.fallen && !in.penalised && !e.available;
+    // Rule 2; with streaks_through_silence a cycle without evidence leaves the streaks as they are.
+    if (!silent || !params_.streaks_through_silence) {
+      if (flip_m >= 0 && flip_armed_) {
+        flip_streak_ = flip_m == flip_m_ ? flip_streak_ + 1 : 1;
+        flip_m_ = flip_m;
+      } else {
+        flip_streak_ = 0;
+      }
+      purge_streak_ = purge_condition ? purge_streak_ + 1 : 0;
     }
-    purge_streak_ = purge_condition ? purge_streak_ + 1 : 0;
 
     const bool cooling = last_command_ && in.time - *last_command_ < params_.cooldown_s;
-    if (!cooling) {
+    if (!cooling && considered) {
       if (flip_streak_ >= params_.min_cycles) {
         d.command = ReorientationCommand::flip;
         d.m = flip_m_;
@@ -269,8 +280,13 @@ class ReorientationController {
     }
     // Rule 7's memory: while the evidence is unavailable, its last available verdict about the pose
     // still holds; a command or a reset starts afresh (the evidence was about the old estimate).
-    if (in.reset || d.command != ReorientationCommand::none) last_against_ = false;
-    else if (considered && order_ > 1) last_against_ = against(e);
+    if (in.reset || d.command != ReorientationCommand::none) {
+      last_against_ = false;
+      last_verdict_.reset();
+    } else if (considered && order_ > 1) {
+      last_against_ = against(e);
+      last_verdict_ = in.time;
+    }
 
     d.pause = training_pause(in, e);
     d.train_background = d.pause == TrainingPause::none;
@@ -320,8 +336,12 @@ class ReorientationController {
     if (last_event_ && in.time - *last_event_ < params_.settle_s) return TrainingPause::settling;
     if (in.cluster_weight < params_.min_cluster_weight || in.cluster_spread > params_.max_cluster_spread)
       return TrainingPause::poor_localization;
-    if (params_.ambiguity_pause && order_ > 1 && (e.available ? against(e) : last_against_))
-      return TrainingPause::ambiguous;
+    if (params_.ambiguity_pause && order_ > 1) {
+      const auto& silence = params_.ambiguity_pause->silence;
+      const bool expired =
+          silence && !e.available && (!last_verdict_ || in.time - *last_verdict_ > silence->after_s);
+      if ((e.available ? against(e) : last_against_) || expired) return TrainingPause::ambiguous;
+    }
     return TrainingPause::none;
   }
 
@@ -340,6 +360,7 @@ class ReorientationController {
   int order_;
   Params params_;
   std::optional<Scalar> last_time_, last_command_, last_event_;
+  std::optional<Scalar> last_verdict_;  ///< time of the last available evidence since the last command/reset
   int flip_streak_{0}, flip_m_{-1}, purge_streak_{0};
   bool flip_armed_{true};
   bool last_against_{false};  ///< the last available evidence (since the last command/reset) was against the pose

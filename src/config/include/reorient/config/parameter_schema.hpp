@@ -171,8 +171,11 @@ void controller_fields(V& v, P&... p) {
   v.field("injection_min_confidence", p.injection_min_confidence...);
   v.choice("injection_gate", p.injection_gate...);
   v.field("goal_min_fraction", p.goal_min_fraction...);
-  v.component("ambiguity_pause", [](auto&, auto&...) {}, p.ambiguity_pause...);
+  v.component("ambiguity_pause", [](auto& s, auto&... a) {
+    s.component("silence", [](auto& t, auto&... q) { t.field("after_s", q.after_s...); }, a.silence...);
+  }, p.ambiguity_pause...);
   v.component("estimate_twin_injection", [](auto&, auto&...) {}, p.estimate_twin_injection...);
+  v.component("streaks_through_silence", [](auto&, auto&...) {}, p.streaks_through_silence...);
   v.component("confidence_calibration", [](auto& s, auto&... c) { confidence_calibration_fields(s, c...); },
               p.confidence_calibration...);
 }
