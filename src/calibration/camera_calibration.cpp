@@ -26,7 +26,11 @@ Eigen::Matrix<T, 3, 3> turn(int axis, const T& a) {
   return Eigen::AngleAxis<T>(a, Eigen::Matrix<T, 3, 1>::Unit(axis)).toRotationMatrix();
 }
 
-/// The body turn b = (yaw, pitch, roll) of a frame about the robot's ground point.
+/// A frame's body b = (yaw, pitch, roll, x, y): turned about the robot's ground point, then shifted on the
+/// ground by (x, y) in the robot frame (BodyTurnParams, BodyShiftParams).
+using Body = std::array<double, 5>;
+
+/// The turn of the body b = (yaw, pitch, roll, …).
 template <class T>
 Eigen::Matrix<T, 3, 3> body_turn(const T* b) {
   return turn(2, b[0]) * turn(1, b[1]) * turn(0, b[2]);
@@ -43,7 +47,7 @@ struct LinePixelResidual {
   Vector3 q1, q2;           // on the line, robot frame, z = 0
   double fx, fy, ox, oy;
 
-  /// x: the offsets; b: this frame's body turn (yaw, pitch, roll about the robot's ground point).
+  /// x: the offsets; b: this frame's body (Body).
   template <class T>
   bool operator()(const T* x, const T* b, T* residual) const {
     using M3 = Eigen::Matrix<T, 3, 3>;
@@ -52,7 +56,7 @@ struct LinePixelResidual {
     const M3 r = body * head.cast<T>() * turn(1, T(nominal.camera_pitch) + x[1]) *
                  CameraExtrinsicsd::optical_axes().cast<T>() * turn(1, -(T(nominal.camera_yaw) + x[0])) *
                  turn(2, T(nominal.camera_roll) + x[2]);
-    const V3 c = body * (V3(T(0), T(0), T(nominal.neck_height) + x[3]) + joint_to_camera.cast<T>());
+    const V3 c = body * (V3(T(0), T(0), T(nominal.neck_height) + x[3]) + joint_to_camera.cast<T>()) + V3(b[3], b[4], T(0));
     const auto project = [&](const Vector3& q, T& u, T& v) {
       const V3 p = r.transpose() * (q.cast<T>() - c);
       u = T(fx) * p.x() / p.z() + T(ox);
@@ -67,14 +71,12 @@ struct LinePixelResidual {
   }
 };
 
-/// The prior of a frame's body turn: zero mean, σ per axis.
-struct BodyTurnPrior {
-  double yaw_sigma, tilt_sigma;
+/// The prior of a frame's body: zero mean, σ per component (a component held at zero is not in it).
+struct BodyPrior {
+  std::array<double, 5> sigma;
   template <class T>
   bool operator()(const T* b, T* residual) const {
-    residual[0] = b[0] / T(yaw_sigma);
-    residual[1] = b[1] / T(tilt_sigma);
-    residual[2] = b[2] / T(tilt_sigma);
+    for (int k = 0; k < 5; ++k) residual[k] = b[k] / T(sigma[k]);
     return true;
   }
 };
@@ -97,17 +99,18 @@ struct Association {
   double distance_px;
 };
 
-/// The camera of a frame: the mount's on the head, the body turned by b (yaw, pitch, roll).
+/// The camera of a frame: the mount's on the head, the body b (Body).
 CameraExtrinsicsd frame_camera(const CameraMount<double>& mount, const LineObservationFrame& fr, const double* b) {
   Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
   body.linear() = body_turn(b);
+  body.translation() = Vector3(b[3], b[4], 0.0);
   return CameraExtrinsicsd(body * head_extrinsics(mount, fr.head_yaw, fr.head_pitch).camera_to_robot());
 }
 
 /// The pixels of every `stride`-th frame on their nearest lines under the offsets x and the body turns.
 std::vector<Association> associate(const std::vector<LineObservationFrame>& frames,
                                    const std::vector<LineSegment<double>>& lines, const CameraMount<double>& mount,
-                                   const std::vector<std::array<double, 3>>& body, const PinholeCamerad& camera,
+                                   const std::vector<Body>& body, const PinholeCamerad& camera,
                                    const CameraCalibrationParams& p, std::size_t stride = 1) {
   std::vector<Association> out;
   for (std::size_t f = 0; f < frames.size(); f += stride) {
@@ -149,7 +152,7 @@ std::vector<Association> associate(const std::vector<LineObservationFrame>& fram
 /// bodies stand turned by `body`. Ties keep the first point visited (the nominal mount comes first).
 std::array<double, 2> initial_offsets(const std::vector<LineObservationFrame>& frames,
                                       const std::vector<LineSegment<double>>& lines, const CameraMount<double>& nominal,
-                                      const std::vector<std::array<double, 3>>& body, const PinholeCamerad& camera,
+                                      const std::vector<Body>& body, const PinholeCamerad& camera,
                                       const CameraCalibrationParams& p) {
   const InitialSearchParams& s = *p.initial_search;
   const std::size_t stride = std::max<std::size_t>(1, frames.size() / static_cast<std::size_t>(s.max_frames));
@@ -209,6 +212,9 @@ void CameraCalibrationParams::validate() const {
     REORIENT_CHECK(s.max_frames >= 1, "CameraCalibrationParams: initial_search.max_frames must be >= 1, got ",
                    s.max_frames);
   }
+  if (body_shift)
+    REORIENT_CHECK(isfinite(body_shift->sigma) && body_shift->sigma > 0,
+                   "CameraCalibrationParams: body_shift.sigma must be > 0 m, got ", body_shift->sigma);
   if (neck_height_prior)
     REORIENT_CHECK(isfinite(neck_height_prior->sigma) && neck_height_prior->sigma > 0,
                    "CameraCalibrationParams: neck_height_prior.sigma must be > 0 m, got ", neck_height_prior->sigma);
@@ -249,7 +255,7 @@ CameraCalibration calibrate_camera(const std::vector<LineObservationFrame>& fram
   }
 
   double x[4] = {0, 0, 0, 0};
-  std::vector<std::array<double, 3>> body(frames.size(), {0.0, 0.0, 0.0});
+  std::vector<Body> body(frames.size(), Body{});
   if (params.initial_search) {
     const std::array<double, 2> start = initial_offsets(frames, lines, nominal, body, camera, params);
     x[0] = start[0];
@@ -269,7 +275,7 @@ CameraCalibration calibrate_camera(const std::vector<LineObservationFrame>& fram
     for (const Association& a : assoc) {
       const LineObservationFrame& fr = frames[a.frame];
       const Eigen::Matrix3d head = turn(2, fr.head_yaw) * turn(1, fr.head_pitch);
-      auto* cost = new ceres::AutoDiffCostFunction<LinePixelResidual, 1, 4, 3>(new LinePixelResidual{
+      auto* cost = new ceres::AutoDiffCostFunction<LinePixelResidual, 1, 4, 5>(new LinePixelResidual{
           a.pixel, head, head * Vector3(nominal.forward, 0, nominal.up), nominal, a.q1, a.q2, camera.fx(), camera.fy(),
           camera.ox(), camera.oy()});
       problem.AddResidualBlock(cost, new ceres::HuberLoss(params.huber_px), x, body[a.frame].data());
@@ -278,20 +284,30 @@ CameraCalibration calibrate_camera(const std::vector<LineObservationFrame>& fram
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<NeckHeightResidual, 1, 4>(
                                    new NeckHeightResidual{params.neck_height_prior->sigma}),
                                nullptr, x);
-    // The body turns: free under their prior when the frames may move (BodyTurnParams), else fixed at 0.
+    // The bodies: their turns and shifts free under their priors where the frames may move
+    // (BodyTurnParams, BodyShiftParams), the rest held at 0.
     std::vector<bool> in_problem(frames.size(), false);
     for (const Association& a : assoc) in_problem[a.frame] = true;
+    std::vector<int> held;
+    if (!params.body_turn) held.insert(held.end(), {0, 1, 2});
+    if (!params.body_shift) held.insert(held.end(), {3, 4});
+    const bool moves = held.size() < 5;
+    BodyPrior prior{{1, 1, 1, 1, 1}};
+    if (params.body_turn)
+      prior.sigma[0] = params.body_turn->yaw_sigma, prior.sigma[1] = prior.sigma[2] = params.body_turn->tilt_sigma;
+    if (params.body_shift) prior.sigma[3] = prior.sigma[4] = params.body_shift->sigma;
     for (std::size_t f = 0; f < frames.size(); ++f) {
       if (!in_problem[f]) continue;
-      if (params.body_turn)
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BodyTurnPrior, 3, 3>(new BodyTurnPrior{
-                                     params.body_turn->yaw_sigma, params.body_turn->tilt_sigma}),
-                                 nullptr, body[f].data());
-      else
+      if (!moves) {
         problem.SetParameterBlockConstant(body[f].data());
+        continue;
+      }
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BodyPrior, 5, 5>(new BodyPrior{prior}), nullptr,
+                               body[f].data());
+      if (!held.empty()) problem.SetManifold(body[f].data(), new ceres::SubsetManifold(5, held));
     }
     ceres::Solver::Options options;
-    options.linear_solver_type = params.body_turn ? ceres::DENSE_SCHUR : ceres::DENSE_QR;
+    options.linear_solver_type = moves ? ceres::DENSE_SCHUR : ceres::DENSE_QR;
     options.max_num_iterations = 50;
     ceres::Solve(options, &problem, &summary);
     if (summary.termination_type != ceres::CONVERGENCE)
@@ -299,7 +315,7 @@ CameraCalibration calibrate_camera(const std::vector<LineObservationFrame>& fram
 
     if (round + 1 < params.association_rounds) continue;
     ceres::Covariance::Options co;
-    co.algorithm_type = params.body_turn ? ceres::SPARSE_QR : ceres::DENSE_SVD;
+    co.algorithm_type = moves ? ceres::SPARSE_QR : ceres::DENSE_SVD;
     ceres::Covariance covariance(co);
     const std::vector<std::pair<const double*, const double*>> blocks{{x, x}};
     double cov[16];

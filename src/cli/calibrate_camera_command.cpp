@@ -31,6 +31,7 @@ struct CalibrateCameraOptions {
   bool no_search{false};
   std::optional<double> tilt_sigma;
   std::optional<double> neck_sigma;
+  std::optional<double> shift_sigma;
   bool json{false};
 };
 
@@ -70,6 +71,10 @@ std::function<int()> add_calibrate_camera_command(CLI::App& calibrate) {
                   "With --body-turn: the prior's standard deviation of each frame's pitch and roll [rad] "
                   "(BodyTurnParams::tilt_sigma)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--body-shift", opt->shift_sigma,
+                  "Give every frame its own shift on the ground under a prior of this standard deviation [m] per "
+                  "axis (a walking training: the localization's position error; BodyShiftParams)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--neck-sigma", opt->neck_sigma,
                   "Hold the neck height to the nominal one under a prior of this standard deviation [m] (a walking "
                   "training, whose stance trades the neck height for the pitch)")
@@ -94,6 +99,7 @@ std::function<int()> add_calibrate_camera_command(CLI::App& calibrate) {
       throw InputError("calibrate camera: --tilt-sigma needs --body-turn (it is the body turns' prior)");
     if (opt->body_turn) params.body_turn.emplace();
     if (opt->tilt_sigma) params.body_turn->tilt_sigma = *opt->tilt_sigma;
+    if (opt->shift_sigma) params.body_shift = calibration::BodyShiftParams{*opt->shift_sigma};
     if (opt->no_search) params.initial_search.reset();
     if (opt->neck_sigma) params.neck_height_prior = calibration::NeckHeightPrior{*opt->neck_sigma};
     calibration::CameraCalibration c;

@@ -82,6 +82,11 @@ void Scenario::validate() const {
       throw InvalidArgument("Scenario '" + name + "': calibrate: " + e.what());
     }
   }
+  if (calibrate_body_shift) {
+    REORIENT_CHECK(calibrate, "Scenario '", name, "': calibrate.body_shift needs calibrate");
+    REORIENT_CHECK(std::isfinite(calibrate_body_shift->sigma) && calibrate_body_shift->sigma > 0, "Scenario '", name,
+                   "': calibrate.body_shift.sigma must be > 0 m, got ", calibrate_body_shift->sigma);
+  }
   if (calibrate_cylinder) {
     REORIENT_CHECK(calibrate_cylinder->view_stride >= 1, "Scenario '", name,
                    "': calibrate_cylinder.view_stride must be >= 1, got ", calibrate_cylinder->view_stride);

@@ -95,6 +95,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
         .get("max_points", v.max_points)
         .get("false_fraction", v.false_fraction);
     s.calibrate = v;
+    if (c.has("body_shift")) {
+      calibration::BodyShiftParams shift;
+      c.sub("body_shift").get("sigma", shift.sigma);
+      s.calibrate_body_shift = shift;
+    }
   }
   if (f.has("calibrate_cylinder")) {
     YamlFields c = f.sub("calibrate_cylinder");

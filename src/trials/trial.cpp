@@ -345,6 +345,7 @@ class Run {
       // The training walks: each frame's body may be turned by the sway and the localization's error.
       calibration::CameraCalibrationParams p;
       p.body_turn.emplace();
+      p.body_shift = s_.calibrate_body_shift;
       const calibration::CameraCalibration c = calibration::calibrate_camera(line_frames_, lines_, nominal, camera_, p);
       robot_.set_mount(c.mount);
       // Against the world's camera: the nominal NAO with this trial's offsets.

@@ -158,6 +158,51 @@ TEST_CASE("With body turns per frame, a localization's heading errors do not bia
   CHECK_THROWS_WITH(calibrate_camera(frames, lines, CameraMount<double>{}, camera, bad), Contains("yaw_sigma"));
 }
 
+TEST_CASE("With body shifts per frame, a localization's position errors do not bias the pitch and the neck",
+          "[calibration]") {
+  // Each frame's pose is off along the direction the camera looks (4 cm back from what it sees, σ 2 cm)
+  // and by σ 1° in heading: a localization whose error follows its view, which the turns cannot take up
+  // (docs/calibration.md, "Frames that are not where they say").
+  const SplFieldModel<double> field;
+  const auto lines = field_line_segments(field);
+  const PinholeCamerad camera = PinholeCamerad::nao_v4(160, 120);
+  std::mt19937 rng(12);
+  double se_turn[4] = {0, 0, 0, 0}, se_shift[4] = {0, 0, 0, 0};
+  const int seeds = 4;
+  for (int k = 0; k < seeds; ++k) {
+    const sim::CameraOffsets o = draw(rng);
+    std::vector<LineObservationFrame> frames = sweep(o, 200, {}, 70 + k);
+    for (auto& f : frames) {
+      const double view = f.pose.heading() + f.head_yaw, back = -0.04 + 0.02 * sim::normal(rng);
+      f.pose = Pose2d(f.pose.x() + back * std::cos(view), f.pose.y() + back * std::sin(view),
+                      f.pose.heading() + 1.0 * kDeg * sim::normal(rng));
+    }
+    CameraCalibrationParams turn;
+    turn.body_turn.emplace();
+    CameraCalibrationParams shift = turn;
+    shift.body_shift.emplace();
+    const CameraCalibration a = calibrate_camera(frames, lines, CameraMount<double>{}, camera, turn);
+    const CameraCalibration b = calibrate_camera(frames, lines, CameraMount<double>{}, camera, shift);
+    CHECK(b.rms_px < a.rms_px);  // the shifts explain what the turns cannot
+    const double ea[4] = {a.offsets.yaw - o.yaw, a.offsets.pitch - o.pitch, a.offsets.roll - o.roll,
+                          a.offsets.neck_height - o.neck_height};
+    const double eb[4] = {b.offsets.yaw - o.yaw, b.offsets.pitch - o.pitch, b.offsets.roll - o.roll,
+                          b.offsets.neck_height - o.neck_height};
+    for (int i = 0; i < 4; ++i) se_turn[i] += ea[i] * ea[i], se_shift[i] += eb[i] * eb[i];
+    INFO("turns only: pitch " << ea[1] / kDeg << "°, neck " << ea[3] * 1000 << " mm; with shifts: pitch "
+                              << eb[1] / kDeg << "°, neck " << eb[3] * 1000 << " mm");
+    CHECK(b.std.neck_height > 0);
+  }
+  // The turns alone leave the neck height biased by the shifts' size; the shifts take most of it.
+  CHECK(std::sqrt(se_turn[3] / seeds) > 0.01);
+  CHECK(std::sqrt(se_shift[3] / seeds) < 0.5 * std::sqrt(se_turn[3] / seeds));
+  CHECK(std::sqrt(se_shift[1] / seeds) < 0.2 * kDeg);
+  CameraCalibrationParams bad;
+  bad.body_shift.emplace().sigma = -1;
+  CHECK_THROWS_WITH(calibrate_camera(sweep({}, 30, {}, 3), lines, CameraMount<double>{}, camera, bad),
+                    Contains("body_shift.sigma"));
+}
+
 TEST_CASE("A camera pitched far from its nominal mount is found by the initial search", "[calibration]") {
   // 7° further down and 3° to the right: from the nominal mount the far line pixels' ground points lie
   // metres off or past the range, and the iterated closest line settles on a wrong association.

@@ -483,6 +483,12 @@ TEST_CASE("calibrate camera estimates the mount from the stream simulate recorde
   const Run nominal = run("calibrate camera '" + stream + "' --body-turn --neck-sigma 0.005 --no-search --json", false);
   REQUIRE(nominal.status == 0);
   CHECK(j.at("rms_px").get<double>() < nlohmann::json::parse(nominal.out).at("rms_px").get<double>());
+  // Each frame's body shifted as well: more freedom per frame, a closer fit.
+  const Run shifted =
+      run("calibrate camera '" + stream + "' --body-turn --neck-sigma 0.005 --body-shift 0.05 --json", false);
+  REQUIRE(shifted.status == 0);
+  CHECK(nlohmann::json::parse(shifted.out).at("rms_px").get<double>() < j.at("rms_px").get<double>());
+  CHECK(run("calibrate camera '" + stream + "' --body-shift 0").status == 2);
   const Run human = run("calibrate camera '" + stream + "'");
   CHECK(human.status == 0);
   CHECK_THAT(human.out, Catch::Contains("camera pitch") && Catch::Contains("frames"));

@@ -46,6 +46,15 @@ TEST_CASE("Scenario files turn the camera calibration on with their vision's lev
   CHECK(fixed.known_mount);
   CHECK_THROWS_WITH(parse_scenario("camera_offsets: {pitch_deg: 45}\n", "x.yaml"), Contains("camera_offsets"));
   CHECK_THROWS_WITH(parse_scenario("calibrate: {}\nknown_mount: true\n", "x.yaml"), Contains("known_mount"));
+  CHECK_FALSE(s.calibrate_body_shift);
+  const Scenario shifted = parse_scenario("calibrate: {body_shift: {sigma: 0.03}}\n", "x.yaml");
+  REQUIRE(shifted.calibrate_body_shift);
+  CHECK(shifted.calibrate_body_shift->sigma == 0.03);
+  CHECK(parse_scenario("calibrate: {body_shift: {}}\n", "x.yaml").calibrate_body_shift->sigma ==
+        calibration::BodyShiftParams{}.sigma);
+  CHECK_THROWS_WITH(parse_scenario("calibrate: {body_shift: {sigma: 0}}\n", "x.yaml"),
+                    Contains("calibrate.body_shift.sigma"));
+  CHECK_THROWS_WITH(parse_scenario("calibrate: {body_shift: {sigm: 0.1}}\n", "x.yaml"), Contains("sigm"));
 }
 
 TEST_CASE("A trial that calibrates finds the world's camera", "[trials][calibration]") {

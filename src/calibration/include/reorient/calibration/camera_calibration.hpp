@@ -51,6 +51,13 @@ struct BodyTurnParams {
   double tilt_sigma{0.005};
 };
 
+/// Each frame's body may stand elsewhere than the frame says: the localization's position error (a walking
+/// robot's estimate trails and scatters by centimetres). With this section every frame gets its own shift
+/// on the ground, estimated with the offsets under a zero-mean prior of this σ per axis (docs/calibration.md).
+struct BodyShiftParams {
+  double sigma{0.05};  ///< m, > 0
+};
+
 /// The neck height as the robot's kinematics know it: the estimated offset from the nominal height under
 /// a zero-mean prior of this σ. For a walking training, whose stance and sway let the neck height trade
 /// against the shared pitch (docs/calibration.md, "In the trials"); a standing robot's lines determine it.
@@ -81,6 +88,8 @@ struct CameraCalibrationParams {
   double max_std{0.02};
   /// Absent: the frames' bodies stand as the frames say (a standing robot with a good localization).
   std::optional<BodyTurnParams> body_turn;
+  /// Absent: the frames' bodies stand where the frames say.
+  std::optional<BodyShiftParams> body_shift;
   /// Absent: the solve starts at the nominal mount.
   std::optional<InitialSearchParams> initial_search{InitialSearchParams{}};
   /// Absent: the neck height is estimated from the lines alone.

@@ -185,6 +185,10 @@ struct Scenario {
   /// calibrated mount (ReorientingLocalization::relearn_background), and uses both in the trial. A
   /// refused calibration keeps the nominal mount and its background. Absent: the nominal mount.
   std::optional<sim::LinePixelParams> calibrate;
+  /// With `calibrate`: every training frame's body also shifts on the ground under this prior
+  /// (calibration::BodyShiftParams: the localization's position error while walking). Absent: the frames'
+  /// bodies turn only (BodyTurnParams).
+  std::optional<calibration::BodyShiftParams> calibrate_body_shift;
   /// The robot fits its histogram cylinder at the end of a walking training (calibration::
   /// calibrate_cylinder, docs/calibration.md) from every `view_stride`-th training image at the pose its
   /// localization then held, after the camera's calibration when there is one, and learns the
