@@ -262,9 +262,19 @@ class Run {
     const bool lines_seen = (s_.calibrate || records_lines()) && !trial_time && !away;
     if (lines_seen) observe_lines(truth, t, yaw, pitch, true_yaw, true_pitch);
     const LocalizationCycle<double>& c = see_ball(truth, true_yaw, t, away, in);
-    // The pose the localization holds for this frame, once it has seen it.
+    // The pose the localization holds for this frame, once it has seen it. A training frame the cycle did
+    // not train on (the jump guard saw the estimate jump) is not one whose pose the robot trusts: the
+    // calibrations and the relearnt background leave it out as the online training did.
     if (lines_seen) line_frames_.back().pose = c.estimate.pose;
     if (keeps_view) training_views_.back().pose = c.estimate.pose;
+    const bool kept = trial_time || c.trained || !s_.room_awareness;  // without the feature nothing trains
+    if (!kept) {
+      if (lines_seen) line_frames_.pop_back();
+      if (keeps_view) {
+        training_views_.pop_back();
+        training_images_.pop_back();
+      }
+    }
     if (active) {
       const LookSuggestion<double> look = robot_.suggest_look(yaw, pitch);
       look_target_ = look.train_here ? std::nullopt : std::optional<double>(look.head_yaw);
@@ -279,8 +289,8 @@ class Run {
             : world_.group.closest_element(truth, estimate()) == 0;
     if (observer_) {
       FrameRecord r;
-      if (lines_seen && records_lines()) r.lines = line_frames_.back();
-      if (!trial_time && !yuyv.empty() && observer_->view_stride && frame_ % *observer_->view_stride == 0)
+      if (lines_seen && kept && records_lines()) r.lines = line_frames_.back();
+      if (!trial_time && kept && !yuyv.empty() && observer_->view_stride && frame_ % *observer_->view_stride == 0)
         r.view = view_frame(c.estimate.pose, yaw, pitch, yuyv);
       if (frame_ == 0 && (records_lines() || observer_->view_stride))
         r.camera = std::make_shared<const RecordedCamera>(RecordedCamera{camera_, robot_.params().mount, lines_});

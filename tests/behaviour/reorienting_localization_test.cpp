@@ -124,6 +124,65 @@ TEST_CASE("reorienting localization - trusted frames never command and always tr
   CHECK_FALSE(rig.loc.controller().last_command_time().has_value());
 }
 
+TEST_CASE("reorienting localization - with the jump guard, a trusted frame trains only while the estimate follows the odometry",
+          "[behaviour][reorienting]") {
+  for (const bool guarded : {false, true}) {
+    ReorientingLocalizationParams<double> p;
+    if (guarded) p.controller.jump_guard = JumpGuardParams<double>{};  // 0.1 m, 0.1 rad, 1 s
+    Rig rig(p);
+    INFO("guarded " << guarded);
+    // A standing robot's estimate scatters by far less than the guard's limits: every frame trains.
+    for (int i = 0; i < 30; ++i) REQUIRE(rig.step(true).trained);
+    // The belief jumps by 0.5 m without odometry saying so (the robot carried, the belief moved with it):
+    // a jump, although the new estimate is right again.
+    rig.truth = Pose2d(rig.truth.x() + 0.5, rig.truth.y(), rig.truth.heading());
+    auto moved = rig.loc.localization().particles();
+    for (auto& q : moved) q.pose = Pose2d(q.pose.x() + 0.5, q.pose.y(), q.pose.heading());
+    rig.loc.localization().set_particles(std::move(moved));
+    const auto& c = rig.step(true);
+    CHECK(c.trained == !guarded);
+    CHECK(c.decision.train_background == !guarded);
+    CHECK(c.decision.pause == (guarded ? TrainingPause::poor_localization : TrainingPause::none));
+    CHECK(c.decision.command == ReorientationCommand::none);
+    // Within settle_s (1 s = 10 frames) of the jump no frame trains; from the 11th on every one does.
+    for (int i = 1; i <= 9; ++i) {
+      INFO("frame " << i << " after the jump");
+      REQUIRE(rig.step(true).trained == !guarded);
+    }
+    rig.step(true);  // exactly settle_s after the jump, up to rounding of the clock
+    for (int i = 11; i <= 30; ++i) {
+      INFO("frame " << i << " after the jump");
+      REQUIRE(rig.step(true).trained);
+    }
+  }
+}
+
+TEST_CASE("reorienting localization - with settle_s 0 the jump guard leaves out exactly the cycle that jumps",
+          "[behaviour][reorienting]") {
+  ReorientingLocalizationParams<double> p;
+  p.controller.jump_guard = JumpGuardParams<double>{0.1, 0.1, 0.0};
+  Rig rig(p);
+  for (int i = 0; i < 10; ++i) REQUIRE(rig.step(true).trained);
+  rig.truth = Pose2d(rig.truth.x() + 0.5, rig.truth.y(), rig.truth.heading());
+  auto moved = rig.loc.localization().particles();
+  for (auto& q : moved) q.pose = Pose2d(q.pose.x() + 0.5, q.pose.y(), q.pose.heading());
+  rig.loc.localization().set_particles(std::move(moved));
+  CHECK_FALSE(rig.step(true).trained);
+  for (int i = 0; i < 10; ++i) REQUIRE(rig.step(true).trained);
+}
+
+TEST_CASE("reorienting localization - reinitialize is not a jump for the jump guard", "[behaviour][reorienting]") {
+  ReorientingLocalizationParams<double> p;
+  p.controller.jump_guard = JumpGuardParams<double>{};
+  Rig rig(p);
+  for (int i = 0; i < 10; ++i) REQUIRE(rig.step(true).trained);
+  rig.truth = Pose2d(rig.truth.x() + 1.0, rig.truth.y(), rig.truth.heading());
+  rig.loc.reinitialize({rig.truth}, 0.02, 0.01, rig.mcl_rng);
+  const auto& c = rig.step(true);
+  CHECK(c.trained);
+  CHECK(c.decision.pause == TrainingPause::none);
+}
+
 TEST_CASE("reorienting localization - fallen or penalised frames never train and never command", "[behaviour][reorienting]") {
   Rig rig;
   rig.train(20);

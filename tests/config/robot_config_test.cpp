@@ -123,6 +123,8 @@ RobotConfig random_valid_config() {
   }
   if (*rc::gen::arbitrary<bool>())
     c.controller.confidence_calibration = reorient::ConfidenceCalibrationParams<double>{in(0.05, 20.0), in(1e-6, 1.0)};
+  if (*rc::gen::arbitrary<bool>())
+    c.controller.jump_guard = reorient::JumpGuardParams<double>{in(1e-3, 1.0), in(1e-3, 3.0), in(0.0, 10.0)};
 
   c.controller.flip_threshold = in(0.01, 1.0);
   c.controller.margin = in(0.0, 0.99);
@@ -377,6 +379,8 @@ TEST_CASE("A value outside its struct's domain gives the validate message", "[co
              Contains("robot.yaml: room_awareness: ViewFilterParams: particles must be in [1, 1000000], got 0"));
   CHECK_THAT(error_of("controller:\n  margin: 1\n"),
              Contains("robot.yaml: controller: ReorientationControllerParams: margin must be in [0, 1), got 1"));
+  CHECK_THAT(error_of("controller:\n  jump_guard: {max_turn: 0}\n"),
+             Contains("robot.yaml: controller: JumpGuardParams: max_turn must be finite and > 0 rad, got 0"));
   CHECK_THAT(error_of("mcl:\n  metric:\n    lambda: -1\n"),
              Contains("robot.yaml: mcl: PoseMetric: lambda must be finite and >= 0, got -1"));
   CHECK_THAT(error_of("sensor:\n  off_carpet_log_likelihood: .inf\n"),

@@ -83,6 +83,21 @@ TEST_CASE("A trial that calibrates finds the world's camera", "[trials][calibrat
   CHECK_FALSE(none.calibration_rms_error);
 }
 
+TEST_CASE("A trial calibrates on the training frames its robot trained on", "[trials][calibration]") {
+  // A jump guard that takes every cycle's scatter for a jump lets no training frame train after the
+  // first: the calibration must then have too few frames and refuse, keeping the nominal mount.
+  Scenario s = realistic_without_per_frame_geometry("wrong-side-head");
+  s.calibrate = sim::LinePixelParams{};
+  const BatchStats trained = run_trials(s, 1, 3, 4u, 1);
+  REQUIRE(trained.calibrated == 1);
+  RobotConfig robot;
+  robot.controller.jump_guard = JumpGuardParams<double>{1e-9, 1e-9, 1000.0};
+  s.robot = robot;
+  const BatchStats guarded = run_trials(s, 1, 3, 4u, 1);
+  CHECK(guarded.calibrated == 0);
+  CHECK(guarded.calibration_failed == 1);
+}
+
 TEST_CASE("Scenario files turn the cylinder fit on, and only for a training that walks", "[trials][calibration][scenario]") {
   CHECK_FALSE(parse_scenario("base: wrong-side-walk\n", "x.yaml").calibrate_cylinder);
   const Scenario s = parse_scenario("base: wrong-side-walk\ncalibrate_cylinder: {view_stride: 2, radius_max: 9}\n", "x.yaml");

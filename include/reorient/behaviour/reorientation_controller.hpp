@@ -26,6 +26,7 @@
 
 #include "reorient/behaviour/ambiguity_pause.hpp"
 #include "reorient/behaviour/estimate_twin_injection.hpp"
+#include "reorient/behaviour/jump_guard.hpp"
 #include "reorient/behaviour/streaks_through_silence.hpp"
 #include "reorient/enum_names.hpp"
 #include "reorient/error.hpp"
@@ -95,6 +96,10 @@ struct ReorientationControllerParams {
   /// Cycles without evidence neither count nor clear the flip and purge streaks
   /// (streaks_through_silence.hpp). Absent, such a cycle clears them (rule 2).
   std::optional<StreaksThroughSilenceParams<Scalar>> streaks_through_silence;
+  /// No training while the localization's estimate jumps against the odometry, even on frames whose
+  /// pose the caller trusts (jump_guard.hpp; ReorientingLocalization applies it). Absent, a trusted frame
+  /// always trains (§3.4.3).
+  std::optional<JumpGuardParams<Scalar>> jump_guard;
 
   /// Throws InvalidArgument naming the first bad field and its value.
   void validate() const {
@@ -129,6 +134,7 @@ struct ReorientationControllerParams {
     if (confidence_calibration) confidence_calibration->validate();
     if (estimate_twin_injection) estimate_twin_injection->validate();
     if (streaks_through_silence) streaks_through_silence->validate();
+    if (jump_guard) jump_guard->validate();
   }
 };
 

@@ -7,7 +7,8 @@
 ///   odometry + percepts → MCL step (injection through the controller's gate when goal identity is
 ///   known, §3.6.2) → estimate → perceive the camera image on the estimate's cylinder tiles (§3.4) →
 ///   room-awareness update (view filter §3.5, view confidences §3.6.1; background trained only when the
-///   previous cycle's decision trusted the pose, §3.4.3) → combine() with any further features →
+///   previous cycle's decision trusted the pose, §3.4.3, and with controller.jump_guard while the estimate
+///   follows the odometry) → combine() with any further features →
 ///   controller (§3.3, §3.7) → the command applied to the MCL (flip, purge) and the confidences reset
 ///   after acting (Fig. 3.23).
 ///
@@ -80,7 +81,7 @@ struct LocalizationFrame {
   bool penalised{false};  ///< off the field: no training, no commands
   Scalar time{0};        ///< s, non-decreasing
   /// The caller knows the pose is right (e.g. placed by hand before the game): the background is
-  /// trained and the controller is not consulted.
+  /// trained (unless controller.jump_guard sees the estimate jump) and the controller is not consulted.
   bool pose_trusted{false};
   /// Obstacles the robot's own perception detected this cycle (other robots, people), robot frame: tiles
   /// they hide are not measured (tile_projection.hpp, §3.4.3).
@@ -172,7 +173,8 @@ class ReorientingLocalization {
     seen_.tiles.clear();
     if (in.image) perceive_on(feature_, *in.image, est, in.head_yaw, in.head_pitch, in.obstacles, seen_);
     const bool autonomous = !in.pose_trusted;
-    out_.trained = !in.fallen && !in.penalised && (in.pose_trusted || trusted_next_);
+    const bool steady = steady_estimate(in, est);
+    out_.trained = !in.fallen && !in.penalised && (in.pose_trusted || trusted_next_) && steady;
     feature_.update(seen_.tiles, out_.motion, est, out_.trained);
     evidence_ = feature_.evidences();
     if (auto more = extra(est)) evidence_.push_back(std::move(*more));
@@ -201,10 +203,13 @@ class ReorientingLocalization {
       out_.decision.train_background = out_.trained;
       if (in.fallen) out_.decision.pause = TrainingPause::fallen;
       else if (in.penalised) out_.decision.pause = TrainingPause::penalised;
+      else if (!steady) out_.decision.pause = TrainingPause::poor_localization;
       trusted_next_ = false;  // trust is granted per frame by the caller, never carried over
     }
     reset_pending_ = false;
     apply(out_.decision);
+    // A command moves the estimate on purpose: the next cycle compares with where it put it.
+    last_estimate_ = out_.decision.command == ReorientationCommand::none ? est : mcl_.estimate().pose;
     last_view_ = camera_view(out_.decision.command == ReorientationCommand::none ? est : mcl_.estimate().pose,
                              in.head_yaw, in.head_pitch, params_.mount);
     return out_;
@@ -333,7 +338,23 @@ class ReorientingLocalization {
     if (d.command != ReorientationCommand::none) gate_evidence_.set_neutral(mcl_.symmetry_group().order());
   }
 
+  /// Whether the jump guard (jump_guard.hpp) lets this cycle train: no jump of the estimate against the
+  /// previous estimate moved by the odometry within the last settle_s. Always true without the guard.
+  bool steady_estimate(const LocalizationFrame<Scalar>& in, const Pose& est) {
+    if (!params_.controller.jump_guard) return true;
+    const JumpGuardParams<Scalar>& g = *params_.controller.jump_guard;
+    if (last_estimate_) {
+      const Pose d = (*last_estimate_ * in.odometry).inverse() * est;
+      if (d.translation().norm() > g.max_shift || std::abs(d.heading()) > g.max_turn) {
+        last_jump_ = in.time;
+        return false;  // the cycle that jumps never trains, whatever settle_s
+      }
+    }
+    return !last_jump_ || in.time - *last_jump_ >= g.settle_s;
+  }
+
   void localization_reset() {
+    last_estimate_.reset();  // a new belief: nothing to compare the next estimate with
     reset_pending_ = true;
     trusted_next_ = false;
     feature_.reset_confidences();
@@ -351,6 +372,8 @@ class ReorientingLocalization {
   Perception<Scalar> seen_{};
   std::vector<SymmetryEvidence<Scalar>> evidence_;
   std::optional<CameraView<Scalar>> last_view_;
+  std::optional<Pose> last_estimate_;  ///< after the last cycle's command, for the jump guard
+  std::optional<Scalar> last_jump_;    ///< time of the last jump the guard saw
   LocalizationCycle<Scalar> out_{};
   bool trusted_next_{false};
   bool reset_pending_{false};

@@ -178,6 +178,11 @@ void controller_fields(V& v, P&... p) {
   v.component("streaks_through_silence", [](auto&, auto&...) {}, p.streaks_through_silence...);
   v.component("confidence_calibration", [](auto& s, auto&... c) { confidence_calibration_fields(s, c...); },
               p.confidence_calibration...);
+  v.component("jump_guard", [](auto& s, auto&... j) {
+    s.field("max_shift", j.max_shift...);
+    s.field("max_turn", j.max_turn...);
+    s.field("settle_s", j.settle_s...);
+  }, p.jump_guard...);
 }
 
 template <class V, class... P>
