@@ -100,6 +100,15 @@ struct Rig {
     loc.localization().set_particles(std::move(twin));
   }
 
+  /// The robot carried `dx` along x with its belief moved alike, the odometry not told: the estimate
+  /// jumps although it stays right.
+  void carry(double dx) {
+    truth = Pose2d(truth.x() + dx, truth.y(), truth.heading());
+    auto moved = loc.localization().particles();
+    for (auto& q : moved) q.pose = Pose2d(q.pose.x() + dx, q.pose.y(), q.pose.heading());
+    loc.localization().set_particles(std::move(moved));
+  }
+
   bool estimate_on_true_side() const { return group().closest_element(truth, loc.localization().estimate().pose) == 0; }
 };
 
@@ -133,12 +142,8 @@ TEST_CASE("reorienting localization - with the jump guard, a trusted frame train
     INFO("guarded " << guarded);
     // A standing robot's estimate scatters by far less than the guard's limits: every frame trains.
     for (int i = 0; i < 30; ++i) REQUIRE(rig.step(true).trained);
-    // The belief jumps by 0.5 m without odometry saying so (the robot carried, the belief moved with it):
-    // a jump, although the new estimate is right again.
-    rig.truth = Pose2d(rig.truth.x() + 0.5, rig.truth.y(), rig.truth.heading());
-    auto moved = rig.loc.localization().particles();
-    for (auto& q : moved) q.pose = Pose2d(q.pose.x() + 0.5, q.pose.y(), q.pose.heading());
-    rig.loc.localization().set_particles(std::move(moved));
+    // Carried 0.5 m with its belief: a jump, although the new estimate is right again.
+    rig.carry(0.5);
     const auto& c = rig.step(true);
     CHECK(c.trained == !guarded);
     CHECK(c.decision.train_background == !guarded);
@@ -163,10 +168,7 @@ TEST_CASE("reorienting localization - with settle_s 0 the jump guard leaves out 
   p.controller.jump_guard = JumpGuardParams<double>{0.1, 0.1, 0.0};
   Rig rig(p);
   for (int i = 0; i < 10; ++i) REQUIRE(rig.step(true).trained);
-  rig.truth = Pose2d(rig.truth.x() + 0.5, rig.truth.y(), rig.truth.heading());
-  auto moved = rig.loc.localization().particles();
-  for (auto& q : moved) q.pose = Pose2d(q.pose.x() + 0.5, q.pose.y(), q.pose.heading());
-  rig.loc.localization().set_particles(std::move(moved));
+  rig.carry(0.5);
   CHECK_FALSE(rig.step(true).trained);
   for (int i = 0; i < 10; ++i) REQUIRE(rig.step(true).trained);
 }

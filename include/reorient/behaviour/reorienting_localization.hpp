@@ -210,8 +210,7 @@ class ReorientingLocalization {
     apply(out_.decision);
     // A command moves the estimate on purpose: the next cycle compares with where it put it.
     last_estimate_ = out_.decision.command == ReorientationCommand::none ? est : mcl_.estimate().pose;
-    last_view_ = camera_view(out_.decision.command == ReorientationCommand::none ? est : mcl_.estimate().pose,
-                             in.head_yaw, in.head_pitch, params_.mount);
+    last_view_ = camera_view(*last_estimate_, in.head_yaw, in.head_pitch, params_.mount);
     return out_;
   }
 
