@@ -34,7 +34,8 @@ reorient_test(belief_tests LIBS reorient::core reorient::sim_percepts SOURCES
   belief/mcl_test.cpp
   belief/mcl_tracking_test.cpp
   belief/outlier_mixture_test.cpp
-  belief/distance_grid_test.cpp)
+  belief/distance_grid_test.cpp
+  belief/camera_deviation_test.cpp)
 
 reorient_test(symmetry_tests LIBS reorient::symmetry ${OpenCV_LIBS} SOURCES
   symmetry/map_model_test.cpp
@@ -75,7 +76,7 @@ reorient_test(behaviour_tests LIBS reorient::core SOURCES
 reorient_test(plots_tests LIBS reorient::plots ${OpenCV_LIBS} SOURCES plots/map_symmetry_plot_test.cpp plots/series_test.cpp plots/bars_test.cpp)
 
 # The simulator wing: room generation and the ray-casting renderer, with the room-awareness integration.
-reorient_test(sim_tests LIBS reorient::sim ${OpenCV_LIBS} SOURCES sim/renderer_test.cpp)
+reorient_test(sim_tests LIBS reorient::sim ${OpenCV_LIBS} SOURCES sim/renderer_test.cpp sim/camera_deviation_sim_test.cpp)
 target_sources(sim_tests PRIVATE sim/camera_response_test.cpp)
 
 # The trials wing: closed-loop reorientation trials and their batches.

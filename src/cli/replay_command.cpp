@@ -70,15 +70,15 @@ void print_stats(std::ostream& out, const char* label, const trials::ErrorStats&
 
 /// One line per replayed frame, so that each of the thesis' filter figures (§4.2) is a plot of a replay:
 /// the view-direction error e_mθ (eq. 4.2, degrees), the error along the wall e_m (eq. 4.3, m), the
-/// angular variance (eq. 4.4, deg²), the fused confidence per twin and the perceived tiles. Undefined
-/// errors are empty fields.
+/// angular variance (eq. 4.4, deg²), the fused confidence per twin, the perceived tiles, and the
+/// localization's recorded estimate against the truth (m, degrees). Undefined errors are empty fields.
 void write_csv(const std::string& path, const trials::ReplayResult& r) {
   std::ofstream out(path);
   if (!out) throw InputError("replay: cannot write '" + path + "'");
   const std::size_t twins = r.frames.empty() ? 0 : r.frames.front().confidence.size();
   out << "frame,time_s,phase,view_error_deg,wall_error_m,angular_variance_deg2,evidence";
   for (std::size_t m = 0; m < twins; ++m) out << ",confidence_" << m;
-  out << ",perceived_tiles\n";
+  out << ",perceived_tiles,position_error_m,heading_error_deg\n";
   out << std::setprecision(10);
   for (const trials::ReplayFrame& f : r.frames) {
     out << f.frame << "," << f.time << "," << phase_name(f.phase) << ",";
@@ -87,7 +87,7 @@ void write_csv(const std::string& path, const trials::ReplayResult& r) {
     if (f.wall_error) out << *f.wall_error;
     out << "," << f.angular_variance * kDeg * kDeg << "," << (f.evidence_available ? 1 : 0);
     for (std::size_t m = 0; m < twins; ++m) out << "," << (m < f.confidence.size() ? f.confidence[m] : 0.0);
-    out << "," << f.perceived_tiles << "\n";
+    out << "," << f.perceived_tiles << "," << f.position_error << "," << f.heading_error * kDeg << "\n";
   }
   if (!out) throw InputError("replay: writing '" + path + "' failed");
 }
@@ -131,7 +131,8 @@ std::function<int()> add_replay_command(CLI::App& app) {
   cmd->add_flag("--json", opt->json, "Print one JSON object instead of the human-readable report");
   cmd->add_option("--csv", opt->csv,
                   "Also write one line per frame to this CSV file: frame, time, phase, e_mθ (deg), e_m (m), "
-                  "angular variance (deg²), evidence, the confidence per twin, the perceived tiles");
+                  "angular variance (deg²), evidence, the confidence per twin, the perceived tiles, the "
+                  "localization's position (m) and heading (deg) error");
   cmd->add_option("--measurement", opt->measurement,
                   "recorded (the images' histograms), ideal (the view filter alone, measured by the artificial "
                   "ideal measurement from the true camera, thesis eq. 3.24, 4.5-4.7) or none (the view filter's "
@@ -185,6 +186,10 @@ std::function<int()> add_replay_command(CLI::App& app) {
                                 {"trial_view_error_deg", stats_json(r.trial_view_error, kDeg)},
                                 {"wall_error_m", stats_json(r.wall_error, 1.0)},
                                 {"angular_variance_deg2", stats_json(r.angular_variance, kDeg * kDeg)},
+                                {"training_localization",
+                                 {{"position_error_m", stats_json(r.training_position_error, 1.0)},
+                                  {"heading_error_deg", stats_json(r.training_heading_error, kDeg)},
+                                  {"frames_off", r.training_frames_off}}},
                                 {"notes", r.notes},
                                 {"seconds", r.seconds},
                                 {"frames_per_second", fps}};
@@ -200,6 +205,10 @@ std::function<int()> add_replay_command(CLI::App& app) {
               << r.frames.size() << " frames differ from the recorded confidences)\n";
     print_stats(std::cout, "e_mθ trial phase: ", r.trial_view_error);
     print_stats(std::cout, "e_mθ all frames:  ", r.view_error);
+    std::cout << std::fixed << std::setprecision(3) << "training localization: position RMS "
+              << r.training_position_error.rms << " m, heading RMS " << r.training_heading_error.rms * kDeg << " deg, "
+              << r.training_frames_off << " of " << r.training_position_error.count << " frames off by > "
+              << trials::kPoseOffDistance << " m or " << trials::kPoseOffHeading * kDeg << " deg\n";
     std::cout << std::fixed << std::setprecision(0) << "replayed at " << fps << " frames/s\n";
     return static_cast<int>(kOk);
   };

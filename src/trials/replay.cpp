@@ -88,7 +88,7 @@ ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParam
                  "replay: ideal_sigma_m must be >= 0 (0: one tile width), got ", mode.ideal_sigma_m);
   ReplayResult out;
   out.frames.reserve(stream.frames());
-  std::vector<double> all_view, trial_view, all_wall, all_variance;
+  std::vector<double> all_view, trial_view, all_wall, all_variance, training_position, training_heading;
   std::vector<std::vector<double>> seg_view(stream.segments.size()), seg_wall(stream.segments.size());
   // Per segment: the start time and length of the current run of converged frames.
   std::vector<std::optional<std::pair<double, int>>> run_start(stream.segments.size());
@@ -151,6 +151,13 @@ ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParam
     rf.phase = f.phase;
     rf.time = f.time;
     rf.perceived_tiles = f.perceived.size();
+    rf.position_error = (f.estimate.translation() - f.truth.translation()).norm();
+    rf.heading_error = std::abs(angle_diff(f.estimate.heading(), f.truth.heading()));
+    if (f.phase == TrialPhase::training) {
+      training_position.push_back(rf.position_error);
+      training_heading.push_back(rf.heading_error);
+      if (rf.position_error > kPoseOffDistance || rf.heading_error > kPoseOffHeading) ++out.training_frames_off;
+    }
     // The controller saw the fused evidence; fusing the one feature's raw evidence the same way gives
     // the values the stream recorded.
     const SymmetryEvidence<double> fused = combine(feature.evidences(), seg.combine);
@@ -202,6 +209,8 @@ ReplayResult replay(const Stream& stream, const std::optional<RoomAwarenessParam
   out.trial_view_error = error_stats(std::move(trial_view));
   out.wall_error = error_stats(std::move(all_wall));
   out.angular_variance = error_stats(std::move(all_variance));
+  out.training_position_error = error_stats(std::move(training_position));
+  out.training_heading_error = error_stats(std::move(training_heading));
   return out;
 }
 

@@ -20,8 +20,10 @@
 #include "reorient/world/distance_grid.hpp"
 #include "reorient/world/spl_field.hpp"
 #include "support/generators.hpp"
+#include "support/spl_sensor_properties.hpp"
 
 using namespace reorient;
+using reorient::testing::relative_equal;
 using reorient::testing::scalar_in;
 
 namespace {
@@ -36,10 +38,6 @@ SplSensorParams<double> gridded(double resolution) {
   p.line_distance_grid.emplace();
   p.line_distance_grid->resolution = resolution;
   return p;
-}
-
-bool relative_equal(double a, double b, double rel) {
-  return std::abs(a - b) <= rel * std::max(1.0, std::max(std::abs(a), std::abs(b)));
 }
 
 }  // namespace

@@ -14,8 +14,11 @@
 #include "reorient/sim/spl_percept_simulator.hpp"
 #include "reorient/world/spl_field.hpp"
 #include "support/generators.hpp"
+#include "support/spl_sensor_properties.hpp"
 
 using namespace reorient;
+using reorient::testing::field_pose;
+using reorient::testing::relative_equal;
 using reorient::testing::scalar_in;
 
 namespace {
@@ -30,17 +33,6 @@ Stats stats(const std::vector<double>& v) {
   const double m = s / double(v.size());
   for (double x : v) s2 += (x - m) * (x - m);
   return {m, std::sqrt(s2 / double(v.size() - 1))};
-}
-
-bool relative_equal(double a, double b, double rel) {
-  return std::abs(a - b) <= rel * std::max(1.0, std::max(std::abs(a), std::abs(b)));
-}
-
-// A random pose on the field (not only on the carpet border), for the sensor-model properties.
-rc::Gen<Pose2d> field_pose(const SplFieldDimensions& d) {
-  return rc::gen::apply([](double x, double y, double th) { return Pose2d(x, y, th); },
-                        scalar_in(-d.field_length / 2, d.field_length / 2),
-                        scalar_in(-d.field_width / 2, d.field_width / 2), scalar_in(-pi_v<double>, pi_v<double>));
 }
 
 }  // namespace

@@ -366,8 +366,9 @@ TEST_CASE("replay reruns the stream simulate recorded bit for bit and reads othe
     std::string header, line;
     REQUIRE(std::getline(csv, header));
     CHECK(header == "frame,time_s,phase,view_error_deg,wall_error_m,angular_variance_deg2,evidence,confidence_0,"
-                    "confidence_1,perceived_tiles");
-    int lines = 0, with_error = 0, trial = 0;
+                    "confidence_1,perceived_tiles,position_error_m,heading_error_deg");
+    int lines = 0, with_error = 0, trial = 0, training_off = 0;
+    double training_position_sq = 0;
     double largest = 0;
     while (std::getline(csv, line)) {
       ++lines;
@@ -375,8 +376,16 @@ TEST_CASE("replay reruns the stream simulate recorded bit for bit and reads othe
       std::stringstream cells(line);
       for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
       if (line.back() == ',') fields.emplace_back();
-      REQUIRE(fields.size() == 10);
+      REQUIRE(fields.size() == 12);
       trial += fields[2] == "trial";
+      const double position = std::stod(fields[10]), heading = std::stod(fields[11]);
+      CHECK(position >= 0);
+      CHECK(heading >= 0);
+      CHECK(heading <= 180.0 + 1e-9);
+      if (fields[2] == "training") {
+        training_position_sq += position * position;
+        training_off += position > 0.15 || heading > 5.0;
+      }
       if (!fields[3].empty()) {
         ++with_error;
         largest = std::max(largest, std::stod(fields[3]));
@@ -387,6 +396,11 @@ TEST_CASE("replay reruns the stream simulate recorded bit for bit and reads othe
     CHECK(trial == history_lines - 300);
     CHECK(with_error == j.at("view_error_deg").at("count").get<int>());
     CHECK(largest == Approx(j.at("view_error_deg").at("max").get<double>()).epsilon(1e-6));
+    // The training localization the JSON summarises is the CSV's training lines'.
+    const auto& loc = j.at("training_localization");
+    CHECK(loc.at("position_error_m").at("count") == 300);
+    CHECK(loc.at("position_error_m").at("rms").get<double>() == Approx(std::sqrt(training_position_sq / 300)).epsilon(1e-6));
+    CHECK(loc.at("frames_off") == training_off);
   }
   CHECK(run("replay '" + stream + "' --csv '" + (dir / "no" / "such" / "dir.csv").string() + "'").status == 2);
   const Run ideal = run("replay '" + stream + "' --measurement ideal --init true-view --particles 5 --json", false);

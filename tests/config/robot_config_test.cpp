@@ -145,6 +145,9 @@ RobotConfig random_valid_config() {
   c.sensor.circle_candidate_headings = 2 * in(0, 50);
   c.sensor.max_candidate_intersections = *rc::gen::arbitrary<std::size_t>();
   if (*rc::gen::arbitrary<bool>()) c.sensor.line_distance_grid = reorient::DistanceGridParams<double>{in(0.001, 1.0), in(0.0, 100.0)};
+  if (*rc::gen::arbitrary<bool>())
+    c.sensor.camera_deviation =
+        reorient::CameraDeviationParams<double>{in(0.001, 0.49), in(0.001, 0.49), in(0.06, 4.9), 2 * in(0, 20) + 1};
 
   c.perception.projection.max_incidence = in(0.01, kPi);
   c.perception.histogram.thresholds.c1 = in(-128, 0);
@@ -468,6 +471,12 @@ TEST_CASE("A component's key as a setting switches the component on (keeping it 
   REQUIRE(gridded.sensor.line_distance_grid);
   CHECK(gridded.sensor.line_distance_grid->resolution == 0.01);
   CHECK(gridded.sensor.line_distance_grid->margin == reorient::DistanceGridParams<double>{}.margin);
+  const RobotConfig tilted = reorient::with_settings(RobotConfig{}, {"sensor.camera_deviation={pitch_nodes: 5}"}, "--set");
+  REQUIRE(tilted.sensor.camera_deviation);
+  CHECK(tilted.sensor.camera_deviation->pitch_nodes == 5);
+  CHECK(tilted.sensor.camera_deviation->pitch_sigma == reorient::CameraDeviationParams<double>{}.pitch_sigma);
+  CHECK_THROWS_WITH(reorient::with_settings(RobotConfig{}, {"sensor.camera_deviation.pitch_nodes=2"}, "--set"),
+                    Catch::Contains("pitch_nodes must be odd and in [1, 41], got 2"));
 }
 
 TEST_CASE("A malformed setting, an unknown key or a bad value is an InputError naming the setting",

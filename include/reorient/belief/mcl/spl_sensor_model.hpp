@@ -40,6 +40,7 @@
 
 #include <Eigen/Core>
 
+#include "reorient/belief/mcl/camera_deviation.hpp"
 #include "reorient/belief/mcl/outlier_mixture.hpp"
 #include "reorient/belief/mcl/spl_percepts.hpp"
 #include "reorient/error.hpp"
@@ -52,7 +53,8 @@
 namespace reorient {
 
 /// Parameters of SplSensorModel. σ of a range-dependent residual is `sigma + ratio · range`, range being
-/// the percept's distance from the robot (ground-plane errors grow with distance).
+/// the percept's distance from the robot (ground-plane errors grow with distance); with the component
+/// `camera_deviation` the variance of the camera's tilt per frame is added to it (camera_deviation.hpp).
 template <class Scalar>
 struct SplSensorParams {
   /// Goal post bearing σ [rad].
@@ -79,6 +81,14 @@ struct SplSensorParams {
   /// Line points weighed against the distance sampled on a grid around the carpet instead of the exact
   /// distance to every line (see the file comment). Absent, the distance is exact.
   std::optional<DistanceGridParams<Scalar>> line_distance_grid;
+  /// The camera tilted per frame from where the percepts were projected (a walking torso's sway,
+  /// camera_deviation.hpp): its pitch integrated out of each frame's likelihood over evenly spaced nodes
+  /// (every percept of the frame moved as that pitch moves it), and what is not integrated out (the roll;
+  /// with pitch_nodes 1 the pitch too) added to each percept's variance — a goal post's distance and
+  /// bearing the variance along and across its ray, a line point's distance to a line and a point's
+  /// position the mean over directions, half the trace, since the line's direction at a particle is not
+  /// known per frame. Absent, σ is `sigma + ratio · range` alone.
+  std::optional<CameraDeviationParams<Scalar>> camera_deviation;
 
   /// Candidate generation (sensor resetting): headings tried around a centre circle percept (even, so
   /// that every candidate's twin is also a candidate), the tolerance on the apparent goal width for a
@@ -107,6 +117,7 @@ struct SplSensorParams {
                    "SplSensorParams: circle_candidate_headings must be even and >= 0, got ", circle_candidate_headings);
     non_negative("goal_width_tolerance", goal_width_tolerance);
     if (line_distance_grid) line_distance_grid->validate();
+    if (camera_deviation) camera_deviation->validate();
   }
 
  private:
@@ -152,6 +163,36 @@ class SplSensorModel {
   /// percept contributes at least log ε, so the result is finite and bounded below by
   /// |z| · log ε + off_carpet_log_likelihood.
   Scalar log_likelihood(const Pose& pose, const Percepts& z) const {
+    if (!marginalises_pitch()) return frame_log_likelihood(pose, z);
+    const PitchedFrames frames = pitched_frames(z);
+    Scalar terms[kMaxNodes] = {};
+    for (int k = 0; k < frames.n; ++k) terms[k] = frames.log_weight[k] + frame_log_likelihood(pose, frames.z[static_cast<std::size_t>(k)]);
+    return log_sum_exp(terms, frames.n);
+  }
+
+  /// log_likelihood of pose_at(i) into out[i], i < n; with the line distance grid the per-point terms
+  /// are computed once for all poses, and with camera_deviation the pitched frames once for all poses.
+  template <class PoseAt>
+  void log_likelihoods(std::size_t n, PoseAt&& pose_at, const Percepts& z, Scalar* out) const {
+    if (!marginalises_pitch()) {
+      frame_log_likelihoods(n, pose_at, z, out);
+      return;
+    }
+    const PitchedFrames frames = pitched_frames(z);
+    std::vector<Scalar> per_node(n * static_cast<std::size_t>(frames.n));
+    for (int k = 0; k < frames.n; ++k)
+      frame_log_likelihoods(n, pose_at, frames.z[static_cast<std::size_t>(k)], per_node.data() + static_cast<std::size_t>(k) * n);
+    Scalar terms[kMaxNodes] = {};
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int k = 0; k < frames.n; ++k)
+        terms[k] = frames.log_weight[k] + per_node[static_cast<std::size_t>(k) * n + i];
+      out[i] = log_sum_exp(terms, frames.n);
+    }
+  }
+
+ private:
+  /// The likelihood of one frame as its percepts say, without integrating over the camera's pitch.
+  Scalar frame_log_likelihood(const Pose& pose, const Percepts& z) const {
     Scalar ll = log_likelihood_before_line_points(pose, z);
     if (grid_) {
       const GridFrame frame(pose);
@@ -166,12 +207,10 @@ class SplSensorModel {
     return add_after_line_points(pose, z, ll);
   }
 
-  /// log_likelihood of pose_at(i) into out[i], i < n; with the line distance grid the per-point terms
-  /// are computed once for all poses.
   template <class PoseAt>
-  void log_likelihoods(std::size_t n, PoseAt&& pose_at, const Percepts& z, Scalar* out) const {
+  void frame_log_likelihoods(std::size_t n, PoseAt&& pose_at, const Percepts& z, Scalar* out) const {
     if (!grid_) {
-      for (std::size_t i = 0; i < n; ++i) out[i] = log_likelihood(pose_at(i), z);
+      for (std::size_t i = 0; i < n; ++i) out[i] = frame_log_likelihood(pose_at(i), z);
       return;
     }
     std::vector<LinePointTerm> terms;
@@ -186,6 +225,8 @@ class SplSensorModel {
     }
   }
 
+
+ public:
   /// exp(log_likelihood): may underflow to 0 for large frames in float; prefer log_likelihood.
   Scalar likelihood(const Pose& pose, const Percepts& z) const {
     using std::exp;
@@ -250,6 +291,57 @@ class SplSensorModel {
  private:
   static Scalar min_of(Scalar a, Scalar b) { return b < a ? b : a; }
 
+  static constexpr int kMaxNodes = CameraDeviationParams<Scalar>::kMaxPitchNodes;
+
+  bool marginalises_pitch() const { return params_.camera_deviation && params_.camera_deviation->pitch_nodes > 1; }
+
+  /// The frame as seen through a camera pitched by each node of the pitch's quadrature, with the nodes'
+  /// log weights (CameraDeviationParams::pitch_nodes, pitch_quadrature).
+  struct PitchedFrames {
+    int n{0};
+    std::vector<Percepts> z;
+    Scalar log_weight[kMaxNodes];
+  };
+  PitchedFrames pitched_frames(const Percepts& z) const {
+    using std::atan2;
+    using std::log;
+    const CameraDeviationParams<Scalar>& dev = *params_.camera_deviation;
+    PitchedFrames out;
+    out.n = dev.pitch_nodes;
+    out.z.resize(static_cast<std::size_t>(out.n));
+    Scalar nodes[kMaxNodes], weights[kMaxNodes];
+    pitch_quadrature(out.n, nodes, weights);
+    const Scalar h = dev.camera_height;
+    for (int k = 0; k < out.n; ++k) {
+      const Scalar delta = nodes[k] * dev.pitch_sigma;
+      const auto move = [&](const Vector2& p) { return pitched_ground_point(p, delta, h); };
+      Percepts& zk = out.z[static_cast<std::size_t>(k)];
+      zk = z;
+      for (auto& gp : zk.goal_posts) {
+        const Vector2 q = move(gp.position());
+        gp.bearing = atan2(q.y(), q.x());
+        gp.distance = q.norm();
+      }
+      for (auto& lp : zk.line_points) lp.position = move(lp.position);
+      for (auto& ip : zk.intersections) ip.position = move(ip.position);
+      if (zk.center_circle) zk.center_circle->center = move(zk.center_circle->center);
+      for (auto& pm : zk.penalty_marks) pm.position = move(pm.position);
+      out.log_weight[k] = log(weights[k]);
+    }
+    return out;
+  }
+
+  static Scalar log_sum_exp(const Scalar* v, int n) {
+    using std::exp;
+    using std::log;
+    Scalar m = v[0];
+    for (int k = 1; k < n; ++k) m = v[k] > m ? v[k] : m;
+    if (!(m > -std::numeric_limits<Scalar>::infinity())) return m;
+    Scalar s = 0;
+    for (int k = 0; k < n; ++k) s += exp(v[k] - m);
+    return m + log(s);
+  }
+
   // The terms are summed in the order of the percept kinds — off the carpet, goal posts, line points,
   // intersections, centre circle, penalty marks — in both paths, so that the exact model's sums are the
   // same to the last bit as they were before the grid existed (recorded streams replay exactly).
@@ -260,13 +352,27 @@ class SplSensorModel {
 
     for (const auto& gp : z.goal_posts) {
       Scalar best = std::numeric_limits<Scalar>::infinity();
-      for (const Vector2& post : field_.goal_posts()) {
-        const Vector2 r = inv * post;
-        const Scalar dp = r.norm();
-        const Scalar eb = angle_diff(gp.bearing, atan2(r.y(), r.x())) / params_.goal_post_bearing_sigma;
-        const Scalar ed =
-            (gp.distance - dp) / (params_.goal_post_distance_sigma + params_.goal_post_distance_ratio * dp);
-        best = min_of(best, eb * eb + ed * ed);
+      if (!params_.camera_deviation) {
+        for (const Vector2& post : field_.goal_posts()) {
+          const Vector2 r = inv * post;
+          const Scalar dp = r.norm();
+          const Scalar eb = angle_diff(gp.bearing, atan2(r.y(), r.x())) / params_.goal_post_bearing_sigma;
+          const Scalar ed =
+              (gp.distance - dp) / (params_.goal_post_distance_sigma + params_.goal_post_distance_ratio * dp);
+          best = min_of(best, eb * eb + ed * ed);
+        }
+      } else {
+        const GoalPostDeviation dev = goal_post_deviation(gp);
+        const Scalar bearing_variance =
+            params_.goal_post_bearing_sigma * params_.goal_post_bearing_sigma + dev.bearing_variance;
+        for (const Vector2& post : field_.goal_posts()) {
+          const Vector2 r = inv * post;
+          const Scalar dp = r.norm();
+          const Scalar base = params_.goal_post_distance_sigma + params_.goal_post_distance_ratio * dp;
+          const Scalar eb = angle_diff(gp.bearing, atan2(r.y(), r.x()));
+          const Scalar ed = gp.distance - dp;
+          best = min_of(best, eb * eb / bearing_variance + ed * ed / (base * base + dev.distance_variance));
+        }
       }
       ll += factor_(best);
     }
@@ -276,7 +382,7 @@ class SplSensorModel {
   Scalar add_after_line_points(const Pose& pose, const Percepts& z, Scalar ll) const {
     for (const auto& ip : z.intersections) {
       const Vector2 w = pose * ip.position;
-      const Scalar s = params_.point_sigma + params_.point_ratio * ip.position.norm();
+      const Scalar s = point_sigma(ip.position);
       const Scalar heading = pose.heading() + ip.orientation;
       Scalar best = std::numeric_limits<Scalar>::infinity();
       for (const auto& x : field_.intersections()) {
@@ -290,13 +396,13 @@ class SplSensorModel {
 
     if (z.center_circle) {
       const Vector2& c = z.center_circle->center;
-      const Scalar s = params_.point_sigma + params_.point_ratio * c.norm();
+      const Scalar s = point_sigma(c);
       ll += factor_((pose * c - field_.center_circle().center).squaredNorm() / (s * s));
     }
 
     for (const auto& pm : z.penalty_marks) {
       const Vector2 w = pose * pm.position;
-      const Scalar s = params_.point_sigma + params_.point_ratio * pm.position.norm();
+      const Scalar s = point_sigma(pm.position);
       Scalar best = std::numeric_limits<Scalar>::infinity();
       for (const Vector2& m : field_.penalty_marks()) best = min_of(best, (w - m).squaredNorm() / (s * s));
       ll += factor_(best);
@@ -306,7 +412,41 @@ class SplSensorModel {
 
   /// A line point's σ of the distance to the nearest line: it grows with the point's range.
   Scalar line_point_sigma(const LinePointPercept<Scalar>& lp) const {
-    return params_.line_point_sigma + params_.line_point_ratio * lp.position.norm();
+    return with_deviation(params_.line_point_sigma + params_.line_point_ratio * lp.position.norm(), lp.position);
+  }
+
+  /// σ of an intersection's, the centre circle's or a penalty mark's position at `position`.
+  Scalar point_sigma(const Vector2& position) const {
+    return with_deviation(params_.point_sigma + params_.point_ratio * position.norm(), position);
+  }
+
+  /// `base` with the camera tilt's variance at `position` added, averaged over directions (half the
+  /// trace); `base` itself without camera_deviation.
+  Scalar with_deviation(Scalar base, const Vector2& position) const {
+    using std::sqrt;
+    if (!params_.camera_deviation) return base;
+    return sqrt(base * base + Scalar(0.5) * deviation_covariance(position).trace());
+  }
+
+  /// The covariance of the tilt that is not integrated out, at `position` (camera_deviation only).
+  Eigen::Matrix<Scalar, 2, 2> deviation_covariance(const Vector2& position) const {
+    const CameraDeviationParams<Scalar>& dev = *params_.camera_deviation;
+    return camera_deviation_covariance(position, dev.roll_sigma, marginalises_pitch() ? Scalar(0) : dev.pitch_sigma,
+                                       dev.camera_height);
+  }
+
+  /// A goal post percept's variance from the camera tilt along its ray (distance, m²) and across it
+  /// (bearing, rad²).
+  struct GoalPostDeviation {
+    Scalar distance_variance, bearing_variance;
+  };
+  GoalPostDeviation goal_post_deviation(const GoalPostPercept<Scalar>& gp) const {
+    const Vector2 p = gp.position();
+    const Scalar d = p.norm();
+    if (!(d > Scalar(0))) return {Scalar(0), Scalar(0)};
+    const Vector2 u = p / d, v(-u.y(), u.x());
+    const Eigen::Matrix<Scalar, 2, 2> cov = deviation_covariance(p);
+    return {u.dot(cov * u), v.dot(cov * v) / (d * d)};
   }
 
   /// What the gridded factor of one line point needs, independent of the pose.

@@ -217,6 +217,12 @@ void sensor_fields(V& v, P&... p) {
     s.field("resolution", g.resolution...);
     s.field("margin", g.margin...);
   }, p.line_distance_grid...);
+  v.component("camera_deviation", [](auto& s, auto&... c) {
+    s.field("pitch_sigma", c.pitch_sigma...);
+    s.field("roll_sigma", c.roll_sigma...);
+    s.field("camera_height", c.camera_height...);
+    s.field("pitch_nodes", c.pitch_nodes...);
+  }, p.camera_deviation...);
 }
 
 template <class V, class... P>

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "reorient/features/room_awareness/room_awareness.hpp"
+#include "reorient/geometry/angle.hpp"
 #include "reorient/trials/stream.hpp"
 
 namespace reorient::trials {
@@ -63,6 +64,9 @@ struct ReplayFrame {
   std::optional<double> wall_error;  ///< e_m (eq. 4.3) [m], when view_error is defined
   double angular_variance{0};        ///< eq. 4.4 as a mean over the particles [rad²], 0 when undefined
   std::size_t perceived_tiles{0};    ///< tiles the frame's image gave a histogram for
+  /// The localization's recorded estimate against the truth: distance [m] and |heading difference|
+  /// [rad], as recorded (in the trial phase an estimate on a twin counts as that far off).
+  double position_error{0}, heading_error{0};
 };
 
 struct ReplaySegment {
@@ -83,6 +87,10 @@ struct ReplaySegment {
 inline constexpr double kConvergedViewError = 0.08;  // rad, 4.6°
 inline constexpr int kConvergedFrames = 10;
 
+/// A training frame whose estimate is farther than this from the truth is "off" (ReplayResult).
+constexpr double kPoseOffDistance = 0.15;               // m
+constexpr double kPoseOffHeading = 5 * pi_v<double> / 180;  // rad
+
 struct ReplayResult {
   std::vector<ReplayFrame> frames;
   std::vector<ReplaySegment> segments;
@@ -93,6 +101,11 @@ struct ReplayResult {
   ErrorStats trial_view_error;  ///< e_mθ over the trial phase's frames [rad]
   ErrorStats wall_error;        ///< e_m over all frames [m]
   ErrorStats angular_variance;  ///< eq. 4.4 over the frames with a defined e_mθ [rad²]
+  /// The localization's estimate over the training frames (where the pose is trusted and the background
+  /// learnt): distance to the truth [m], |heading difference| [rad], and the frames off by more than
+  /// kPoseOffDistance or kPoseOffHeading.
+  ErrorStats training_position_error, training_heading_error;
+  std::size_t training_frames_off{0};
   /// Override fields that could not apply (see the file comment).
   std::vector<std::string> notes;
   double seconds{0};  ///< wall-clock time of the replay loop
