@@ -3,7 +3,8 @@
 // (BM_MclLineStepBaseline: N evaluations of the same percept): what prediction, weighting, resampling,
 // injection and the estimate add on top of the sensor model. BM_MclGridLineStep is the same step with the
 // sensor model's line_distance_grid component (2 cm cells), against the exact step and against its own
-// likelihoods (BM_MclGridLineStepBaseline).
+// likelihoods (BM_MclGridLineStepBaseline). BM_MclCameraDeviationLineStep adds the camera_deviation
+// component (the frame weighed at 13 pitches, docs/localization.md) to the gridded step, against it.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -26,6 +27,7 @@ using Mcl = MonteCarloLocalization<double, OdometryMotionModel<double>, SplSenso
 
 const bench::NamedBaseline kGridAgainstExact("BM_MclGridLineStep", "BM_MclLineStep");
 const bench::NamedBaseline kGridAgainstItsLikelihoods("BM_MclGridLineStep", "BM_MclGridLineStepBaseline");
+const bench::NamedBaseline kDeviationAgainstGrid("BM_MclCameraDeviationLineStep", "BM_MclGridLineStep");
 
 void line_step(benchmark::State& state, const SplSensorParams<double>& sensor) {
   const SplFieldModel<double> field(SplFieldDimensions::spl_2012());
@@ -51,6 +53,14 @@ void BM_MclGridLineStep(benchmark::State& state) {
   line_step(state, sensor);
 }
 BENCHMARK(BM_MclGridLineStep)->Arg(1000)->Arg(5000)->Unit(benchmark::kMicrosecond);
+
+void BM_MclCameraDeviationLineStep(benchmark::State& state) {
+  SplSensorParams<double> sensor;
+  sensor.line_distance_grid.emplace();
+  sensor.camera_deviation.emplace();
+  line_step(state, sensor);
+}
+BENCHMARK(BM_MclCameraDeviationLineStep)->Arg(1000)->Arg(5000)->Unit(benchmark::kMicrosecond);
 
 void line_likelihoods(benchmark::State& state, const SplSensorParams<double>& sensor_params) {
   const SplFieldModel<double> field(SplFieldDimensions::spl_2012());
