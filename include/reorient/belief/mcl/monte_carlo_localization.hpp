@@ -336,13 +336,9 @@ class MonteCarloLocalization {
     log_weights_.resize(particles_.size());
     const Scalar neg_inf = -std::numeric_limits<Scalar>::infinity();
     Scalar best = neg_inf;
-    // The log-likelihoods first, into log_weights_ (a sensor model may weigh the belief at once).
-    if constexpr (detail::HasBatchLogLikelihood<SensorModel, Percepts, Scalar>::value)
-      sensor_.log_likelihoods(
-          particles_.size(), [this](std::size_t i) -> const Pose& { return particles_[i].pose; }, z,
-          log_weights_.data());
-    else
-      for (std::size_t i = 0; i < particles_.size(); ++i) log_weights_[i] = sensor_.log_likelihood(particles_[i].pose, z);
+    // The log-likelihoods first, into log_weights_.
+    log_likelihoods_of(
+        particles_.size(), [this](std::size_t i) -> const Pose& { return particles_[i].pose; }, z, log_weights_.data());
     for (std::size_t i = 0; i < particles_.size(); ++i) {
       Scalar ll = log_weights_[i];
       if (std::isnan(ll) || ll == std::numeric_limits<Scalar>::infinity()) {
@@ -422,11 +418,11 @@ class MonteCarloLocalization {
       status.candidates = candidates_.size();
       if (candidates_.empty()) return status;
       cumulative_.resize(candidates_.size());
+      log_likelihoods_of(
+          candidates_.size(), [this](std::size_t c) -> const Pose& { return candidates_[c]; }, z, cumulative_.data());
       Scalar best = -std::numeric_limits<Scalar>::infinity();
-      for (std::size_t c = 0; c < candidates_.size(); ++c) {
-        cumulative_[c] = sensor_.log_likelihood(candidates_[c], z);
-        if (cumulative_[c] > best) best = cumulative_[c];
-      }
+      for (const Scalar s : cumulative_)
+        if (s > best) best = s;
       Scalar sum(0);
       for (auto& s : cumulative_) {
         sum += std::isfinite(s) ? exp(s - best) : Scalar(0);
@@ -517,6 +513,16 @@ class MonteCarloLocalization {
   }
 
  private:
+  /// log p(z | pose_at(i)) into out[i], i < n: at once where the sensor model weighs many poses at once
+  /// (what it computes per frame, it then computes once), else pose by pose.
+  template <class Percepts, class PoseAt>
+  void log_likelihoods_of(std::size_t n, PoseAt&& pose_at, const Percepts& z, Scalar* out) const {
+    if constexpr (detail::HasBatchLogLikelihood<SensorModel, Percepts, Scalar>::value)
+      sensor_.log_likelihoods(n, pose_at, z, out);
+    else
+      for (std::size_t i = 0; i < n; ++i) out[i] = sensor_.log_likelihood(pose_at(i), z);
+  }
+
   void require_particles(const char* where) const {
     REORIENT_CHECK(!particles_.empty(), "MonteCarloLocalization::", where,
                    ": no particles; call initialize_uniform, initialize_around or set_particles first");

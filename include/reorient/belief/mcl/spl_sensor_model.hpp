@@ -154,6 +154,16 @@ class SplSensorModel {
           [this](const Vector2& p) { return field_.distance_to_nearest_line(p); });
       table_.emplace(params_.outlier_probability);
     }
+    if (marginalises_pitch()) {
+      const CameraDeviationParams<Scalar>& dev = *params_.camera_deviation;
+      Scalar nodes[kMaxNodes], weights[kMaxNodes];
+      pitch_quadrature(dev.pitch_nodes, nodes, weights);
+      for (int k = 0; k < dev.pitch_nodes; ++k) {
+        using std::log;
+        pitches_.push_back(nodes[k] * dev.pitch_sigma);
+        pitch_log_weights_.push_back(log(weights[k]));
+      }
+    }
   }
 
   const SplFieldModel<Scalar>& field() const { return field_; }
@@ -164,10 +174,11 @@ class SplSensorModel {
   /// |z| · log ε + off_carpet_log_likelihood.
   Scalar log_likelihood(const Pose& pose, const Percepts& z) const {
     if (!marginalises_pitch()) return frame_log_likelihood(pose, z);
-    const PitchedFrames frames = pitched_frames(z);
+    const std::vector<Percepts> frames = pitched_frames(z);
     Scalar terms[kMaxNodes] = {};
-    for (int k = 0; k < frames.n; ++k) terms[k] = frames.log_weight[k] + frame_log_likelihood(pose, frames.z[static_cast<std::size_t>(k)]);
-    return log_sum_exp(terms, frames.n);
+    for (std::size_t k = 0; k < frames.size(); ++k)
+      terms[k] = pitch_log_weights_[k] + frame_log_likelihood(pose, frames[k]);
+    return log_sum_exp(terms, static_cast<int>(frames.size()));
   }
 
   /// log_likelihood of pose_at(i) into out[i], i < n; with the line distance grid the per-point terms
@@ -178,55 +189,17 @@ class SplSensorModel {
       frame_log_likelihoods(n, pose_at, z, out);
       return;
     }
-    const PitchedFrames frames = pitched_frames(z);
-    std::vector<Scalar> per_node(n * static_cast<std::size_t>(frames.n));
-    for (int k = 0; k < frames.n; ++k)
-      frame_log_likelihoods(n, pose_at, frames.z[static_cast<std::size_t>(k)], per_node.data() + static_cast<std::size_t>(k) * n);
+    const std::vector<Percepts> frames = pitched_frames(z);
+    const std::size_t nodes = frames.size();
+    std::vector<Scalar> per_node(n * nodes);
+    for (std::size_t k = 0; k < nodes; ++k) frame_log_likelihoods(n, pose_at, frames[k], per_node.data() + k * n);
     Scalar terms[kMaxNodes] = {};
     for (std::size_t i = 0; i < n; ++i) {
-      for (int k = 0; k < frames.n; ++k)
-        terms[k] = frames.log_weight[k] + per_node[static_cast<std::size_t>(k) * n + i];
-      out[i] = log_sum_exp(terms, frames.n);
+      for (std::size_t k = 0; k < nodes; ++k) terms[k] = pitch_log_weights_[k] + per_node[k * n + i];
+      out[i] = log_sum_exp(terms, static_cast<int>(nodes));
     }
   }
 
- private:
-  /// The likelihood of one frame as its percepts say, without integrating over the camera's pitch.
-  Scalar frame_log_likelihood(const Pose& pose, const Percepts& z) const {
-    Scalar ll = log_likelihood_before_line_points(pose, z);
-    if (grid_) {
-      const GridFrame frame(pose);
-      for (const auto& lp : z.line_points) ll += gridded_line_point(frame, line_point_term(lp));
-    } else {
-      for (const auto& lp : z.line_points) {
-        const Scalar s = line_point_sigma(lp);
-        const Scalar e = field_.distance_to_nearest_line(pose * lp.position) / s;
-        ll += params_.line_point_weight * factor_(e * e);
-      }
-    }
-    return add_after_line_points(pose, z, ll);
-  }
-
-  template <class PoseAt>
-  void frame_log_likelihoods(std::size_t n, PoseAt&& pose_at, const Percepts& z, Scalar* out) const {
-    if (!grid_) {
-      for (std::size_t i = 0; i < n; ++i) out[i] = frame_log_likelihood(pose_at(i), z);
-      return;
-    }
-    std::vector<LinePointTerm> terms;
-    terms.reserve(z.line_points.size());
-    for (const auto& lp : z.line_points) terms.push_back(line_point_term(lp));
-    for (std::size_t i = 0; i < n; ++i) {
-      const Pose& pose = pose_at(i);
-      Scalar ll = log_likelihood_before_line_points(pose, z);
-      const GridFrame frame(pose);
-      for (const LinePointTerm& t : terms) ll += gridded_line_point(frame, t);
-      out[i] = add_after_line_points(pose, z, ll);
-    }
-  }
-
-
- public:
   /// exp(log_likelihood): may underflow to 0 for large frames in float; prefer log_likelihood.
   Scalar likelihood(const Pose& pose, const Percepts& z) const {
     using std::exp;
@@ -291,32 +264,54 @@ class SplSensorModel {
  private:
   static Scalar min_of(Scalar a, Scalar b) { return b < a ? b : a; }
 
+  /// The likelihood of one frame as its percepts say, without integrating over the camera's pitch.
+  Scalar frame_log_likelihood(const Pose& pose, const Percepts& z) const {
+    Scalar ll = log_likelihood_before_line_points(pose, z);
+    if (grid_) {
+      const GridFrame frame(pose);
+      for (const auto& lp : z.line_points) ll += gridded_line_point(frame, line_point_term(lp));
+    } else {
+      for (const auto& lp : z.line_points) {
+        const Scalar s = line_point_sigma(lp);
+        const Scalar e = field_.distance_to_nearest_line(pose * lp.position) / s;
+        ll += params_.line_point_weight * factor_(e * e);
+      }
+    }
+    return add_after_line_points(pose, z, ll);
+  }
+
+  /// frame_log_likelihood of pose_at(i) into out[i], i < n (with the grid, the per-point terms once).
+  template <class PoseAt>
+  void frame_log_likelihoods(std::size_t n, PoseAt&& pose_at, const Percepts& z, Scalar* out) const {
+    if (!grid_) {
+      for (std::size_t i = 0; i < n; ++i) out[i] = frame_log_likelihood(pose_at(i), z);
+      return;
+    }
+    std::vector<LinePointTerm> terms;
+    terms.reserve(z.line_points.size());
+    for (const auto& lp : z.line_points) terms.push_back(line_point_term(lp));
+    for (std::size_t i = 0; i < n; ++i) {
+      const Pose& pose = pose_at(i);
+      Scalar ll = log_likelihood_before_line_points(pose, z);
+      const GridFrame frame(pose);
+      for (const LinePointTerm& t : terms) ll += gridded_line_point(frame, t);
+      out[i] = add_after_line_points(pose, z, ll);
+    }
+  }
+
   static constexpr int kMaxNodes = CameraDeviationParams<Scalar>::kMaxPitchNodes;
 
   bool marginalises_pitch() const { return params_.camera_deviation && params_.camera_deviation->pitch_nodes > 1; }
 
-  /// The frame as seen through a camera pitched by each node of the pitch's quadrature, with the nodes'
-  /// log weights (CameraDeviationParams::pitch_nodes, pitch_quadrature).
-  struct PitchedFrames {
-    int n{0};
-    std::vector<Percepts> z;
-    Scalar log_weight[kMaxNodes];
-  };
-  PitchedFrames pitched_frames(const Percepts& z) const {
+  /// The frame as seen through a camera pitched by each node of the pitch's quadrature (pitches_).
+  std::vector<Percepts> pitched_frames(const Percepts& z) const {
     using std::atan2;
-    using std::log;
-    const CameraDeviationParams<Scalar>& dev = *params_.camera_deviation;
-    PitchedFrames out;
-    out.n = dev.pitch_nodes;
-    out.z.resize(static_cast<std::size_t>(out.n));
-    Scalar nodes[kMaxNodes], weights[kMaxNodes];
-    pitch_quadrature(out.n, nodes, weights);
-    const Scalar h = dev.camera_height;
-    for (int k = 0; k < out.n; ++k) {
-      const Scalar delta = nodes[k] * dev.pitch_sigma;
+    const Scalar h = params_.camera_deviation->camera_height;
+    std::vector<Percepts> out(pitches_.size(), z);
+    for (std::size_t k = 0; k < pitches_.size(); ++k) {
+      const Scalar delta = pitches_[k];
       const auto move = [&](const Vector2& p) { return pitched_ground_point(p, delta, h); };
-      Percepts& zk = out.z[static_cast<std::size_t>(k)];
-      zk = z;
+      Percepts& zk = out[k];
       for (auto& gp : zk.goal_posts) {
         const Vector2 q = move(gp.position());
         gp.bearing = atan2(q.y(), q.x());
@@ -326,7 +321,6 @@ class SplSensorModel {
       for (auto& ip : zk.intersections) ip.position = move(ip.position);
       if (zk.center_circle) zk.center_circle->center = move(zk.center_circle->center);
       for (auto& pm : zk.penalty_marks) pm.position = move(pm.position);
-      out.log_weight[k] = log(weights[k]);
     }
     return out;
   }
@@ -487,6 +481,9 @@ class SplSensorModel {
   /// With line_distance_grid: the sampled distance and the tabulated factor.
   std::shared_ptr<const DistanceGrid<Scalar>> grid_;
   std::optional<OutlierMixtureTable<Scalar>> table_;
+  /// With camera_deviation and pitch_nodes > 1: the pitches each frame is weighed at [rad] and their
+  /// quadrature weights' logs, fixed at construction.
+  std::vector<Scalar> pitches_, pitch_log_weights_;
 };
 
 }  // namespace reorient
