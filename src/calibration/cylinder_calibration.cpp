@@ -58,6 +58,10 @@ void CylinderCalibrationParams::validate() const {
                  "CylinderCalibrationParams: place_separation must be > 0 m, got ", place_separation);
   REORIENT_CHECK(min_views >= 2, "CylinderCalibrationParams: min_views must be >= 2, got ", min_views);
   REORIENT_CHECK(min_tiles >= 1, "CylinderCalibrationParams: min_tiles must be >= 1, got ", min_tiles);
+  if (const auto& e = elevation_band)
+    REORIENT_CHECK(isfinite(e->min) && isfinite(e->max) && e->min > -1.0 && e->min < e->max && e->max < 1.4,
+                   "CylinderCalibrationParams: elevation_band needs -1 < min < max < 1.4 rad, got [", e->min, ", ",
+                   e->max, "]");
 }
 
 namespace {
@@ -72,6 +76,31 @@ struct Frame {
   Eigen::Isometry3d world_to_camera;
   int place{0};
 };
+
+/// The image quadrilateral of `tile` in frame f: its corners on the wall (Cylinder::tile_corners), or
+/// with an elevation band the wall's vertical lines at the tile's two polar angles cut at the row's
+/// elevations from f's camera; nullopt when a corner does not project.
+std::optional<std::array<Eigen::Vector2d, 4>> tile_quad(const Frame& f, const Cylinderd& cylinder, int tile,
+                                                        const PinholeCamerad& camera,
+                                                        const CylinderCalibrationParams::ElevationBand* band) {
+  std::array<Eigen::Vector3d, 4> corners = cylinder.tile_corners(tile);
+  if (band) {
+    const Eigen::Vector3d c = f.world_to_camera.inverse().translation();
+    const double rows = cylinder.params().rows, row = cylinder.row_of(tile);
+    const double step = (band->max - band->min) / rows;
+    const std::array<double, 4> elevation{band->min + row * step, band->min + row * step,
+                                          band->min + (row + 1) * step, band->min + (row + 1) * step};
+    for (std::size_t k = 0; k < 4; ++k)
+      corners[k].z() = c.z() + (corners[k].head<2>() - c.head<2>()).norm() * std::tan(elevation[k]);
+  }
+  std::array<Eigen::Vector2d, 4> quad;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto uv = camera.project(f.world_to_camera * corners[k]);
+    if (!uv) return std::nullopt;
+    quad[k] = *uv;
+  }
+  return quad;
+}
 
 void check_frame(const ViewFrame& f, std::size_t index, const PinholeCamerad& camera) {
   using std::isfinite;
@@ -122,6 +151,25 @@ struct View {
   int frame{0};
   Histogram histogram;
 };
+
+/// The views of each tile cut between the elevations of `band` (tile_quad), each frame binned in its light
+/// `lights[i]` when the histograms are normalised; a tile with fewer than min_samples pixels is not seen.
+std::map<int, std::vector<View>> elevation_views(const std::vector<Frame>& frames, const Cylinderd& cylinder,
+                                                 const PinholeCamerad& camera, const PerceptionParams<double>& perception,
+                                                 const CylinderCalibrationParams::ElevationBand& band,
+                                                 const std::vector<FrameLight<double>>& lights) {
+  std::map<int, std::vector<View>> out;
+  const auto& hp = perception.histogram;
+  Histogram h;
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    for (int tile = 0; tile < cylinder.tiles(); ++tile) {
+      const auto quad = tile_quad(frames[i], cylinder, tile, camera, &band);
+      if (!quad) continue;
+      if (tile_histogram(frames[i].image, *quad, hp, h, hp.normalise ? &lights[i] : nullptr) < hp.min_samples) continue;
+      out[tile].push_back(View{static_cast<int>(i), h});
+    }
+  return out;
+}
 
 /// The perceived views of each tile (perceive(), with every exclusion of §3.4.1/§3.4.3), in tile order.
 std::map<int, std::vector<View>> perceived_views(const std::vector<Frame>& frames, const Cylinderd& cylinder,
@@ -290,17 +338,11 @@ class SpreadEvaluator {
     std::map<int, std::pair<Histogram, int>> means;
     for (std::size_t i = 0; i < pairs_.size(); ++i) {
       const Frame& f = frames_[static_cast<std::size_t>(pairs_[i].frame)];
-      const auto corners = cylinder.tile_corners(pairs_[i].tile);
-      std::array<Eigen::Vector2d, 4> quad;
-      bool projected = true;
-      for (std::size_t k = 0; k < 4 && projected; ++k) {
-        const auto uv = camera_.project(f.world_to_camera * corners[k]);
-        projected = uv.has_value();
-        if (uv) quad[k] = *uv;
-      }
-      if (!projected) continue;
+      const auto quad = tile_quad(f, cylinder, pairs_[i].tile, camera_,
+                                  params_.elevation_band ? &*params_.elevation_band : nullptr);
+      if (!quad) continue;
       const FrameLight<double>* light = hp.normalise ? &lights_[static_cast<std::size_t>(pairs_[i].frame)] : nullptr;
-      if (tile_histogram(f.image, quad, hp, h[i], light) < hp.min_samples) continue;
+      if (tile_histogram(f.image, *quad, hp, h[i], light) < hp.min_samples) continue;
       ok[i] = 1;
       auto& m = means[pairs_[i].tile];
       if (m.second == 0) m.first.setZero();
@@ -456,11 +498,20 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
     if (c.wall_offset.norm() < c.radius) radii.push_back(c);
   }
   // The best candidate and its score (infinite when none shows min_tiles informative tiles).
+  // The views a candidate is judged on: the feature's, or those of the elevation band, in each frame's
+  // light as the initial cylinder's perception found it (the light hardly depends on the cylinder).
+  std::vector<FrameLight<double>> used_lights;
+  perceived_views(used, initial_cylinder, camera, params.perception, &used_lights);
+  const auto judged_views = [&](const CylinderParams<double>& c) {
+    return params.elevation_band
+               ? elevation_views(used, Cylinderd(c), camera, params.perception, *params.elevation_band, used_lights)
+               : perceived_views(used, Cylinderd(c), camera, params.perception);
+  };
   const auto search = [&](const std::vector<CylinderParams<double>>& candidates, const CylinderParams<double>& fallback) {
     std::vector<Views> views;
     ViewSet shared;
     for (const auto& c : candidates) {
-      views.push_back(perceived_views(used, Cylinderd(c), camera, params.perception));
+      views.push_back(judged_views(c));
       add_informative(views.back(), used, params.min_views, shared);
     }
     std::pair<double, CylinderParams<double>> best{std::numeric_limits<double>::infinity(), fallback};
@@ -493,7 +544,11 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
 
   // The refinement's views: the informative tiles of the coarse search's best cylinder.
   std::vector<FrameLight<double>> lights;
-  const auto views1 = perceived_views(used, Cylinderd(best), camera, params.perception, &lights);
+  Views views1 = perceived_views(used, Cylinderd(best), camera, params.perception, &lights);
+  if (params.elevation_band) {
+    lights = used_lights;
+    views1 = judged_views(best);
+  }
   std::vector<SpreadEvaluator::Pair> pairs;
   for (const auto& [tile, seen] : views1) {
     if (!informative(seen, used, params.min_views)) continue;
@@ -529,7 +584,8 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
     problem.SetParameterLowerBound(offset, k, -params.max_offset);
     problem.SetParameterUpperBound(offset, k, params.max_offset);
   }
-  if (!params.fit_band) problem.SetParameterBlockConstant(band);
+  const bool fit_band = params.fit_band && !params.elevation_band;
+  if (!fit_band) problem.SetParameterBlockConstant(band);
   if (!params.fit_offset) problem.SetParameterBlockConstant(offset);
 
   ceres::Solver::Options options;
@@ -546,6 +602,10 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
     throw CalibrationError("calibrate_cylinder: the solve did not converge: " + summary.BriefReport());
 
   out.cylinder = cylinder_of({radius[0], band[0], band[1], offset[0], offset[1]}, initial, params);
+  if (params.elevation_band) {  // kept as given, not as clipped into the band's bounds for the solve
+    out.cylinder.z_min = initial.z_min;
+    out.cylinder.z_max = initial.z_max;
+  }
   // Before and after over every frame given, on the tiles both cylinders show in min_views views: a
   // mean over different tiles would compare different walls.
   const auto after_views = perceived_views(all, Cylinderd(out.cylinder), camera, params.perception);
@@ -563,9 +623,9 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
   // histogram differences of no known noise, so it is scaled by their variance at the solution,
   // σ² = 2·cost / (residuals − fitted values), as for an unweighted least-squares fit.
   std::vector<const double*> blocks{radius};
-  if (params.fit_band) blocks.push_back(band);
+  if (fit_band) blocks.push_back(band);
   if (params.fit_offset) blocks.push_back(offset);
-  int fitted = 1 + (params.fit_band ? 2 : 0) + (params.fit_offset ? 2 : 0);
+  int fitted = 1 + (fit_band ? 2 : 0) + (params.fit_offset ? 2 : 0);
   std::vector<std::pair<const double*, const double*>> wanted;
   for (const double* b : blocks) wanted.emplace_back(b, b);
   ceres::Covariance::Options co;
@@ -577,7 +637,7 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
     double cr = 0;
     covariance.GetCovarianceBlock(radius, radius, &cr);
     sd.radius = std::sqrt(s2 * cr);
-    if (params.fit_band) {
+    if (fit_band) {
       double cb[4];
       covariance.GetCovarianceBlock(band, band, cb);
       sd.z_min = std::sqrt(s2 * cb[0]);

@@ -25,6 +25,7 @@ struct CalibrateCylinderOptions {
   std::string out;
   bool json{false};
   bool fixed_band{false}, centred{false};
+  std::vector<double> elevation_band;
 };
 
 /// A robot configuration holding only the fitted `room_awareness.cylinder` (loadable with --config; the
@@ -69,6 +70,10 @@ std::function<int()> add_calibrate_cylinder_command(CLI::App& calibrate) {
   cmd->add_option("STREAM", opt->stream, "Recorded stream file (the stream.bin of `reorient simulate`)")->required();
   cmd->add_flag("--fixed-band", opt->fixed_band, "Keep the recorded height band; fit the radius and offset only");
   cmd->add_flag("--centred", opt->centred, "Keep the walls centred on the symmetry centre (no wall offset)");
+  cmd->add_option("--elevation-band", opt->elevation_band,
+                  "MIN MAX [rad]: judge the radius and wall offset on tiles cut between these elevations from each "
+                  "view's camera, and keep the band (for a walking robot's tilting camera; docs/calibration.md)")
+      ->expected(2);
   cmd->add_option("--out", opt->out,
                   "Write the fitted `room_awareness.cylinder` section of a robot configuration here");
   cmd->add_flag("--json", opt->json, "Print one JSON object instead of the human-readable report");
@@ -85,6 +90,9 @@ std::function<int()> add_calibrate_cylinder_command(CLI::App& calibrate) {
     calibration::CylinderCalibrationParams params;
     params.fit_band = !opt->fixed_band;
     params.fit_offset = !opt->centred;
+    if (!opt->elevation_band.empty())
+      params.elevation_band =
+          calibration::CylinderCalibrationParams::ElevationBand{opt->elevation_band[0], opt->elevation_band[1]};
     calibration::CylinderCalibration c;
     try {
       c = calibration::calibrate_cylinder(stream.views, stream.camera->camera, stream.camera->mount, initial, params);

@@ -110,6 +110,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
         .get("max_offset", v.params.max_offset)
         .get("fit_band", v.params.fit_band)
         .get("fit_offset", v.params.fit_offset);
+    if (c.has("elevation_band")) {
+      calibration::CylinderCalibrationParams::ElevationBand band;
+      c.sub("elevation_band").get("min", band.min).get("max", band.max);
+      v.params.elevation_band = band;
+    }
     s.calibrate_cylinder = v;
   }
   f.get("room_awareness", s.room_awareness);

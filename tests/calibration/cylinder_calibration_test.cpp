@@ -173,6 +173,52 @@ TEST_CASE("Views that cannot determine the cylinder are refused with the counts"
   p = {};
   p.max_offset = 3;
   CHECK_THROWS_WITH(calibrate_cylinder(frames, camera, mount, initial, p), Contains("max_offset"));
+  p = {};
+  p.elevation_band = CylinderCalibrationParams::ElevationBand{0.2, 0.1};
+  CHECK_THROWS_WITH(calibrate_cylinder(frames, camera, mount, initial, p), Contains("elevation_band"));
+  p.elevation_band = CylinderCalibrationParams::ElevationBand{0.0, NAN};
+  CHECK_THROWS_WITH(calibrate_cylinder(frames, camera, mount, initial, p), Contains("elevation_band"));
+}
+
+TEST_CASE("On an elevation band the radius is judged alike whatever each view's unrecorded tilt",
+          "[calibration][cylinder]") {
+  // Each view is taken with the camera pitched by up to ±3° more than it records, as a walking robot's
+  // torso sways: on the wall's tiles the spread then favours near cylinders, whose tiles are taller in
+  // the image; on the elevation band's tiles every radius meets the same tilt.
+  const SplFieldModel<double> field;
+  const PinholeCamerad camera = PinholeCamerad::nao_v4(160, 120);
+  const CameraMount<double> mount;
+  for (std::uint32_t seed : {3u, 11u}) {
+    const sim::Room room = sim::Room::generate(field, seed);
+    const sim::World world(field, room);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> tilt(-3 * kPi / 180, 3 * kPi / 180);
+    std::vector<ViewFrame> frames;
+    std::uint32_t frame_seed = 1;
+    const auto places = field_places();
+    for (std::size_t p = 0; p < places.size(); ++p)
+      for (int k = 0; k < 16; ++k) {
+        const Pose2d pose(places[p].x(), places[p].y(), 2 * kPi * (k + 0.37 * static_cast<double>(p)) / 16);
+        const cv::Mat yuyv = sim::to_yuyv(
+            sim::render(world, pose, 0.0, tilt(rng), camera, mount, sim::RenderParams{}, frame_seed++));
+        frames.push_back(view_frame(pose, 0.0, 0.0, yuyv.cols, yuyv.rows, yuyv.data));
+      }
+    CylinderCalibrationParams p;
+    p.elevation_band.emplace();
+    const CylinderParams<double> initial;
+    const CylinderCalibration banded = calibrate_cylinder(frames, camera, mount, initial, p);
+    const CylinderCalibration walls = calibrate_cylinder(frames, camera, mount, initial);
+    const double d = mean_wall_distance(room);
+    INFO("hall seed " << seed << ": walls at " << d << " m on average; elevation band r " << banded.cylinder.radius
+                      << ", wall tiles r " << walls.cylinder.radius << " band [" << walls.cylinder.z_min << ", "
+                      << walls.cylinder.z_max << "]");
+    CHECK(std::abs(banded.cylinder.radius - d) < std::abs(4.0 - d));
+    CHECK(std::abs(banded.cylinder.radius - d) < std::abs(walls.cylinder.radius - d));
+    // The band is kept as given, bit for bit.
+    CHECK(banded.cylinder.z_min == initial.z_min);
+    CHECK(banded.cylinder.z_max == initial.z_max);
+    if (banded.std) CHECK_FALSE(banded.std->z_min.has_value());
+  }
 }
 
 TEST_CASE("The wall offset", "[calibration][cylinder][property]") {

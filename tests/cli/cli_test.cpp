@@ -558,6 +558,17 @@ TEST_CASE("calibrate cylinder and calibrate confidences read the streams simulat
     CHECK_THAT(text, Catch::Contains("room_awareness:\n  cylinder:\n    radius: "));
     CHECK_THAT(text, Catch::Contains("wall_offset: ["));
   }
+  // On the elevation band: the radius fitted, the recorded band kept.
+  const Run banded = run("calibrate cylinder '" + walk_stream + "' --json --elevation-band 0 0.26", false);
+  REQUIRE(banded.status == 0);
+  const auto b = nlohmann::json::parse(banded.out);
+  CHECK(b.at("radius").get<double>() >= 2.5);
+  CHECK(b.at("z_min").get<double>() == 0.4);
+  CHECK(b.at("z_max").get<double>() == 1.6);
+  CHECK_FALSE((b.contains("std") && b.at("std").is_object() && b.at("std").contains("z_min")));
+  const Run bad_band = run("calibrate cylinder '" + walk_stream + "' --elevation-band 0.3 0.2");
+  CHECK(bad_band.status != 0);
+  CHECK_THAT(bad_band.out, Catch::Contains("elevation_band"));
   const Run cyl_missing = run("calibrate cylinder '" + (dir / "nope.bin").string() + "'");
   CHECK(cyl_missing.status == 2);
   CHECK_THAT(cyl_missing.out, Catch::Contains("nope.bin"));

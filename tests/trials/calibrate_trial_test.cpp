@@ -104,6 +104,16 @@ TEST_CASE("Scenario files turn the cylinder fit on, and only for a training that
   REQUIRE(s.calibrate_cylinder);
   CHECK(s.calibrate_cylinder->view_stride == 2);
   CHECK(s.calibrate_cylinder->params.radius_max == 9);
+  CHECK_FALSE(s.calibrate_cylinder->params.elevation_band);
+  const Scenario banded =
+      parse_scenario("base: wrong-side-walk\ncalibrate_cylinder: {elevation_band: {max: 0.2}}\n", "x.yaml");
+  REQUIRE(banded.calibrate_cylinder);
+  REQUIRE(banded.calibrate_cylinder->params.elevation_band);
+  CHECK(banded.calibrate_cylinder->params.elevation_band->min == 0.0);
+  CHECK(banded.calibrate_cylinder->params.elevation_band->max == 0.2);
+  CHECK_THROWS_WITH(
+      parse_scenario("base: wrong-side-walk\ncalibrate_cylinder: {elevation_band: {min: 0.3, max: 0.2}}\n", "x.yaml"),
+      Contains("calibrate_cylinder") && Contains("elevation_band"));
   CHECK_THROWS_WITH(parse_scenario("calibrate_cylinder: {view_stride: 0}\n", "x.yaml"),
                     Contains("calibrate_cylinder") && Contains("view_stride"));
   CHECK_THROWS_WITH(parse_scenario("calibrate_cylinder: {radius_min: 5, radius_max: 4}\n", "x.yaml"),

@@ -4,6 +4,9 @@
 /// camera views taken at two or more places whose poses are trusted (a walking training phase;
 /// docs/calibration.md, "The cylinder").
 ///
+/// With CylinderCalibrationParams::elevation_band the spread is taken on tiles cut between two
+/// elevations from each view's camera instead, and the band is kept (see there).
+///
 /// What is estimated: the radius r, the height band [z_min, z_max] and the wall offset o
 /// (CylinderParams::wall_offset: the cylinder stays on the symmetry centre, the wall it stands for is
 /// centred on centre + o). The rows, columns, first column and centre are kept.
@@ -63,6 +66,21 @@ struct CylinderCalibrationParams {
   double place_separation{0.5};  ///< m, > 0
   int min_views{3};        ///< ≥ 2: a tile's views needed for it to count
   int min_tiles{8};        ///< ≥ 1: tiles with min_views views from two or more places
+
+  /// The radius and wall offset judged on tiles cut between two elevations above the horizontal as seen
+  /// from each view's camera, instead of between the band's two heights on the wall. A walking robot's
+  /// camera is tilted, frame by frame, by degrees the view does not record (the torso's sway, the
+  /// localization's error); a wall tile seen from a nearer cylinder is taller in the image, so the same
+  /// tilt changes less of it, and the spread then favours too small a radius. A tile of an elevation band
+  /// has the same angular height at every radius, so the tilt costs every candidate alike and the radius
+  /// is judged by where the tiles' edges fall across the image, the parallax between places. The band
+  /// itself is not fitted then (fit_band is ignored; the initial band is kept): on these tiles it is
+  /// not a height. Absent: the wall tiles of the feature (the fit of the file comment).
+  struct ElevationBand {
+    double min{0.0};   ///< rad, the lower edge's elevation (0: the camera's height)
+    double max{0.26};  ///< rad, > min, < π/2: the upper edge's
+  };
+  std::optional<ElevationBand> elevation_band;
 
   /// The perception used unless told otherwise: every second pixel, and tiles of at least 20 samples.
   static PerceptionParams<double> default_perception() {
