@@ -426,6 +426,123 @@ std::vector<Frame> prepared(const std::vector<ViewFrame>& frames, const PinholeC
   return out;
 }
 
+/// Which of the fitted values a refinement frees (the others are held where it starts).
+struct Free {
+  bool radius, band, offset;
+};
+
+/// What a refinement found: x = (r, z_min, band height, o_x, o_y), the standard deviations of the freed
+/// values (nullopt when the covariance is rank deficient), Ceres' report and the tiles it used.
+struct Refined {
+  std::array<double, 5> x;
+  std::optional<CylinderStd> std;
+  std::string summary;
+  int tiles{0};
+};
+
+/// The Ceres refinement of the values `free` frees, from `start`, on the informative tiles of `start` as
+/// params judges tiles (the elevation band's or the wall's); `lights` the frames' lights for the band's
+/// tiles (ignored on the wall's: the perception of `start` finds them). Throws CalibrationError when it
+/// does not converge.
+Refined refine(const std::vector<Frame>& used, std::vector<FrameLight<double>> lights,
+               const CylinderParams<double>& start, const CylinderParams<double>& initial, const PinholeCamerad& camera,
+               const CylinderCalibrationParams& params, Free free) {
+  Refined out;
+  Views views;
+  if (params.elevation_band) {
+    views = elevation_views(used, Cylinderd(start), camera, params.perception, *params.elevation_band, lights);
+  } else {
+    views = perceived_views(used, Cylinderd(start), camera, params.perception, &lights);
+  }
+  std::vector<SpreadEvaluator::Pair> pairs;
+  for (const auto& [tile, seen] : views) {
+    if (!informative(seen, used, params.min_views)) continue;
+    ++out.tiles;
+    for (const auto& v : seen) pairs.push_back({v.frame, tile});
+  }
+  SpreadEvaluator evaluator(used, pairs, lights, initial, camera, params);
+
+  // Clip the starting band into the bounds (an initial band outside them is a valid cylinder, not a
+  // valid start).
+  const double lo_h = params.min_band_height, hi_h = params.band_ceiling - params.band_floor;
+  double radius[1] = {std::clamp(start.radius, params.radius_min, params.radius_max)};
+  double band[2] = {std::clamp(start.z_min, params.band_floor, params.band_ceiling - lo_h),
+                    std::clamp(start.z_max - start.z_min, lo_h, hi_h)};
+  double offset[2] = {std::clamp(start.wall_offset.x(), -params.max_offset, params.max_offset),
+                      std::clamp(start.wall_offset.y(), -params.max_offset, params.max_offset)};
+  const std::array<double, 5> steps{params.radius_step, params.band_step, params.band_step, params.offset_step,
+                                    params.offset_step};
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  po.loss_function_ownership = ceres::TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  const double a = std::sqrt(params.outlier_ssd);
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    problem.AddResidualBlock(new ViewCost(evaluator, i, steps), new ceres::CauchyLoss(a), radius, band, offset);
+  problem.SetParameterLowerBound(radius, 0, params.radius_min);
+  problem.SetParameterUpperBound(radius, 0, params.radius_max);
+  problem.SetParameterLowerBound(band, 0, params.band_floor);
+  problem.SetParameterUpperBound(band, 0, params.band_ceiling - lo_h);
+  problem.SetParameterLowerBound(band, 1, lo_h);
+  problem.SetParameterUpperBound(band, 1, hi_h);
+  for (int k = 0; k < 2; ++k) {
+    problem.SetParameterLowerBound(offset, k, -params.max_offset);
+    problem.SetParameterUpperBound(offset, k, params.max_offset);
+  }
+  if (!free.radius) problem.SetParameterBlockConstant(radius);
+  if (!free.band) problem.SetParameterBlockConstant(band);
+  if (!free.offset) problem.SetParameterBlockConstant(offset);
+
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = params.max_iterations;
+  options.num_threads = 1;
+  // The objective is only smooth at the scale of the difference steps: ask for no more than that.
+  options.function_tolerance = 1e-4;
+  options.parameter_tolerance = 1e-3;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  out.summary = summary.BriefReport();
+  if (summary.termination_type != ceres::CONVERGENCE || !summary.IsSolutionUsable())
+    throw CalibrationError("calibrate_cylinder: the solve did not converge: " + summary.BriefReport());
+  out.x = {radius[0], band[0], band[1], offset[0], offset[1]};
+
+  // Standard deviations: ceres::Covariance gives (JᵀJ)⁻¹ of the robustified problem; the residuals are
+  // histogram differences of no known noise, so it is scaled by their variance at the solution,
+  // σ² = 2·cost / (residuals − fitted values), as for an unweighted least-squares fit.
+  std::vector<const double*> blocks;
+  if (free.radius) blocks.push_back(radius);
+  if (free.band) blocks.push_back(band);
+  if (free.offset) blocks.push_back(offset);
+  const int fitted = (free.radius ? 1 : 0) + (free.band ? 2 : 0) + (free.offset ? 2 : 0);
+  std::vector<std::pair<const double*, const double*>> wanted;
+  for (const double* b : blocks) wanted.emplace_back(b, b);
+  ceres::Covariance::Options co;
+  ceres::Covariance covariance(co);
+  const int dof = summary.num_residuals_reduced - fitted;
+  if (dof > 0 && covariance.Compute(wanted, &problem)) {
+    const double s2 = 2 * summary.final_cost / dof;
+    CylinderStd& sd = out.std.emplace();
+    if (free.radius) {
+      double cr = 0;
+      covariance.GetCovarianceBlock(radius, radius, &cr);
+      sd.radius = std::sqrt(s2 * cr);
+    }
+    if (free.band) {
+      double cb[4];
+      covariance.GetCovarianceBlock(band, band, cb);
+      sd.z_min = std::sqrt(s2 * cb[0]);
+      sd.z_max = std::sqrt(s2 * std::max(0.0, cb[0] + cb[3] + 2 * cb[1]));  // z_max = z_min + height
+    }
+    if (free.offset) {
+      double co2[4];
+      covariance.GetCovarianceBlock(offset, offset, co2);
+      sd.wall_offset = Eigen::Vector2d(std::sqrt(s2 * co2[0]), std::sqrt(s2 * co2[3]));
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 TileSpread tile_spread(const std::vector<ViewFrame>& frames, const PinholeCamerad& camera,
@@ -501,7 +618,7 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
   // The views a candidate is judged on: the feature's, or those of the elevation band, in each frame's
   // light as the initial cylinder's perception found it (the light hardly depends on the cylinder).
   std::vector<FrameLight<double>> used_lights;
-  perceived_views(used, initial_cylinder, camera, params.perception, &used_lights);
+  if (params.elevation_band) perceived_views(used, initial_cylinder, camera, params.perception, &used_lights);
   const auto judged_views = [&](const CylinderParams<double>& c) {
     return params.elevation_band
                ? elevation_views(used, Cylinderd(c), camera, params.perception, *params.elevation_band, used_lights)
@@ -542,70 +659,37 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
   }
   out.grid_radius = best.radius;
 
-  // The refinement's views: the informative tiles of the coarse search's best cylinder.
-  std::vector<FrameLight<double>> lights;
-  Views views1 = perceived_views(used, Cylinderd(best), camera, params.perception, &lights);
-  if (params.elevation_band) {
-    lights = used_lights;
-    views1 = judged_views(best);
+  // The refinement: on the elevation band the radius and offset, then (fit_band) the band on the wall
+  // tiles with the two held; otherwise all of them on the wall tiles.
+  const Refined first =
+      refine(used, params.elevation_band ? used_lights : std::vector<FrameLight<double>>{}, best, initial, camera,
+             params, Free{true, params.fit_band && !params.elevation_band, params.fit_offset});
+  out.summary = first.summary;
+  out.tiles_used = first.tiles;
+  std::array<double, 5> x = first.x;
+  out.std = first.std;
+  if (params.elevation_band && params.fit_band) {
+    CylinderCalibrationParams wall = params;
+    wall.elevation_band.reset();
+    const Refined second = refine(used, {}, cylinder_of(first.x, initial, params), initial, camera, wall,
+                                  Free{false, true, false});
+    out.summary += "; the band: " + second.summary;
+    x = second.x;
+    if (out.std && second.std) {
+      out.std->z_min = second.std->z_min;
+      out.std->z_max = second.std->z_max;
+    } else {
+      out.std.reset();
+    }
   }
-  std::vector<SpreadEvaluator::Pair> pairs;
-  for (const auto& [tile, seen] : views1) {
-    if (!informative(seen, used, params.min_views)) continue;
-    ++out.tiles_used;
-    for (const auto& v : seen) pairs.push_back({v.frame, tile});
-  }
-  SpreadEvaluator evaluator(used, pairs, lights, initial, camera, params);
-
-  // Clip the starting band into the bounds (an initial band outside them is a valid cylinder, not a
-  // valid start).
-  const double lo_h = params.min_band_height, hi_h = params.band_ceiling - params.band_floor;
-  double radius[1] = {std::clamp(best.radius, params.radius_min, params.radius_max)};
-  double band[2] = {std::clamp(best.z_min, params.band_floor, params.band_ceiling - lo_h),
-                    std::clamp(best.z_max - best.z_min, lo_h, hi_h)};
-  double offset[2] = {std::clamp(best.wall_offset.x(), -params.max_offset, params.max_offset),
-                      std::clamp(best.wall_offset.y(), -params.max_offset, params.max_offset)};
-  const std::array<double, 5> steps{params.radius_step, params.band_step, params.band_step, params.offset_step,
-                                    params.offset_step};
-  ceres::Problem::Options po;
-  po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
-  po.loss_function_ownership = ceres::TAKE_OWNERSHIP;
-  ceres::Problem problem(po);
-  const double a = std::sqrt(params.outlier_ssd);
-  for (std::size_t i = 0; i < pairs.size(); ++i)
-    problem.AddResidualBlock(new ViewCost(evaluator, i, steps), new ceres::CauchyLoss(a), radius, band, offset);
-  problem.SetParameterLowerBound(radius, 0, params.radius_min);
-  problem.SetParameterUpperBound(radius, 0, params.radius_max);
-  problem.SetParameterLowerBound(band, 0, params.band_floor);
-  problem.SetParameterUpperBound(band, 0, params.band_ceiling - lo_h);
-  problem.SetParameterLowerBound(band, 1, lo_h);
-  problem.SetParameterUpperBound(band, 1, hi_h);
-  for (int k = 0; k < 2; ++k) {
-    problem.SetParameterLowerBound(offset, k, -params.max_offset);
-    problem.SetParameterUpperBound(offset, k, params.max_offset);
-  }
-  const bool fit_band = params.fit_band && !params.elevation_band;
-  if (!fit_band) problem.SetParameterBlockConstant(band);
-  if (!params.fit_offset) problem.SetParameterBlockConstant(offset);
-
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = params.max_iterations;
-  options.num_threads = 1;
-  // The objective is only smooth at the scale of the difference steps: ask for no more than that.
-  options.function_tolerance = 1e-4;
-  options.parameter_tolerance = 1e-3;
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
-  out.summary = summary.BriefReport();
-  if (summary.termination_type != ceres::CONVERGENCE || !summary.IsSolutionUsable())
-    throw CalibrationError("calibrate_cylinder: the solve did not converge: " + summary.BriefReport());
-
-  out.cylinder = cylinder_of({radius[0], band[0], band[1], offset[0], offset[1]}, initial, params);
-  if (params.elevation_band) {  // kept as given, not as clipped into the band's bounds for the solve
+  out.cylinder = cylinder_of(x, initial, params);
+  if (params.elevation_band && !params.fit_band) {  // kept as given, not as clipped into the band's bounds
     out.cylinder.z_min = initial.z_min;
     out.cylinder.z_max = initial.z_max;
   }
+  if (!out.std)
+    out.std_note = "the covariance is rank deficient at the solution: the views do not determine every fitted value";
+
   // Before and after over every frame given, on the tiles both cylinders show in min_views views: a
   // mean over different tiles would compare different walls.
   const auto after_views = perceived_views(all, Cylinderd(out.cylinder), camera, params.perception);
@@ -618,40 +702,6 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
   }
   out.before = spread_of(all_views, params.min_views, &common);
   out.after = spread_of(after_views, params.min_views, &common);
-
-  // Standard deviations: ceres::Covariance gives (JᵀJ)⁻¹ of the robustified problem; the residuals are
-  // histogram differences of no known noise, so it is scaled by their variance at the solution,
-  // σ² = 2·cost / (residuals − fitted values), as for an unweighted least-squares fit.
-  std::vector<const double*> blocks{radius};
-  if (fit_band) blocks.push_back(band);
-  if (params.fit_offset) blocks.push_back(offset);
-  int fitted = 1 + (fit_band ? 2 : 0) + (params.fit_offset ? 2 : 0);
-  std::vector<std::pair<const double*, const double*>> wanted;
-  for (const double* b : blocks) wanted.emplace_back(b, b);
-  ceres::Covariance::Options co;
-  ceres::Covariance covariance(co);
-  const int dof = summary.num_residuals_reduced - fitted;
-  if (dof > 0 && covariance.Compute(wanted, &problem)) {
-    const double s2 = 2 * summary.final_cost / dof;
-    CylinderStd sd;
-    double cr = 0;
-    covariance.GetCovarianceBlock(radius, radius, &cr);
-    sd.radius = std::sqrt(s2 * cr);
-    if (fit_band) {
-      double cb[4];
-      covariance.GetCovarianceBlock(band, band, cb);
-      sd.z_min = std::sqrt(s2 * cb[0]);
-      sd.z_max = std::sqrt(s2 * std::max(0.0, cb[0] + cb[3] + 2 * cb[1]));  // z_max = z_min + height
-    }
-    if (params.fit_offset) {
-      double co2[4];
-      covariance.GetCovarianceBlock(offset, offset, co2);
-      sd.wall_offset = Eigen::Vector2d(std::sqrt(s2 * co2[0]), std::sqrt(s2 * co2[3]));
-    }
-    out.std = sd;
-  } else {
-    out.std_note = "the covariance is rank deficient at the solution: the views do not determine every fitted value";
-  }
   return out;
 }
 

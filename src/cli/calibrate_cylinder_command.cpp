@@ -72,7 +72,7 @@ std::function<int()> add_calibrate_cylinder_command(CLI::App& calibrate) {
   cmd->add_flag("--centred", opt->centred, "Keep the walls centred on the symmetry centre (no wall offset)");
   cmd->add_option("--elevation-band", opt->elevation_band,
                   "MIN MAX [rad]: judge the radius and wall offset on tiles cut between these elevations from each "
-                  "view's camera, and keep the band (for a walking robot's tilting camera; docs/calibration.md)")
+                  "view's camera, then the band on the wall's tiles (for a walking robot's tilting camera; docs/calibration.md)")
       ->expected(2);
   cmd->add_option("--out", opt->out,
                   "Write the fitted `room_awareness.cylinder` section of a robot configuration here");

@@ -210,14 +210,21 @@ TEST_CASE("On an elevation band the radius is judged alike whatever each view's 
     const CylinderCalibration walls = calibrate_cylinder(frames, camera, mount, initial);
     const double d = mean_wall_distance(room);
     INFO("hall seed " << seed << ": walls at " << d << " m on average; elevation band r " << banded.cylinder.radius
-                      << ", wall tiles r " << walls.cylinder.radius << " band [" << walls.cylinder.z_min << ", "
-                      << walls.cylinder.z_max << "]");
+                      << " band [" << banded.cylinder.z_min << ", " << banded.cylinder.z_max << "], wall tiles r "
+                      << walls.cylinder.radius << " band [" << walls.cylinder.z_min << ", " << walls.cylinder.z_max
+                      << "]; " << banded.summary);
     CHECK(std::abs(banded.cylinder.radius - d) < std::abs(4.0 - d));
     CHECK(std::abs(banded.cylinder.radius - d) < std::abs(walls.cylinder.radius - d));
-    // The band is kept as given, bit for bit.
-    CHECK(banded.cylinder.z_min == initial.z_min);
-    CHECK(banded.cylinder.z_max == initial.z_max);
-    if (banded.std) CHECK_FALSE(banded.std->z_min.has_value());
+    // The band, fitted after the radius on the wall's tiles, still makes them agree better than r = 4 m.
+    CHECK(banded.after.mean < banded.before.mean);
+    CHECK_THAT(banded.summary, Contains("the band:"));
+    // Without fit_band the band is kept as given, bit for bit, and has no deviation.
+    p.fit_band = false;
+    const CylinderCalibration kept = calibrate_cylinder(frames, camera, mount, initial, p);
+    CHECK(kept.cylinder.radius == banded.cylinder.radius);
+    CHECK(kept.cylinder.z_min == initial.z_min);
+    CHECK(kept.cylinder.z_max == initial.z_max);
+    if (kept.std) CHECK_FALSE(kept.std->z_min.has_value());
   }
 }
 

@@ -558,8 +558,8 @@ TEST_CASE("calibrate cylinder and calibrate confidences read the streams simulat
     CHECK_THAT(text, Catch::Contains("room_awareness:\n  cylinder:\n    radius: "));
     CHECK_THAT(text, Catch::Contains("wall_offset: ["));
   }
-  // On the elevation band: the radius fitted, the recorded band kept.
-  const Run banded = run("calibrate cylinder '" + walk_stream + "' --json --elevation-band 0 0.26", false);
+  // On the elevation band with the band kept: the radius fitted, the recorded band as it was.
+  const Run banded = run("calibrate cylinder '" + walk_stream + "' --json --elevation-band 0 0.26 --fixed-band", false);
   REQUIRE(banded.status == 0);
   const auto b = nlohmann::json::parse(banded.out);
   CHECK(b.at("radius").get<double>() >= 2.5);

@@ -4,8 +4,8 @@
 /// camera views taken at two or more places whose poses are trusted (a walking training phase;
 /// docs/calibration.md, "The cylinder").
 ///
-/// With CylinderCalibrationParams::elevation_band the spread is taken on tiles cut between two
-/// elevations from each view's camera instead, and the band is kept (see there).
+/// With CylinderCalibrationParams::elevation_band the radius and offset are judged on tiles cut between
+/// two elevations from each view's camera instead, and the band on the wall tiles after them (see there).
 ///
 /// What is estimated: the radius r, the height band [z_min, z_max] and the wall offset o
 /// (CylinderParams::wall_offset: the cylinder stays on the symmetry centre, the wall it stands for is
@@ -73,9 +73,10 @@ struct CylinderCalibrationParams {
   /// localization's error); a wall tile seen from a nearer cylinder is taller in the image, so the same
   /// tilt changes less of it, and the spread then favours too small a radius. A tile of an elevation band
   /// has the same angular height at every radius, so the tilt costs every candidate alike and the radius
-  /// is judged by where the tiles' edges fall across the image, the parallax between places. The band
-  /// itself is not fitted then (fit_band is ignored; the initial band is kept): on these tiles it is
-  /// not a height. Absent: the wall tiles of the feature (the fit of the file comment).
+  /// is judged by where the tiles' edges fall across the image, the parallax between places. On these
+  /// tiles the band is not a height: with fit_band it is fitted afterwards on the wall tiles, the radius
+  /// and offset held; without, the initial band is kept as given. Absent: everything on the wall tiles
+  /// of the feature (the fit of the file comment).
   struct ElevationBand {
     double min{0.0};   ///< rad, the lower edge's elevation (0: the camera's height)
     double max{0.26};  ///< rad, > min, < π/2: the upper edge's
