@@ -460,6 +460,12 @@ Refined refine(const std::vector<Frame>& used, std::vector<FrameLight<double>> l
     ++out.tiles;
     for (const auto& v : seen) pairs.push_back({v.frame, tile});
   }
+  if (out.tiles < params.min_tiles) {  // the search guarantees them on its own tiles, not on the wall's after the band's
+    std::ostringstream m;
+    m << "calibrate_cylinder: " << out.tiles << " tiles of the cylinder at r = " << start.radius << " m are seen in "
+      << params.min_views << " or more views from two or more places; " << params.min_tiles << " needed";
+    throw CalibrationError(m.str());
+  }
   SpreadEvaluator evaluator(used, pairs, lights, initial, camera, params);
 
   // Clip the starting band into the bounds (an initial band outside them is a valid cylinder, not a
