@@ -74,6 +74,7 @@ struct Frame {
   ImageView image;
   CameraExtrinsicsd extrinsics;
   Eigen::Isometry3d world_to_camera;
+  Eigen::Vector3d centre;  ///< the optical centre in the world frame (eq. 3.20)
   int place{0};
 };
 
@@ -85,7 +86,7 @@ std::optional<std::array<Eigen::Vector2d, 4>> tile_quad(const Frame& f, const Cy
                                                         const CylinderCalibrationParams::ElevationBand* band) {
   std::array<Eigen::Vector3d, 4> corners = cylinder.tile_corners(tile);
   if (band) {
-    const Eigen::Vector3d c = f.world_to_camera.inverse().translation();
+    const Eigen::Vector3d& c = f.centre;
     const double rows = cylinder.params().rows, row = cylinder.row_of(tile);
     const double step = (band->max - band->min) / rows;
     const std::array<double, 4> elevation{band->min + row * step, band->min + row * step,
@@ -112,8 +113,9 @@ void check_frame(const ViewFrame& f, std::size_t index, const PinholeCamerad& ca
 
 Frame prepare(const ViewFrame& f, const CameraMount<double>& mount) {
   const CameraExtrinsicsd e = head_extrinsics(mount, f.head_yaw, f.head_pitch);
+  const Eigen::Isometry3d world_to_camera = e.world_to_camera(f.pose);
   return Frame{&f, ImageView(f.yuyv.data(), f.width, f.height, 2 * static_cast<std::ptrdiff_t>(f.width), PixelFormat::yuyv),
-               e, e.world_to_camera(f.pose), 0};
+               e, world_to_camera, world_to_camera.inverse().translation(), 0};
 }
 
 /// Frames in an order that does not depend on the caller's: by pose, head readings, then image bytes.
@@ -426,6 +428,18 @@ std::vector<Frame> prepared(const std::vector<ViewFrame>& frames, const PinholeC
   return out;
 }
 
+/// The views a cylinder is judged on: the feature's wall tiles (perceive(); their frames' lights into
+/// *lights when given), or with params.elevation_band the band's tiles binned in `band_lights`, each
+/// frame's light as the initial cylinder's perception found it (it hardly depends on the cylinder; then
+/// *lights is `band_lights`).
+Views judged(const std::vector<Frame>& frames, const std::vector<FrameLight<double>>& band_lights,
+             const Cylinderd& cylinder, const PinholeCamerad& camera, const CylinderCalibrationParams& params,
+             std::vector<FrameLight<double>>* lights) {
+  if (!params.elevation_band) return perceived_views(frames, cylinder, camera, params.perception, lights);
+  if (lights) *lights = band_lights;
+  return elevation_views(frames, cylinder, camera, params.perception, *params.elevation_band, band_lights);
+}
+
 /// Which of the fitted values a refinement frees (the others are held where it starts).
 struct Free {
   bool radius, band, offset;
@@ -441,19 +455,13 @@ struct Refined {
 };
 
 /// The Ceres refinement of the values `free` frees, from `start`, on the informative tiles of `start` as
-/// params judges tiles (the elevation band's or the wall's); `lights` the frames' lights for the band's
-/// tiles (ignored on the wall's: the perception of `start` finds them). Throws CalibrationError when it
-/// does not converge.
-Refined refine(const std::vector<Frame>& used, std::vector<FrameLight<double>> lights,
+/// params judges them (judged()). Throws CalibrationError when too few tiles count or it does not converge.
+Refined refine(const std::vector<Frame>& used, const std::vector<FrameLight<double>>& band_lights,
                const CylinderParams<double>& start, const CylinderParams<double>& initial, const PinholeCamerad& camera,
                const CylinderCalibrationParams& params, Free free) {
   Refined out;
-  Views views;
-  if (params.elevation_band) {
-    views = elevation_views(used, Cylinderd(start), camera, params.perception, *params.elevation_band, lights);
-  } else {
-    views = perceived_views(used, Cylinderd(start), camera, params.perception, &lights);
-  }
+  std::vector<FrameLight<double>> lights;
+  const Views views = judged(used, band_lights, Cylinderd(start), camera, params, &lights);
   std::vector<SpreadEvaluator::Pair> pairs;
   for (const auto& [tile, seen] : views) {
     if (!informative(seen, used, params.min_views)) continue;
@@ -571,13 +579,18 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
   std::vector<Frame> all = prepared(frames, camera, mount);
 
   // Usable frames: those that show a tile of the initial cylinder.
-  const auto all_views = perceived_views(all, initial_cylinder, camera, params.perception);
+  std::vector<FrameLight<double>> all_lights;
+  const auto all_views = perceived_views(all, initial_cylinder, camera, params.perception, &all_lights);
   std::vector<char> shows(all.size(), 0);
   for (const auto& [tile, seen] : all_views)
     for (const auto& v : seen) shows[static_cast<std::size_t>(v.frame)] = 1;
   std::vector<Frame> used;
+  std::vector<FrameLight<double>> used_lights;  // the elevation band's tiles are binned in these
   for (std::size_t i = 0; i < all.size(); ++i)
-    if (shows[i]) used.push_back(all[i]);
+    if (shows[i]) {
+      used.push_back(all[i]);
+      used_lights.push_back(all_lights[i]);
+    }
   const int n_used = static_cast<int>(used.size());
   if (n_used < params.min_frames) {
     std::ostringstream m;
@@ -621,14 +634,8 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
     if (c.wall_offset.norm() < c.radius) radii.push_back(c);
   }
   // The best candidate and its score (infinite when none shows min_tiles informative tiles).
-  // The views a candidate is judged on: the feature's, or those of the elevation band, in each frame's
-  // light as the initial cylinder's perception found it (the light hardly depends on the cylinder).
-  std::vector<FrameLight<double>> used_lights;
-  if (params.elevation_band) perceived_views(used, initial_cylinder, camera, params.perception, &used_lights);
   const auto judged_views = [&](const CylinderParams<double>& c) {
-    return params.elevation_band
-               ? elevation_views(used, Cylinderd(c), camera, params.perception, *params.elevation_band, used_lights)
-               : perceived_views(used, Cylinderd(c), camera, params.perception);
+    return judged(used, used_lights, Cylinderd(c), camera, params, nullptr);
   };
   const auto search = [&](const std::vector<CylinderParams<double>>& candidates, const CylinderParams<double>& fallback) {
     std::vector<Views> views;
@@ -667,9 +674,8 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
 
   // The refinement: on the elevation band the radius and offset, then (fit_band) the band on the wall
   // tiles with the two held; otherwise all of them on the wall tiles.
-  const Refined first =
-      refine(used, params.elevation_band ? used_lights : std::vector<FrameLight<double>>{}, best, initial, camera,
-             params, Free{true, params.fit_band && !params.elevation_band, params.fit_offset});
+  const Refined first = refine(used, used_lights, best, initial, camera, params,
+                               Free{true, params.fit_band && !params.elevation_band, params.fit_offset});
   out.summary = first.summary;
   out.tiles_used = first.tiles;
   std::array<double, 5> x = first.x;
@@ -677,7 +683,7 @@ CylinderCalibration calibrate_cylinder(const std::vector<ViewFrame>& frames, con
   if (params.elevation_band && params.fit_band) {
     CylinderCalibrationParams wall = params;
     wall.elevation_band.reset();
-    const Refined second = refine(used, {}, cylinder_of(first.x, initial, params), initial, camera, wall,
+    const Refined second = refine(used, used_lights, cylinder_of(first.x, initial, params), initial, camera, wall,
                                   Free{false, true, false});
     out.summary += "; the band: " + second.summary;
     x = second.x;

@@ -78,8 +78,8 @@ struct CylinderCalibrationParams {
   /// and offset held; without, the initial band is kept as given. Absent: everything on the wall tiles
   /// of the feature (the fit of the file comment).
   struct ElevationBand {
-    double min{0.0};   ///< rad, the lower edge's elevation (0: the camera's height)
-    double max{0.26};  ///< rad, > min, < π/2: the upper edge's
+    double min{0.0};   ///< rad, > −1: the lower edge's elevation (0: the camera's height)
+    double max{0.26};  ///< rad, > min, < 1.4: the upper edge's
   };
   std::optional<ElevationBand> elevation_band;
 
