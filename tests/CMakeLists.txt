@@ -62,6 +62,7 @@ reorient_test(room_awareness_tests LIBS reorient::core SOURCES
   room_awareness/twin_likelihood_test.cpp
   room_awareness/look_direction_test.cpp
   room_awareness/components_test.cpp
+  room_awareness/established_tiles_only_test.cpp
   room_awareness/background_model_test.cpp)
 
 # The OpenCV vision wing (cv::Mat views, colour conversions, tile drawing).

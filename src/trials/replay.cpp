@@ -68,7 +68,7 @@ void rerun_room_awareness(const Stream& stream, const std::string& who, const Se
       try {
         if (f.localization_reset) feature.reset_confidences();
         if (step) step(f, feature);
-        else feature.update(f.perceived, f.motion, f.estimate, f.train_background);
+        else feature.update(f.perceived, f.motion, f.estimate, f.trust());
         on_frame(si, f, feature);
         if (f.reset_confidences) feature.reset_confidences();
       } catch (const InvalidArgument& e) {

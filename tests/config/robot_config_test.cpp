@@ -14,6 +14,7 @@
 
 #include "reorient/config/robot_config.hpp"
 #include "reorient/error.hpp"
+#include "reorient/features/room_awareness/established_tiles_only.hpp"
 #include "reorient/features/room_awareness/training_guard.hpp"
 #include "reorient/features/room_awareness/twin_aware_motion.hpp"
 #include "reorient/features/room_awareness/twin_contrast_monitor.hpp"
@@ -99,6 +100,7 @@ RobotConfig random_valid_config() {
   }
   if (*rc::gen::arbitrary<bool>())
     ra.components.set(TrainingGuardParams<double>{in(1e-3, 2.0), in(1, 100)});
+  if (*rc::gen::arbitrary<bool>()) ra.components.set(reorient::EstablishedTilesOnlyParams<double>{in(1, 100)});
   if (*rc::gen::arbitrary<bool>()) {
     TwinLikelihoodParams<double> tl;
     tl.noise = in(1e-3, 0.5);

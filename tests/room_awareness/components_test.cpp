@@ -48,7 +48,7 @@ class Probe : public ComponentBase<Probe<Scalar>, Scalar> {
   void observe(const Cylinder<Scalar>&, const BackgroundModel<Scalar>&, const PerceivedTiles<Scalar>& seen) override {
     observed += static_cast<int>(seen.size());
   }
-  bool refuses(const BackgroundModel<Scalar>&, int tile, const ColourHistogram<Scalar>&) const override {
+  bool refuses(const BackgroundModel<Scalar>&, int tile, const ColourHistogram<Scalar>&, PoseTrust) const override {
     return tile % 2 == 0;
   }
   bool evidence_open() const override { return !params_.close_view_evidence; }

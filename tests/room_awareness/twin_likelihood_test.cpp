@@ -119,7 +119,7 @@ TEST_CASE("Untrained tiles support no twin: a contradicted estimate is not a con
   CHECK(tl.log_ratios()[0] < -p.confirm);  // the estimate's trained expectation is contradicted
   CHECK(tl.log_ratios()[1] < p.confirm);   // and the twin's untrained tiles confirm nothing
   CHECK(tl.contradicted());
-  CHECK(tl.refuses(model, 5, truth[17]));  // so the wrong view is not learnt
+  CHECK(tl.refuses(model, 5, truth[17], reorient::PoseTrust::behaviour));  // so the wrong view is not learnt
   // Turned towards the trained half (the camera at 7, labelled at 19 by the estimate): twin 1 confirmed.
   for (int f = 0; f < 60; ++f) tl.observe(c, model, view(c, truth, 7, 19, rng));
   CHECK(tl.verdict() == TwinVerdict::confirmed);

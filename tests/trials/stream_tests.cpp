@@ -17,6 +17,7 @@
 #include "reorient/config/yaml_fields.hpp"
 #include "reorient/error.hpp"
 #include "reorient/features/room_awareness/evaluation.hpp"
+#include "reorient/features/room_awareness/established_tiles_only.hpp"
 #include "reorient/features/room_awareness/training_guard.hpp"
 #include "reorient/features/room_awareness/twin_aware_motion.hpp"
 #include "reorient/features/room_awareness/twin_contrast_monitor.hpp"
@@ -214,6 +215,27 @@ TEST_CASE("A robot configuration with the twin contrast on and another combine f
   // Without the contrast evidence the fusion gives other confidences.
   RoomAwarenessParams<double> off = stream.segments[0].params;
   off.components.get<TwinContrastParams<double>>()->evidence.reset();
+  CHECK_FALSE(replay(stream, off).bit_identical);
+}
+
+TEST_CASE("A trial with established_tiles_only replays bit for bit: the phase says who vouched for the pose",
+          "[trials][stream][replay]") {
+  Scenario s = builtin_scenario("wrong-side-walk");
+  s.training_s = 6.0;
+  s.timeout_s = 6.0;
+  s.observe_after_command_s = 1.0;
+  RobotConfig robot;
+  robot.room_awareness.cylinder = make_world(s, 1).cylinder;
+  robot.room_awareness.components.set(EstablishedTilesOnlyParams<double>{3});
+  s.robot = robot;
+  const Recording rec = record_trial(s);
+  const Stream stream = read(rec.bytes);
+  REQUIRE(stream.segments.size() == 2);
+  CHECK(stream.segments[1].params.components.get<EstablishedTilesOnlyParams<double>>()->min_count == 3);
+  CHECK(replay(stream, std::nullopt).bit_identical);
+  // Without it play learns tiles the training never established, and the confidences differ.
+  RoomAwarenessParams<double> off = stream.segments[0].params;
+  off.components.erase<EstablishedTilesOnlyParams<double>>();
   CHECK_FALSE(replay(stream, off).bit_identical);
 }
 

@@ -175,7 +175,8 @@ class ReorientingLocalization {
     const bool autonomous = !in.pose_trusted;
     const bool steady = steady_estimate(in, est);
     out_.trained = !in.fallen && !in.penalised && (in.pose_trusted || trusted_next_) && steady;
-    feature_.update(seen_.tiles, out_.motion, est, out_.trained);
+    const PoseTrust trust = !out_.trained ? PoseTrust::none : in.pose_trusted ? PoseTrust::caller : PoseTrust::behaviour;
+    feature_.update(seen_.tiles, out_.motion, est, trust);
     evidence_ = feature_.evidences();
     if (auto more = extra(est)) evidence_.push_back(std::move(*more));
     out_.fused = combine(evidence_, params_.combine);
@@ -277,7 +278,7 @@ class ReorientingLocalization {
       const CameraView<Scalar> now = camera_view(v.pose, v.head_yaw, v.head_pitch, params_.mount);
       try {
         perceive_on(fresh, v.image, v.pose, v.head_yaw, v.head_pitch, v.obstacles, seen);
-        fresh.update(seen.tiles, motion_to(last, now), v.pose, true);
+        fresh.update(seen.tiles, motion_to(last, now), v.pose, PoseTrust::caller);
       } catch (const InvalidArgument& e) {
         throw InvalidArgument(detail::concat("ReorientingLocalization::relearn_background: view ", i, ": ", e.what()));
       }

@@ -11,8 +11,9 @@
 ///     against the model around the view centre tile of the estimate's camera, resampling, injection;
 ///  3. the view confidences get this cycle's weight fractions at the twins' expected view points; the
 ///     goal confidences are the weight fractions in the labelled regions;
-///  4. only if the caller says the pose is trusted, the perceived histograms train the model — after
-///     the measurement, so that a frame is never compared with itself;
+///  4. only if someone vouches for the pose (PoseTrust: the caller, or the behaviour in play), the
+///     perceived histograms train the model — after the measurement, so that a frame is never compared
+///     with itself;
 ///  5. the evidence: the smoothed view confidences, available when enough of the wall is trained
 ///     (min_trained_fraction), the filter measured within the averaging window and the camera is inside
 ///     the cylinder; the landmark is the region holding at least landmark_fraction of the weight.
@@ -63,7 +64,8 @@ struct RoomAwarenessParams {
   Scalar min_trained_fraction{0.5};           ///< fraction of tiles seen at least once before evidence is available
   Scalar landmark_fraction{0.5};              ///< weight fraction in a region to report it as the landmark in view
   std::uint32_t seed{20121212};               ///< the feature's RNG (motion noise, resampling, injection)
-  /// The optional components (e.g. twin_aware_motion.hpp, twin_contrast_monitor.hpp, training_guard.hpp).
+  /// The optional components (e.g. twin_aware_motion.hpp, twin_contrast_monitor.hpp, training_guard.hpp,
+  /// established_tiles_only.hpp).
   RoomAwarenessComponents<Scalar> components;
 
   void validate() const {
@@ -111,10 +113,11 @@ class RoomAwareness {
     evidences_.assign(own, SymmetryEvidence<Scalar>(group_.order()));
   }
 
-  /// One frame (see the file comment). Returns the evidence for `estimate`'s twins, valid until the next
-  /// call. Throws InvalidArgument for a bad camera view or perceived tile, before changing any state.
+  /// One frame (see the file comment), learnt unless `trust` is PoseTrust::none. Returns the evidence
+  /// for `estimate`'s twins, valid until the next call. Throws InvalidArgument for a bad camera view or
+  /// perceived tile, before changing any state.
   const SymmetryEvidence<Scalar>& update(const Perceived& perceived, const CameraMotion<Scalar>& camera,
-                                         const Pose2<Scalar>& estimate, bool pose_trusted) {
+                                         const Pose2<Scalar>& estimate, PoseTrust trust) {
     camera.validate();
     check_perceived(cylinder_, perceived);
     if (last_estimate_) {
@@ -141,9 +144,9 @@ class RoomAwareness {
 
     for (auto& c : components_) c->observe(cylinder_, model_, perceived);
     rejected_ = 0;
-    if (pose_trusted)
+    if (trust != PoseTrust::none)
       for (const auto& [tile, histogram] : perceived) {
-        if (refused(tile, histogram)) {
+        if (refused(tile, histogram, trust)) {
           ++rejected_;
           continue;
         }
@@ -165,6 +168,11 @@ class RoomAwareness {
     for (const auto& c : components_)
       if (const SymmetryEvidence<Scalar>* e = c->own_evidence()) evidences_[next++] = *e;
     return own;
+  }
+  /// The frame learnt (`pose_trusted`) as one whose pose the caller knows, or not learnt.
+  const SymmetryEvidence<Scalar>& update(const Perceived& perceived, const CameraMotion<Scalar>& camera,
+                                         const Pose2<Scalar>& estimate, bool pose_trusted) {
+    return update(perceived, camera, estimate, pose_trusted ? PoseTrust::caller : PoseTrust::none);
   }
 
   /// Every evidence the last update produced, to be fused with combine(): the view confidences first
@@ -244,9 +252,9 @@ class RoomAwareness {
   const RoomAwarenessParams<Scalar>& params() const { return params_; }
 
  private:
-  bool refused(int tile, const ColourHistogram<Scalar>& h) const {
+  bool refused(int tile, const ColourHistogram<Scalar>& h, PoseTrust trust) const {
     for (const auto& c : components_)
-      if (c->refuses(model_, tile, h)) return true;
+      if (c->refuses(model_, tile, h, trust)) return true;
     return false;
   }
 

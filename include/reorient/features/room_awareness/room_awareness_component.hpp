@@ -14,6 +14,7 @@
 /// names a component: adding one is its own header, a line of the parameter schema and its docs.
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -28,6 +29,14 @@
 #include "reorient/symmetry/symmetry_group.hpp"
 
 namespace reorient {
+
+/// Who vouches for the pose a frame is learnt at (step 4). The thesis learns every frame either vouches
+/// for alike (eq. 3.16–3.17); a component may tell them apart.
+enum class PoseTrust : std::uint8_t {
+  none,       ///< the frame is not learnt
+  caller,     ///< the caller knows the pose (a training phase: placed by hand before the game)
+  behaviour,  ///< the behaviour trusts the localization (background training in play, §3.4.3)
+};
 
 /// What a component is built against: the feature's group, cylinder and the parameters it shares.
 template <class Scalar>
@@ -52,9 +61,10 @@ class RoomAwarenessComponent {
   /// After the view filter's measurement, before training: this frame's perception against the model.
   virtual void observe(const Cylinder<Scalar>& /*cylinder*/, const BackgroundModel<Scalar>& /*model*/,
                        const PerceivedTiles<Scalar>& /*perceived*/) {}
-  /// Step 4: whether training `tile` with `h` is refused.
-  virtual bool refuses(const BackgroundModel<Scalar>& /*model*/, int /*tile*/,
-                       const ColourHistogram<Scalar>& /*h*/) const {
+  /// Step 4: whether training `tile` with `h`, at a pose `trust` vouches for (never PoseTrust::none), is
+  /// refused.
+  virtual bool refuses(const BackgroundModel<Scalar>& /*model*/, int /*tile*/, const ColourHistogram<Scalar>& /*h*/,
+                       PoseTrust /*trust*/) const {
     return false;
   }
   /// Step 5: whether the view confidences' evidence may be available this frame.

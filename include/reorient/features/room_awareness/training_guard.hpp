@@ -48,7 +48,8 @@ class TrainingGuard : public ComponentBase<TrainingGuard<Scalar>, Scalar> {
   TrainingGuard(const TrainingGuardParams<Scalar>& params, const RoomAwarenessContext<Scalar>&) : TrainingGuard(params) {}
 
   /// Whether training `tile` with `h` would contradict what the model established there.
-  bool refuses(const BackgroundModel<Scalar>& model, int tile, const ColourHistogram<Scalar>& h) const override {
+  bool refuses(const BackgroundModel<Scalar>& model, int tile, const ColourHistogram<Scalar>& h,
+               PoseTrust) const override {
     return model.count(tile) >= params_.min_count && ssd_distance(model.mean(tile), h) > params_.max_distance;
   }
 

@@ -200,7 +200,7 @@ class TwinLikelihood : public ComponentBase<TwinLikelihood<Scalar>, Scalar> {
   bool evidence_open() const override { return !params_.gate || verdict_ == TwinVerdict::confirmed; }
   const SymmetryEvidence<Scalar>* own_evidence() const override { return &evidence_; }
 
-  bool refuses(const BackgroundModel<Scalar>&, int, const ColourHistogram<Scalar>&) const override {
+  bool refuses(const BackgroundModel<Scalar>&, int, const ColourHistogram<Scalar>&, PoseTrust) const override {
     return contradicted();
   }
 

@@ -26,6 +26,7 @@
 #include "reorient/belief/mcl/spl_sensor_model.hpp"
 #include "reorient/features/room_awareness/histogram_extraction.hpp"
 #include "reorient/features/room_awareness/room_awareness.hpp"
+#include "reorient/features/room_awareness/established_tiles_only.hpp"
 #include "reorient/features/room_awareness/training_guard.hpp"
 #include "reorient/features/room_awareness/twin_aware_motion.hpp"
 #include "reorient/features/room_awareness/twin_contrast_monitor.hpp"
@@ -147,6 +148,8 @@ void room_awareness_fields(V& v, P&... p) {
     s.field("max_distance", g.max_distance...);
     s.field("min_count", g.min_count...);
   }, component_slot<TrainingGuardParams>(p.components)...);
+  v.component("established_tiles_only", [](auto& s, auto&... e) { s.field("min_count", e.min_count...); },
+              component_slot<EstablishedTilesOnlyParams>(p.components)...);
   v.component("twin_likelihood", [](auto& s, auto&... c) { twin_likelihood_fields(s, c...); },
               component_slot<TwinLikelihoodParams>(p.components)...);
 }

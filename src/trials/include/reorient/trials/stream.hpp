@@ -114,6 +114,13 @@ struct StreamFrame {
   std::vector<double> confidence;
   bool evidence_available{false};
   PerceivedTiles<double> perceived;
+
+  /// Who vouched for the pose the frame was learnt at: the caller in the training phase (the trial
+  /// told the robot its pose), the behaviour in the trial.
+  PoseTrust trust() const {
+    if (!train_background) return PoseTrust::none;
+    return phase == TrialPhase::training ? PoseTrust::caller : PoseTrust::behaviour;
+  }
 };
 
 /// One room-awareness instance: how it was built and the frames it saw.
