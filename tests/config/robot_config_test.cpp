@@ -256,7 +256,8 @@ TEST_CASE("Random valid configurations round-trip through to_yaml exactly", "[co
   });
 }
 
-TEST_CASE("Our configuration file is the library default with five components on", "[config][robot_config]") {
+TEST_CASE("Our configuration file is the library default with five components and two sensor components on",
+          "[config][robot_config]") {
   const RobotConfig ours = reorient::load_robot_config(REORIENT_SOURCE_DIR "/examples/spl_nao/config/ours.yaml");
   const auto* ours_contrast = ours.room_awareness.components.get<TwinContrastParams<double>>();
   REQUIRE(ours_contrast);
@@ -271,6 +272,8 @@ TEST_CASE("Our configuration file is the library default with five components on
   expected.room_awareness.components.set(TrainingGuardParams<double>{0.15, 10});
   expected.controller.ambiguity_pause.emplace();
   expected.controller.estimate_twin_injection.emplace();
+  expected.sensor.camera_deviation.emplace();
+  expected.sensor.line_distance_grid.emplace();
   CHECK(ours == expected);
   // Written out, an empty component is `{}` and an absent one is not there at all.
   const std::string text = reorient::to_yaml(ours);

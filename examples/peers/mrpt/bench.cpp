@@ -1,7 +1,7 @@
 // BM_MrptLineStep: one step of MRPT's CMonteCarloLocalization2D with the 60-point field-line percept of
 // BM_MclLineStep (tests/bench/line_percept.hpp), at 1000 and 5000 particles. reorient_peer_bench runs both
-// and prints MRPT's time over the reference MCL's, exact and with the line distance grid (the named
-// baselines): docs/experiments.md.
+// and prints MRPT's time over the reference MCL's, exact, with the line distance grid, and with the grid
+// and camera_deviation as ours.yaml has them (the named baselines): docs/experiments.md.
 #include <benchmark/benchmark.h>
 
 #include "baselines.hpp"
@@ -14,6 +14,7 @@ using namespace reorient;
 
 const bench::NamedBaseline kAgainstReference("BM_MrptLineStep", "BM_MclLineStep");
 const bench::NamedBaseline kAgainstGrid("BM_MrptLineStep", "BM_MclGridLineStep");
+const bench::NamedBaseline kAgainstOurs("BM_MrptLineStep", "BM_MclCameraDeviationLineStep");
 
 void BM_MrptLineStep(benchmark::State& state) {
   const SplFieldModel<double> field(SplFieldDimensions::spl_2012());

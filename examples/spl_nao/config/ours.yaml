@@ -11,6 +11,12 @@
 #  - controller.estimate_twin_injection: without the goal's identity, sensor resetting injects each
 #    hypothesis on the estimate's own twin, so the localization no longer jumps between twins by itself
 #    and only the commands change the twin;
+# the reference MCL's sensor model with two components —
+#  - sensor.camera_deviation: each frame weighed as seen through a camera pitched by the robot's
+#    unrecorded tilt (13 pitches within ±3σ of a walking NAO's, σ 0.06 rad), so the tilt's shift of every
+#    ground point of a frame no longer pulls the estimate off;
+#  - sensor.line_distance_grid: the distance to the nearest line read from a 2 cm grid, which makes the
+#    13 evaluations per particle affordable;
 # and the teammates' ball fused in by the SPL/NAO example (team_ball). Keys not listed keep the library
 # defaults (docs/configuration.md).
 #
@@ -45,3 +51,6 @@ controller:
   estimate_twin_injection: {}  # goal unknown: sensor resetting keeps the estimate's twin
 team_ball:
   sigma: 0.5           # m, own minus teammate's world ball position, both errors together
+sensor:
+  camera_deviation: {}     # the robot's tilt integrated out of each frame (docs/localization.md)
+  line_distance_grid: {}   # 2 cm grid of the distance to the nearest line
