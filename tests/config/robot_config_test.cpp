@@ -256,7 +256,7 @@ TEST_CASE("Random valid configurations round-trip through to_yaml exactly", "[co
   });
 }
 
-TEST_CASE("Our configuration file is the library default with five components and two sensor components on",
+TEST_CASE("Our configuration file is the library default with seven components and two sensor components on",
           "[config][robot_config]") {
   const RobotConfig ours = reorient::load_robot_config(REORIENT_SOURCE_DIR "/examples/spl_nao/config/ours.yaml");
   const auto* ours_contrast = ours.room_awareness.components.get<TwinContrastParams<double>>();
@@ -270,7 +270,8 @@ TEST_CASE("Our configuration file is the library default with five components an
   contrast.evidence = reorient::ContrastEvidenceParams<double>{0.05};
   expected.room_awareness.components.set(contrast);
   expected.room_awareness.components.set(TrainingGuardParams<double>{0.15, 10});
-  expected.controller.ambiguity_pause.emplace();
+  expected.controller.ambiguity_pause.emplace().silence.emplace();
+  expected.controller.streaks_through_silence.emplace();
   expected.controller.estimate_twin_injection.emplace();
   expected.sensor.camera_deviation.emplace();
   expected.sensor.line_distance_grid.emplace();

@@ -1,4 +1,4 @@
-# Our configuration: the thesis' room-awareness (thesis.yaml, the library default) with five components
+# Our configuration: the thesis' room-awareness (thesis.yaml, the library default) with seven components
 # switched on by their sections —
 #  - twin_aware_motion: F^R made twin-aware: each view particle rotates about the camera of the
 #    estimate's twin it is nearest to, so the feature's confidences permute exactly with the twins;
@@ -7,7 +7,11 @@
 #    the twin distances' own verdict fused next to the view confidences (evidence);
 #  - training_guard: training rejects views that contradict established tiles, so a robot that is
 #    wrong without knowing it (kidnapped) does not overwrite the hall it has learnt;
-#  - controller.ambiguity_pause: the behaviour pauses training while the evidence is against the pose;
+#  - controller.ambiguity_pause: the behaviour pauses training while the evidence is against the pose,
+#    and (its silence part) trains on silent evidence only within a second of the last verdict, never
+#    before the first;
+#  - controller.streaks_through_silence: a cycle without evidence neither counts nor clears the flip and
+#    purge streaks;
 #  - controller.estimate_twin_injection: without the goal's identity, sensor resetting injects each
 #    hypothesis on the estimate's own twin, so the localization no longer jumps between twins by itself
 #    and only the commands change the twin;
@@ -47,7 +51,9 @@ room_awareness:
     injection: true
     injection_rate: 0.01
 controller:
-  ambiguity_pause: {}      # no training while the evidence is against the pose
+  ambiguity_pause:         # no training while the evidence is against the pose
+    silence: {}            # nor on silent evidence more than after_s (1 s) after the last verdict
+  streaks_through_silence: {}  # silent cycles leave the flip and purge streaks as they are
   estimate_twin_injection: {}  # goal unknown: sensor resetting keeps the estimate's twin
 team_ball:
   sigma: 0.5           # m, own minus teammate's world ball position, both errors together
