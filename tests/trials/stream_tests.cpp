@@ -67,14 +67,28 @@ Recording record_trial(const Scenario& s) {
   return r;
 }
 
+/// Built-in scenario `name` cut short: `training_s` of training, `timeout_s` of trial, one second
+/// observed after a command.
+Scenario shortened(const char* name, double training_s, double timeout_s) {
+  Scenario s = builtin_scenario(name);
+  s.training_s = training_s;
+  s.timeout_s = timeout_s;
+  s.observe_after_command_s = 1.0;
+  return s;
+}
+
+/// A robot configuration whose cylinder is the one `s`'s world (room seed 1) sets up.
+RobotConfig robot_on_world_cylinder(const Scenario& s) {
+  RobotConfig robot;
+  robot.room_awareness.cylinder = make_world(s, 1).cylinder;
+  return robot;
+}
+
 /// A wrong-side trial cut short (10 s of training so that enough of the wall is trained for evidence,
 /// 3 s of trial): a few hundred frames, well under a second.
 const Recording& recording() {
   static const Recording rec = [] {
-    Scenario s = builtin_scenario("wrong-side-head");
-    s.training_s = 10.0;
-    s.timeout_s = 3.0;
-    s.observe_after_command_s = 1.0;
+    Scenario s = shortened("wrong-side-head", 10.0, 3.0);
     return record_trial(s);
   }();
   return rec;
@@ -174,10 +188,7 @@ TEST_CASE("Replaying with the recorded parameters reproduces every confidence bi
 TEST_CASE("Falls and penalties replay bit for bit: their confidence resets are recorded", "[trials][stream][replay]") {
   for (const char* name : {"fall-centre", "penalised"}) {
     INFO(name);
-    Scenario s = builtin_scenario(name);
-    s.training_s = 10.0;
-    s.timeout_s = 10.0;  // past the end of the fall (3 s) and of the penalty (5 s)
-    s.observe_after_command_s = 1.0;
+    Scenario s = shortened(name, 10.0, 10.0);  // past the end of the fall (3 s) and of the penalty (5 s)
     const Recording rec = record_trial(s);
     const Stream stream = read(rec.bytes);
     int resets = 0, away = 0;
@@ -195,12 +206,8 @@ TEST_CASE("Falls and penalties replay bit for bit: their confidence resets are r
 }
 
 TEST_CASE("A robot configuration with the twin contrast on and another combine floor replays bit for bit", "[trials][stream][replay]") {
-  Scenario s = builtin_scenario("wrong-side-head");
-  s.training_s = 10.0;
-  s.timeout_s = 3.0;
-  s.observe_after_command_s = 1.0;
-  RobotConfig robot;
-  robot.room_awareness.cylinder = make_world(s, 1).cylinder;
+  Scenario s = shortened("wrong-side-head", 10.0, 3.0);
+  RobotConfig robot = robot_on_world_cylinder(s);
   TwinContrastParams<double>& contrast = robot.room_awareness.components.set(TwinContrastParams<double>{});
   contrast.gate = TwinContrastGateParams<double>{0.05};
   contrast.evidence = ContrastEvidenceParams<double>{0.05};
@@ -220,12 +227,8 @@ TEST_CASE("A robot configuration with the twin contrast on and another combine f
 
 TEST_CASE("A trial with established_tiles_only replays bit for bit: the phase says who vouched for the pose",
           "[trials][stream][replay]") {
-  Scenario s = builtin_scenario("wrong-side-walk");
-  s.training_s = 6.0;
-  s.timeout_s = 6.0;
-  s.observe_after_command_s = 1.0;
-  RobotConfig robot;
-  robot.room_awareness.cylinder = make_world(s, 1).cylinder;
+  Scenario s = shortened("wrong-side-walk", 6.0, 6.0);
+  RobotConfig robot = robot_on_world_cylinder(s);
   robot.room_awareness.components.set(EstablishedTilesOnlyParams<double>{3});
   s.robot = robot;
   const Recording rec = record_trial(s);
@@ -240,10 +243,7 @@ TEST_CASE("A trial with established_tiles_only replays bit for bit: the phase sa
 }
 
 TEST_CASE("A trial in the hexagonal arena replays bit for bit with its six twins", "[trials][stream][replay]") {
-  Scenario s = builtin_scenario("hexagon-wrong-twin");
-  s.training_s = 10.0;
-  s.timeout_s = 3.0;
-  s.observe_after_command_s = 1.0;
+  Scenario s = shortened("hexagon-wrong-twin", 10.0, 3.0);
   const Recording rec = record_trial(s);
   const Stream stream = read(rec.bytes);
   CHECK(stream.group.order() == 6);
@@ -368,10 +368,7 @@ TEST_CASE("The ideal world reproduces a trial recorded before the conditions exi
   // configuration of its day (the twin-aware F^R and the ambiguity pause on), recorded by the simulator
   // of its day; `ideal` must render, perceive and decide exactly as it did.
   const Stream recorded = read(fixture("stream_v4_default.bin"));
-  Scenario s = builtin_scenario("wrong-side-head");
-  s.training_s = 10.0;
-  s.timeout_s = 3.0;
-  s.observe_after_command_s = 1.0;
+  Scenario s = shortened("wrong-side-head", 10.0, 3.0);
   s.conditions = Conditions::ideal;
   RobotConfig robot;
   robot.room_awareness.components.set(TwinAwareMotionParams<double>{});
