@@ -89,7 +89,12 @@ nlohmann::json trial_json(const trials::TrialResult& r) {
   if (const auto& e = r.calibration_error)
     j["calibration_error"] = {{"yaw", e->yaw}, {"pitch", e->pitch}, {"roll", e->roll}, {"neck_height", e->neck_height}};
   if (const auto& c = r.cylinder_fit)
-    j["cylinder_fit"] = {{"radius", c->cylinder.radius}, {"spread_before", c->spread_before}, {"spread_after", c->spread_after}};
+    j["cylinder_fit"] = {{"radius", c->cylinder.radius},
+                         {"z_min", c->cylinder.z_min},
+                         {"z_max", c->cylinder.z_max},
+                         {"wall_offset", {c->cylinder.wall_offset.x(), c->cylinder.wall_offset.y()}},
+                         {"spread_before", c->spread_before},
+                         {"spread_after", c->spread_after}};
   return j;
 }
 
@@ -157,6 +162,12 @@ class PartReader {
     if (const nlohmann::json& c = at(t, "cylinder_fit", where); !c.is_null()) {
       trials::TrialResult::CylinderFit fit;
       fit.cylinder.radius = number(c, "radius", where);
+      fit.cylinder.z_min = number(c, "z_min", where);
+      fit.cylinder.z_max = number(c, "z_max", where);
+      const nlohmann::json& o = at(c, "wall_offset", where);
+      if (!o.is_array() || o.size() != 2 || !o[0].is_number() || !o[1].is_number())
+        fail(where, "'wall_offset' must be an array of two numbers");
+      fit.cylinder.wall_offset = Eigen::Vector2d(o[0].get<double>(), o[1].get<double>());
       fit.spread_before = number(c, "spread_before", where);
       fit.spread_after = number(c, "spread_after", where);
       r.cylinder_fit = fit;

@@ -37,6 +37,9 @@ TrialResult random_trial(std::uint64_t seed) {
   if (*rc::gen::arbitrary<bool>()) {
     TrialResult::CylinderFit fit;
     fit.cylinder.radius = 2.5 + 0.1 * *rc::gen::inRange(0, 90);
+    fit.cylinder.z_min = 0.1 + 0.01 * *rc::gen::inRange(0, 100);
+    fit.cylinder.z_max = fit.cylinder.z_min + 0.8 + 0.01 * *rc::gen::inRange(0, 70);
+    fit.cylinder.wall_offset = Eigen::Vector2d(0.625 * *rc::gen::inRange(-2, 3), 1.0 / *rc::gen::inRange(1, 9));
     fit.spread_before = 1.0 / 7;
     fit.spread_after = 1.0 / *rc::gen::inRange(2, 30);
     r.cylinder_fit = fit;
@@ -117,6 +120,28 @@ TEST_CASE("merging the parts of any sharding gives the whole batch's JSON exactl
                             "localization"})
       RC_ASSERT(merged.contains(key));
     RC_ASSERT(merged.at("localization") == robot.localization);
+  });
+}
+
+TEST_CASE("a part's trials read back as they were written, the fitted cylinder whole", "[cli][merge][property]") {
+  rc::prop("trial_results survive a merge of one part", [] {
+    const int trials = *rc::gen::inRange(1, 20);
+    const std::uint64_t seed = *rc::gen::inRange<std::uint64_t>(0, 1000000);
+    std::vector<TrialResult> all;
+    for (int i = 0; i < trials; ++i) all.push_back(random_trial(seed + static_cast<std::uint64_t>(i)));
+    const std::vector<nlohmann::json> parts = parts_of(all, seed, 1, random_robot());
+    const reorient::trials::BatchStats merged = reorient::cli::merge_parts(parts, {"part.json"});
+    RC_ASSERT(static_cast<int>(merged.results.size()) == trials);
+    for (int i = 0; i < trials; ++i) {
+      const auto& a = all[static_cast<std::size_t>(i)].cylinder_fit;
+      const auto& b = merged.results[static_cast<std::size_t>(i)].cylinder_fit;
+      RC_ASSERT(a.has_value() == b.has_value());
+      if (!a) continue;
+      RC_ASSERT(a->cylinder.radius == b->cylinder.radius);
+      RC_ASSERT(a->cylinder.z_min == b->cylinder.z_min);
+      RC_ASSERT(a->cylinder.z_max == b->cylinder.z_max);
+      RC_ASSERT(a->cylinder.wall_offset == b->cylinder.wall_offset);
+    }
   });
 }
 
