@@ -49,6 +49,13 @@ TrialResult random_trial(std::uint64_t seed) {
   return r;
 }
 
+/// A batch's `trials` results, the i-th of seed `seed` + i.
+std::vector<TrialResult> random_trials(int trials, std::uint64_t seed) {
+  std::vector<TrialResult> all;
+  for (int i = 0; i < trials; ++i) all.push_back(random_trial(seed + static_cast<std::uint64_t>(i)));
+  return all;
+}
+
 /// What the robot fused and which localization it ran, as a batch's header holds them.
 struct Robot {
   bool room_awareness{true};
@@ -101,8 +108,7 @@ TEST_CASE("merging the parts of any sharding gives the whole batch's JSON exactl
   rc::prop("merge(parts) == whole", [] {
     const int trials = *rc::gen::inRange(1, 40);
     const std::uint64_t seed = *rc::gen::inRange<std::uint64_t>(0, 1000000);
-    std::vector<TrialResult> all;
-    for (int i = 0; i < trials; ++i) all.push_back(random_trial(seed + static_cast<std::uint64_t>(i)));
+    const std::vector<TrialResult> all = random_trials(trials, seed);
     const int n = *rc::gen::inRange(1, trials + 1);
     const Robot robot = random_robot();
     std::vector<nlohmann::json> parts = parts_of(all, seed, n, robot);
@@ -127,8 +133,7 @@ TEST_CASE("a part's trials read back as they were written, the fitted cylinder w
   rc::prop("trial_results survive a merge of one part", [] {
     const int trials = *rc::gen::inRange(1, 20);
     const std::uint64_t seed = *rc::gen::inRange<std::uint64_t>(0, 1000000);
-    std::vector<TrialResult> all;
-    for (int i = 0; i < trials; ++i) all.push_back(random_trial(seed + static_cast<std::uint64_t>(i)));
+    const std::vector<TrialResult> all = random_trials(trials, seed);
     const std::vector<nlohmann::json> parts = parts_of(all, seed, 1, random_robot());
     const reorient::trials::BatchStats merged = reorient::cli::merge_parts(parts, {"part.json"});
     RC_ASSERT(static_cast<int>(merged.results.size()) == trials);

@@ -87,10 +87,7 @@ RobotConfig robot_on_world_cylinder(const Scenario& s) {
 /// A wrong-side trial cut short (10 s of training so that enough of the wall is trained for evidence,
 /// 3 s of trial): a few hundred frames, well under a second.
 const Recording& recording() {
-  static const Recording rec = [] {
-    Scenario s = shortened("wrong-side-head", 10.0, 3.0);
-    return record_trial(s);
-  }();
+  static const Recording rec = record_trial(shortened("wrong-side-head", 10.0, 3.0));
   return rec;
 }
 
